@@ -1,0 +1,20 @@
+// Small string helpers shared by the loaders and the reward-program validator.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace replan {
+
+// Levenshtein edit distance between two strings.
+int EditDistance(std::string_view a, std::string_view b);
+
+// The up to `count` candidates closest to `name` (by edit distance, then substring match).
+std::vector<std::string> ClosestNames(std::string_view name, const std::vector<std::string>& candidates,
+                                      int count = 3);
+
+// "a, b, c" from a list.
+std::string JoinNames(const std::vector<std::string>& names, std::string_view sep = ", ");
+
+}  // namespace replan

@@ -1,0 +1,36 @@
+// The arm as the controller sees it: ids, addresses and limits resolved from the MJCF by name.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <string>
+
+namespace replan {
+
+inline constexpr int kArmDof = 7;
+
+struct Robot {
+  std::array<int, kArmDof> joint_id{};      // joint1..joint7
+  std::array<int, kArmDof> qpos_adr{};
+  std::array<int, kArmDof> dof_adr{};
+  std::array<int, kArmDof> actuator_id{};   // torque motors actuator1..actuator7
+  std::array<double, kArmDof> q_min{}, q_max{};        // joint range (rad)
+  std::array<double, kArmDof> torque_max{};           // actuator force range (N m)
+  std::array<double, kArmDof> speed_max{};            // rad/s, from <custom> panda_speed_limit
+  std::array<double, kArmDof> home{};                 // rad, from the "home" keyframe
+  int finger_joint[2] = {-1, -1};            // finger_joint1, finger_joint2
+  int finger_qpos_adr[2] = {-1, -1};
+  int gripper_actuator = -1;                 // position servo on the fingers
+  double finger_open_m = 0.04;               // finger joint range upper bound (m)
+  int palm_site = -1;                        // "palm": between the finger pads
+  int hand_body = -1;                        // "hand"
+  int base_body = -1;                        // "link0"
+  int first_body = -1, last_body = -1;       // robot bodies are the id range [first, last]
+
+  // Resolves every id from `m`; throws InputError naming the missing element.
+  static Robot FromModel(const mjModel* m, const std::string& file);
+  bool OwnsBody(int body_id) const { return body_id >= first_body && body_id <= last_body; }
+};
+
+}  // namespace replan
