@@ -1,0 +1,621 @@
+#include "replan/sim/scene.h"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <tuple>
+#include <utility>
+
+#include "replan/common/error.h"
+#include "replan/common/strings.h"
+
+namespace replan {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr char kCatalogueFile[] = "catalogue.yaml";
+
+// snake_case: lower-case letters and digits in words joined by single underscores.
+bool IsSnakeCase(const std::string& s) {
+  if (s.empty() || !(s.front() >= 'a' && s.front() <= 'z') || s.back() == '_') return false;
+  char prev = 0;
+  for (char c : s) {
+    bool ok = (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+    if (!ok || (c == '_' && prev == '_')) return false;
+    prev = c;
+  }
+  return true;
+}
+
+// Every name of one kind of MJCF element, for "closest names" hints.
+std::vector<std::string> ElementNames(const mjModel* m, mjtObj type, int count) {
+  std::vector<std::string> names;
+  for (int i = 0; i < count; ++i) {
+    const char* n = mj_id2name(m, type, i);
+    if (n && *n) names.emplace_back(n);
+  }
+  return names;
+}
+
+std::string BodyName(const mjModel* m, int id) {
+  const char* n = mj_id2name(m, mjOBJ_BODY, id);
+  return n && *n ? n : fmt::format("#{}", id);
+}
+
+// The path shown in messages: relative to the source tree when inside it.
+std::string DisplayPath(const fs::path& path) {
+  std::error_code ec;
+  fs::path abs = fs::weakly_canonical(path, ec);
+  if (ec) return path.string();
+  fs::path root = fs::weakly_canonical(fs::path(REPLAN_SOURCE_DIR), ec);
+  if (!ec) {
+    fs::path rel = abs.lexically_relative(root);
+    if (!rel.empty() && *rel.begin() != "..") return rel.string();
+  }
+  return abs.string();
+}
+
+// Folders searched for bare scene names: $REPLAN_SCENES (colon-separated), then the source tree.
+std::vector<fs::path> SceneDirs() {
+  std::vector<fs::path> dirs;
+  if (const char* env = std::getenv("REPLAN_SCENES"); env && *env) {
+    std::string list = env;
+    size_t start = 0;
+    while (start <= list.size()) {
+      size_t end = list.find(':', start);
+      if (end == std::string::npos) end = list.size();
+      if (end > start) dirs.emplace_back(list.substr(start, end - start));
+      start = end + 1;
+    }
+  }
+  dirs.emplace_back(fs::path(REPLAN_SOURCE_DIR) / "scenes");
+  return dirs;
+}
+
+// The catalogue file a name or path stands for.
+fs::path ResolveCatalogue(const std::string& name_or_path) {
+  const fs::path given(name_or_path);
+  const bool bare = name_or_path.find('/') == std::string::npos && given.extension() != ".yaml" &&
+                    given.extension() != ".yml" && name_or_path != "." && name_or_path != "..";
+  std::error_code ec;
+  if (!bare) {
+    if (fs::is_directory(given, ec)) {
+      fs::path file = given / kCatalogueFile;
+      if (!fs::is_regular_file(file, ec)) {
+        throw InputError(fmt::format("{}: scene folder has no {}", name_or_path, kCatalogueFile));
+      }
+      return file;
+    }
+    if (fs::is_regular_file(given, ec)) return given;
+    throw InputError(fmt::format("{}: no such scene folder or catalogue file", name_or_path));
+  }
+  std::vector<fs::path> dirs = SceneDirs();
+  std::vector<std::string> available, searched;
+  for (const fs::path& dir : dirs) {
+    fs::path file = dir / name_or_path / kCatalogueFile;
+    if (fs::is_regular_file(file, ec)) return file;
+    searched.push_back(dir.string());
+    for (const auto& entry : fs::directory_iterator(dir, ec)) {
+      if (fs::is_regular_file(entry.path() / kCatalogueFile, ec)) {
+        available.push_back(entry.path().filename().string());
+      }
+    }
+  }
+  std::sort(available.begin(), available.end());
+  available.erase(std::unique(available.begin(), available.end()), available.end());
+  throw InputError(fmt::format("scene '{}' not found in {}; closest scenes: {}", name_or_path,
+                               JoinNames(searched), JoinNames(ClosestNames(name_or_path, available))));
+}
+
+// Axis-aligned box of one geom in its own frame: centre and half sizes. False for planes.
+bool GeomLocalBox(const mjModel* m, int g, double centre[3], double half[3]) {
+  const mjtNum* s = m->geom_size + 3 * g;
+  centre[0] = centre[1] = centre[2] = 0;
+  switch (m->geom_type[g]) {
+    case mjGEOM_SPHERE:
+      half[0] = half[1] = half[2] = s[0];
+      return true;
+    case mjGEOM_CAPSULE:
+      half[0] = half[1] = s[0];
+      half[2] = s[0] + s[1];
+      return true;
+    case mjGEOM_CYLINDER:
+      half[0] = half[1] = s[0];
+      half[2] = s[1];
+      return true;
+    case mjGEOM_BOX:
+    case mjGEOM_ELLIPSOID:
+      std::copy_n(s, 3, half);
+      return true;
+    case mjGEOM_HFIELD: {
+      const mjtNum* h = m->hfield_size + 4 * m->geom_dataid[g];
+      half[0] = h[0];
+      half[1] = h[1];
+      half[2] = 0.5 * (h[2] + h[3]);
+      centre[2] = 0.5 * (h[2] - h[3]);
+      return true;
+    }
+    case mjGEOM_MESH: {
+      int mesh = m->geom_dataid[g];
+      if (mesh < 0 || m->mesh_vertnum[mesh] == 0) return false;
+      double lo[3], hi[3];
+      std::fill_n(lo, 3, std::numeric_limits<double>::infinity());
+      std::fill_n(hi, 3, -std::numeric_limits<double>::infinity());
+      const float* v = m->mesh_vert + 3 * m->mesh_vertadr[mesh];
+      for (int i = 0; i < m->mesh_vertnum[mesh]; ++i) {
+        for (int k = 0; k < 3; ++k) {
+          lo[k] = std::min<double>(lo[k], v[3 * i + k]);
+          hi[k] = std::max<double>(hi[k], v[3 * i + k]);
+        }
+      }
+      for (int k = 0; k < 3; ++k) {
+        centre[k] = 0.5 * (lo[k] + hi[k]);
+        half[k] = 0.5 * (hi[k] - lo[k]);
+      }
+      return true;
+    }
+    default:
+      return false;
+  }
+}
+
+// Half sizes of the box, in the root body's frame, that bounds every geom of `bodies` in `d`.
+std::array<double, 3> HalfExtents(const mjModel* m, const mjData* d, int root,
+                                  const std::vector<int>& bodies) {
+  std::vector<bool> in_object(m->nbody, false);
+  for (int b : bodies) in_object[b] = true;
+  const mjtNum* rr = d->xmat + 9 * root;  // row-major, world = R * local
+  const mjtNum* rp = d->xpos + 3 * root;
+  double lo[3], hi[3];
+  std::fill_n(lo, 3, std::numeric_limits<double>::infinity());
+  std::fill_n(hi, 3, -std::numeric_limits<double>::infinity());
+  bool any = false;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (!in_object[m->geom_bodyid[g]]) continue;
+    double c[3], h[3];
+    if (!GeomLocalBox(m, g, c, h)) continue;
+    const mjtNum* gr = d->geom_xmat + 9 * g;
+    const mjtNum* gp = d->geom_xpos + 3 * g;
+    // Geom pose in the root frame: R = Rroot^T Rgeom, p = Rroot^T (pgeom - proot).
+    double rel[9], pos[3];
+    for (int i = 0; i < 3; ++i) {
+      pos[i] = 0;
+      for (int k = 0; k < 3; ++k) pos[i] += rr[3 * k + i] * (gp[k] - rp[k]);
+      for (int j = 0; j < 3; ++j) {
+        rel[3 * i + j] = 0;
+        for (int k = 0; k < 3; ++k) rel[3 * i + j] += rr[3 * k + i] * gr[3 * k + j];
+      }
+    }
+    for (int i = 0; i < 3; ++i) {
+      double centre = pos[i], half = 0;
+      for (int j = 0; j < 3; ++j) {
+        centre += rel[3 * i + j] * c[j];
+        half += std::abs(rel[3 * i + j]) * h[j];
+      }
+      lo[i] = std::min(lo[i], centre - half);
+      hi[i] = std::max(hi[i], centre + half);
+    }
+    any = true;
+  }
+  std::array<double, 3> out{};
+  if (any) {
+    for (int i = 0; i < 3; ++i) out[i] = 0.5 * (hi[i] - lo[i]);
+  }
+  return out;
+}
+
+}  // namespace
+
+// Reads one catalogue and its MJCF into a Scene; every check throws an InputError that names
+// the file and line, the object and what was expected.
+class SceneLoader {
+ public:
+  explicit SceneLoader(fs::path catalogue)
+      : catalogue_(std::move(catalogue)), file_(DisplayPath(catalogue_)) {}
+
+  // Parses, loads and validates; the returned scene owns its model.
+  std::unique_ptr<Scene> Load() {
+    YAML::Node root = ParseYaml();
+    scene_.reset(new Scene());
+    scene_->catalogue_path_ = catalogue_.string();
+    if (!root.IsMap()) Fail(root, "", "expected a map with keys scene, model, cameras, objects");
+    CheckKeys(root, {"scene", "model", "cameras", "objects"}, "");
+    auto [name, name_node] = RequireString(root, "scene", "");
+    if (!IsSnakeCase(name)) Fail(name_node, "", fmt::format("scene name '{}' is not snake_case", name));
+    scene_->name_ = name;
+    LoadModel(root);
+    m_ = scene_->model_;
+    scene_->robot_ = Robot::FromModel(m_, model_display_);
+    LoadCameras(root);
+    LoadObjects(root);
+    return std::move(scene_);
+  }
+
+ private:
+  [[noreturn]] void Fail(const YAML::Node& at, const std::string& context,
+                         const std::string& what) const {
+    throw InputError(fmt::format("{}:{}: {}{}", file_, at.Mark().line + 1, context, what));
+  }
+
+  YAML::Node ParseYaml() const {
+    try {
+      return YAML::LoadFile(catalogue_.string());
+    } catch (const YAML::ParserException& e) {
+      throw InputError(fmt::format("{}:{}: {}", file_, e.mark.line + 1, e.msg));
+    } catch (const YAML::Exception& e) {
+      throw InputError(fmt::format("{}: {}", file_, e.what()));
+    }
+  }
+
+  // Rejects keys outside `valid`, naming the valid ones.
+  void CheckKeys(const YAML::Node& map, const std::vector<std::string>& valid,
+                 const std::string& context) const {
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      std::string key = it->first.IsScalar() ? it->first.Scalar() : "?";
+      if (std::find(valid.begin(), valid.end(), key) == valid.end()) {
+        Fail(it->first, context,
+             fmt::format("unknown key '{}'; valid keys: {}", key, JoinNames(valid)));
+      }
+    }
+  }
+
+  // A required map entry; the map itself is the position when it is missing.
+  YAML::Node Require(const YAML::Node& map, const std::string& key,
+                     const std::string& context) const {
+    YAML::Node value = map[key];
+    if (!value.IsDefined() || value.IsNull()) {
+      Fail(map, context, fmt::format("missing required key '{}'", key));
+    }
+    return value;
+  }
+
+  std::pair<std::string, YAML::Node> RequireString(const YAML::Node& map, const std::string& key,
+                                                   const std::string& context) const {
+    YAML::Node value = Require(map, key, context);
+    if (!value.IsScalar() || value.Scalar().empty()) {
+      Fail(value, context, fmt::format("'{}' must be a non-empty string", key));
+    }
+    return {value.Scalar(), value};
+  }
+
+  std::string OptionalString(const YAML::Node& map, const std::string& key,
+                             const std::string& context) const {
+    YAML::Node value = map[key];
+    if (!value.IsDefined() || value.IsNull()) return "";
+    if (!value.IsScalar()) Fail(value, context, fmt::format("'{}' must be a string", key));
+    return value.Scalar();
+  }
+
+  std::pair<double, YAML::Node> RequireNumber(const YAML::Node& map, const std::string& key,
+                                              const std::string& context) const {
+    YAML::Node value = Require(map, key, context);
+    double out = 0;
+    if (!value.IsScalar() || !YAML::convert<double>::decode(value, out) || !std::isfinite(out)) {
+      Fail(value, context, fmt::format("'{}' must be a number", key));
+    }
+    return {out, value};
+  }
+
+  // An optional list of maps.
+  YAML::Node OptionalList(const YAML::Node& map, const std::string& key,
+                          const std::string& context) const {
+    YAML::Node value = map[key];
+    if (!value.IsDefined() || value.IsNull()) return YAML::Node(YAML::NodeType::Sequence);
+    if (!value.IsSequence()) Fail(value, context, fmt::format("'{}' must be a list", key));
+    for (const YAML::Node& item : value) {
+      if (!item.IsMap()) Fail(item, context, fmt::format("each entry of '{}' must be a map", key));
+    }
+    return value;
+  }
+
+  // Resolves an MJCF element by name or fails with the closest names of that kind.
+  int Resolve(mjtObj type, int count, const char* kind, const std::string& name,
+              const YAML::Node& at, const std::string& context) const {
+    int id = mj_name2id(m_, type, name.c_str());
+    if (id < 0) {
+      std::vector<std::string> close = ClosestNames(name, ElementNames(m_, type, count));
+      Fail(at, context,
+           fmt::format("{} '{}' not found in {}; closest {}s: {}", kind, name, model_name_, kind,
+                       close.empty() ? "(none)" : JoinNames(close)));
+    }
+    return id;
+  }
+
+  // Claims a full name in the one namespace shared by objects, parts and articulations.
+  void ClaimName(const std::string& full, const std::string& what, const YAML::Node& at,
+                 const std::string& context) {
+    auto [it, fresh] = used_names_.emplace(full, fmt::format("{} (line {})", what, at.Mark().line + 1));
+    if (!fresh) {
+      Fail(at, context, fmt::format("name '{}' is already used by {}", full, it->second));
+    }
+  }
+
+  void LoadModel(const YAML::Node& root) {
+    auto [model, node] = RequireString(root, "model", "");
+    fs::path path = catalogue_.parent_path() / model;
+    model_name_ = model;
+    model_display_ = DisplayPath(path);
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) {
+      Fail(node, "", fmt::format("model file '{}' not found (looked for {})", model, model_display_));
+    }
+    char error[1024] = "";
+    mjModel* m = mj_loadXML(path.string().c_str(), nullptr, error, sizeof(error));
+    if (!m) {
+      std::string message = error;
+      while (!message.empty() && std::isspace(static_cast<unsigned char>(message.back()))) {
+        message.pop_back();
+      }
+      for (char& c : message) {
+        if (c == '\n') c = ' ';
+      }
+      Fail(node, "", fmt::format("MuJoCo could not load {}: {}", model_display_, message));
+    }
+    scene_->model_ = m;
+  }
+
+  void LoadCameras(const YAML::Node& root) {
+    YAML::Node cameras = Require(root, "cameras", "");
+    if (!cameras.IsMap()) Fail(cameras, "", "'cameras' must be a map with keys scene, wrist");
+    CheckKeys(cameras, {"scene", "wrist"}, "cameras: ");
+    for (const char* key : {"scene", "wrist"}) {
+      auto [camera, node] = RequireString(cameras, key, "cameras: ");
+      Resolve(mjOBJ_CAMERA, m_->ncam, "camera", camera, node, "cameras: ");
+      (std::string(key) == "scene" ? scene_->scene_camera_ : scene_->wrist_camera_) = camera;
+    }
+  }
+
+  void LoadObjects(const YAML::Node& root) {
+    YAML::Node objects = Require(root, "objects", "");
+    if (!objects.IsSequence()) Fail(objects, "", "'objects' must be a list");
+    used_names_.emplace("palm", "the robot's palm");
+    scene_->body_object_.assign(m_->nbody, -1);
+    scene_->body_object_names_.assign(m_->nbody, "");
+    mjData* d = mj_makeData(m_);  // at qpos0
+    mj_kinematics(m_, d);
+    try {
+      for (const YAML::Node& item : objects) {
+        if (!item.IsMap()) Fail(item, "", "each entry of 'objects' must be a map");
+        LoadObject(item, d);
+      }
+    } catch (...) {
+      mj_deleteData(d);
+      throw;
+    }
+    mj_deleteData(d);
+  }
+
+  void LoadObject(const YAML::Node& node, const mjData* d) {
+    CheckKeys(node, {"name", "category", "colour", "description", "body", "parts", "articulations"},
+              "object: ");
+    SceneObject obj;
+    auto [name, name_node] = RequireString(node, "name", "object: ");
+    const std::string context = fmt::format("object '{}': ", name);
+    if (!IsSnakeCase(name)) Fail(name_node, context, fmt::format("name '{}' is not snake_case", name));
+    ClaimName(name, fmt::format("object '{}'", name), name_node, context);
+    obj.name = name;
+    obj.category = RequireString(node, "category", context).first;
+    obj.colour = RequireString(node, "colour", context).first;
+    obj.description = OptionalString(node, "description", context);
+
+    auto [body, body_node] = RequireString(node, "body", context);
+    obj.body_id = Resolve(mjOBJ_BODY, m_->nbody, "body", body, body_node, context);
+    if (obj.body_id == 0) Fail(body_node, context, "body 'world' cannot be an object");
+    if (scene_->robot_.OwnsBody(obj.body_id)) {
+      Fail(body_node, context, fmt::format("body '{}' belongs to the robot", body));
+    }
+    ClaimBodies(obj, body_node, context);
+
+    const int jnt = m_->body_jntadr[obj.body_id];
+    if (m_->body_jntnum[obj.body_id] > 0 && m_->jnt_type[jnt] == mjJNT_FREE) {
+      obj.movable = true;
+      obj.free_qpos_adr = m_->jnt_qposadr[jnt];
+    }
+    obj.half_extents = HalfExtents(m_, d, obj.body_id, obj.body_ids);
+
+    const int index = static_cast<int>(scene_->objects_.size());
+    for (const YAML::Node& part : OptionalList(node, "parts", context)) {
+      obj.parts.push_back(LoadPart(part, obj, index, context));
+    }
+    for (const YAML::Node& art : OptionalList(node, "articulations", context)) {
+      obj.articulations.push_back(LoadArticulation(art, obj, index, context));
+    }
+    scene_->objects_.push_back(std::move(obj));
+  }
+
+  // The root body and its descendants (bodies are numbered depth first).
+  void ClaimBodies(SceneObject& obj, const YAML::Node& at, const std::string& context) {
+    const int index = static_cast<int>(scene_->objects_.size());
+    std::vector<bool> in_object(m_->nbody, false);
+    in_object[obj.body_id] = true;
+    obj.body_ids.push_back(obj.body_id);
+    for (int b = obj.body_id + 1; b < m_->nbody; ++b) {
+      if (in_object[m_->body_parentid[b]]) {
+        in_object[b] = true;
+        obj.body_ids.push_back(b);
+      }
+    }
+    for (int b : obj.body_ids) {
+      int owner = scene_->body_object_[b];
+      if (owner >= 0) {
+        Fail(at, context, fmt::format("body '{}' is already part of object '{}'", BodyName(m_, b),
+                                      scene_->objects_[owner].name));
+      }
+      if (scene_->robot_.OwnsBody(b)) {
+        Fail(at, context, fmt::format("body '{}' belongs to the robot", BodyName(m_, b)));
+      }
+      scene_->body_object_[b] = index;
+      scene_->body_object_names_[b] = obj.name;
+    }
+  }
+
+  // True when `body` was claimed by the object at `index`.
+  bool BelongsTo(int index, int body) const { return scene_->body_object_[body] == index; }
+
+  Part LoadPart(const YAML::Node& node, const SceneObject& obj, int index,
+                const std::string& object_context) {
+    CheckKeys(node, {"name", "site", "grasp"}, object_context + "part: ");
+    auto [name, name_node] = RequireString(node, "name", object_context + "part: ");
+    const std::string context = fmt::format("{}part '{}': ", object_context, name);
+    if (!IsSnakeCase(name)) Fail(name_node, context, fmt::format("name '{}' is not snake_case", name));
+    Part part;
+    part.name = obj.name + "_" + name;
+    ClaimName(part.name, fmt::format("part '{}' of object '{}'", name, obj.name), name_node, context);
+
+    auto [site, site_node] = RequireString(node, "site", context);
+    part.site_id = Resolve(mjOBJ_SITE, m_->nsite, "site", site, site_node, context);
+    const int body = m_->site_bodyid[part.site_id];
+    if (!BelongsTo(index, body)) {
+      Fail(site_node, context,
+           fmt::format("site '{}' is on body '{}', which is not part of object '{}'", site,
+                       BodyName(m_, body), obj.name));
+    }
+    YAML::Node grasp = node["grasp"];
+    if (grasp.IsDefined() && !grasp.IsNull()) {
+      std::string g = grasp.IsScalar() ? grasp.Scalar() : "";
+      if (g != "frame" && g != "top") {
+        Fail(grasp, context, fmt::format("grasp '{}' must be one of: frame, top", g));
+      }
+      part.grasp_frame = g == "frame";
+    }
+    return part;
+  }
+
+  Articulation LoadArticulation(const YAML::Node& node, const SceneObject& obj, int index,
+                                const std::string& object_context) {
+    CheckKeys(node, {"name", "joint", "closed", "open"}, object_context + "articulation: ");
+    auto [name, name_node] = RequireString(node, "name", object_context + "articulation: ");
+    const std::string context = fmt::format("{}articulation '{}': ", object_context, name);
+    if (!IsSnakeCase(name)) Fail(name_node, context, fmt::format("name '{}' is not snake_case", name));
+    Articulation art;
+    art.name = obj.name + "_" + name;
+    ClaimName(art.name, fmt::format("articulation '{}' of object '{}'", name, obj.name), name_node,
+              context);
+
+    auto [joint, joint_node] = RequireString(node, "joint", context);
+    art.joint_id = Resolve(mjOBJ_JOINT, m_->njnt, "joint", joint, joint_node, context);
+    const int type = m_->jnt_type[art.joint_id];
+    if (type != mjJNT_HINGE && type != mjJNT_SLIDE) {
+      Fail(joint_node, context, fmt::format("joint '{}' must be a hinge or slide joint", joint));
+    }
+    const int body = m_->jnt_bodyid[art.joint_id];
+    if (!BelongsTo(index, body)) {
+      Fail(joint_node, context,
+           fmt::format("joint '{}' is on body '{}', which is not part of object '{}'", joint,
+                       BodyName(m_, body), obj.name));
+    }
+    art.qpos_adr = m_->jnt_qposadr[art.joint_id];
+    auto [closed, closed_node] = RequireNumber(node, "closed", context);
+    auto [open, open_node] = RequireNumber(node, "open", context);
+    if (m_->jnt_limited[art.joint_id]) {
+      const double lo = m_->jnt_range[2 * art.joint_id], hi = m_->jnt_range[2 * art.joint_id + 1];
+      constexpr double kTolerance = 1e-9;
+      for (auto [key, value, at] : {std::tuple{"closed", closed, closed_node},
+                                    std::tuple{"open", open, open_node}}) {
+        if (value < lo - kTolerance || value > hi + kTolerance) {
+          Fail(at, context,
+               fmt::format("{} value {} is outside the range [{}, {}] of joint '{}' in {}", key,
+                           value, lo, hi, joint, model_name_));
+        }
+      }
+    }
+    if (closed == open) {
+      Fail(open_node, context, fmt::format("open value {} equals the closed value", open));
+    }
+    art.closed = closed;
+    art.open = open;
+    return art;
+  }
+
+  fs::path catalogue_;
+  std::string file_;           // catalogue path as shown in messages
+  std::string model_name_;     // the model file as the catalogue names it
+  std::string model_display_;  // the model path as shown in messages
+  std::unique_ptr<Scene> scene_;
+  const mjModel* m_ = nullptr;
+  std::map<std::string, std::string> used_names_;  // full name -> what uses it
+};
+
+std::unique_ptr<Scene> Scene::Load(const std::string& name_or_path) {
+  return SceneLoader(ResolveCatalogue(name_or_path)).Load();
+}
+
+Scene::~Scene() {
+  if (model_) mj_deleteModel(model_);
+}
+
+const SceneObject* Scene::FindObject(const std::string& name) const {
+  for (const SceneObject& obj : objects_) {
+    if (obj.name == name) return &obj;
+  }
+  return nullptr;
+}
+
+std::optional<PointRef> Scene::FindPoint(const std::string& name) const {
+  if (name == "palm") return PointRef{PointRef::Kind::kSite, robot_.palm_site, -1, nullptr};
+  for (size_t i = 0; i < objects_.size(); ++i) {
+    const SceneObject& obj = objects_[i];
+    const int index = static_cast<int>(i);
+    if (obj.name == name) return PointRef{PointRef::Kind::kBody, obj.body_id, index, nullptr};
+    for (const Part& part : obj.parts) {
+      if (part.name == name) return PointRef{PointRef::Kind::kSite, part.site_id, index, &part};
+    }
+  }
+  return std::nullopt;
+}
+
+const Articulation* Scene::FindArticulation(const std::string& name) const {
+  for (const SceneObject& obj : objects_) {
+    if (obj.articulations.empty()) continue;
+    if (obj.name == name) return &obj.articulations.front();
+    for (const Articulation& art : obj.articulations) {
+      if (art.name == name) return &art;
+    }
+  }
+  return nullptr;
+}
+
+std::vector<std::string> Scene::ObjectNames() const {
+  std::vector<std::string> names;
+  for (const SceneObject& obj : objects_) names.push_back(obj.name);
+  return names;
+}
+
+std::vector<std::string> Scene::PointNames() const {
+  std::vector<std::string> names{"palm"};
+  for (const SceneObject& obj : objects_) {
+    names.push_back(obj.name);
+    for (const Part& part : obj.parts) names.push_back(part.name);
+  }
+  return names;
+}
+
+std::vector<std::string> Scene::ArticulationNames() const {
+  std::vector<std::string> names;
+  for (const SceneObject& obj : objects_) {
+    if (obj.articulations.empty()) continue;
+    names.push_back(obj.name);
+    for (const Articulation& art : obj.articulations) names.push_back(art.name);
+  }
+  return names;
+}
+
+int Scene::ObjectOfBody(int body_id) const {
+  if (body_id < 0 || body_id >= static_cast<int>(body_object_.size())) return -1;
+  return body_object_[body_id];
+}
+
+std::array<double, 3> Scene::PointPosition(const mjData* d, const PointRef& p) const {
+  const mjtNum* x = p.kind == PointRef::Kind::kSite ? d->site_xpos + 3 * p.id : d->xpos + 3 * p.id;
+  return {x[0], x[1], x[2]};
+}
+
+}  // namespace replan
