@@ -1,0 +1,44 @@
+#include "replan/llm/redact.h"
+
+#include <cctype>
+
+namespace replan {
+namespace {
+
+bool IsKeyChar(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '*';
+}
+
+}  // namespace
+
+Redactor::Redactor(std::string secret) {
+  if (secret.size() >= 4) secret_ = std::move(secret);
+}
+
+std::string Redactor::Redact(std::string text) const {
+  static const std::string kMark = "[redacted]";
+  if (!secret_.empty()) {
+    for (size_t pos = text.find(secret_); pos != std::string::npos; pos = text.find(secret_, pos)) {
+      text.replace(pos, secret_.size(), kMark);
+      pos += kMark.size();
+    }
+  }
+  // Servers echo partial keys in 401 messages ("Incorrect API key provided: sk-proj-****abcd").
+  for (size_t pos = text.find("sk-"); pos != std::string::npos; pos = text.find("sk-", pos)) {
+    if (pos > 0 && IsKeyChar(text[pos - 1])) {
+      pos += 3;
+      continue;
+    }
+    size_t end = pos + 3;
+    while (end < text.size() && IsKeyChar(text[end])) ++end;
+    if (end - pos >= 8) {
+      text.replace(pos, end - pos, kMark);
+      pos += kMark.size();
+    } else {
+      pos = end;
+    }
+  }
+  return text;
+}
+
+}  // namespace replan

@@ -1,0 +1,23 @@
+// Keeps secrets out of every string the client logs, throws or writes.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace replan {
+
+// Replaces known secrets, and anything shaped like a provider key, with "[redacted]".
+class Redactor {
+ public:
+  Redactor() = default;
+  // A redactor that also removes the exact `secret` (ignored when shorter than 4 characters).
+  explicit Redactor(std::string secret);
+
+  // `text` with secrets and key-shaped tokens (sk-..., sk-ant-...) replaced.
+  std::string Redact(std::string text) const;
+
+ private:
+  std::string secret_;
+};
+
+}  // namespace replan

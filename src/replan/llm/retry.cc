@@ -1,0 +1,247 @@
+#include "replan/llm/retry.h"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+#include <random>
+#include <thread>
+
+namespace replan {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string Lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+bool Contains(const std::string& haystack, const char* needle) {
+  return haystack.find(needle) != std::string::npos;
+}
+
+std::string JsonString(const nlohmann::json& j, const char* field) {
+  if (!j.is_object() || !j.contains(field)) return "";
+  const auto& v = j[field];
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_number()) return v.dump();
+  return "";
+}
+
+bool IsQuotaError(int status, const std::string& code, const std::string& message) {
+  if (status == 402) return true;
+  std::string c = Lower(code), m = Lower(message);
+  for (const char* marker : {"insufficient_quota", "billing", "spend_limit", "quota_exceeded"}) {
+    if (Contains(c, marker)) return true;
+  }
+  for (const char* marker : {"exceeded your current quota", "credit balance", "spend limit",
+                             "spending limit", "billing", "insufficient_quota"}) {
+    if (Contains(m, marker)) return true;
+  }
+  return false;
+}
+
+// Parses an HTTP date (RFC 7231 IMF-fixdate) into seconds from now.
+std::optional<double> SecondsUntilHttpDate(const std::string& value) {
+  std::tm tm{};
+  char* end = strptime(value.c_str(), "%a, %d %b %Y %H:%M:%S", &tm);
+  if (end == nullptr) return std::nullopt;
+  time_t when = timegm(&tm);
+  return std::difftime(when, std::time(nullptr));
+}
+
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+double Jitter01() {
+  thread_local std::mt19937 rng{std::random_device{}()};
+  return std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+}
+
+std::string RequestId(const HttpResponse& response) {
+  std::string id = response.Header("x-request-id");
+  return id.empty() ? response.Header("request-id") : id;
+}
+
+std::string Fix(ChatErrorKind kind, const std::string& key_hint) {
+  switch (kind) {
+    case ChatErrorKind::kQuota:
+      return "the account has no quota or credit left: add credit or raise the spend limit in "
+             "the provider's billing settings, or choose another --llm";
+    case ChatErrorKind::kAuthentication:
+      return key_hint.empty()
+                 ? "the server wants a key: put it in an environment variable and name it in the "
+                   "spec with ?key_env=VAR"
+                 : "the server rejected the key in " + key_hint +
+                       ": set it to a valid key for this server";
+    case ChatErrorKind::kNotFound:
+      return "check the model name and the base URL in the --llm spec";
+    case ChatErrorKind::kRateLimited:
+      return "the server kept rate-limiting: send fewer requests at once or wait";
+    case ChatErrorKind::kServer:
+      return "the server kept failing: try again later";
+    default:
+      return "";
+  }
+}
+
+}  // namespace
+
+ErrorVerdict ClassifyHttpError(const HttpResponse& response) {
+  ErrorVerdict verdict;
+  nlohmann::json body = nlohmann::json::parse(response.body, nullptr, false);
+  if (body.is_object() && body.contains("error")) {
+    const auto& error = body["error"];
+    if (error.is_object()) {
+      verdict.message = JsonString(error, "message");
+      verdict.code = JsonString(error, "code");
+      if (verdict.code.empty()) verdict.code = JsonString(error, "type");
+    } else if (error.is_string()) {
+      verdict.message = error.get<std::string>();
+    }
+  }
+  if (verdict.message.empty()) verdict.message = response.body.substr(0, 300);
+  int status = response.status;
+  if (IsQuotaError(status, verdict.code, verdict.message)) {
+    verdict.kind = ChatErrorKind::kQuota;
+    return verdict;  // Never retried, whatever x-should-retry says.
+  }
+  if (status == 401 || status == 403) {
+    verdict.kind = ChatErrorKind::kAuthentication;
+  } else if (status == 404) {
+    verdict.kind = ChatErrorKind::kNotFound;
+  } else if (status == 408) {
+    verdict.kind = ChatErrorKind::kTimeout;
+  } else if (status == 429) {
+    verdict.kind = ChatErrorKind::kRateLimited;
+  } else if (status >= 500 || status == 409) {
+    verdict.kind = ChatErrorKind::kServer;
+  } else {
+    verdict.kind = ChatErrorKind::kBadRequest;
+  }
+  std::string should_retry = Lower(response.Header("x-should-retry"));
+  if (should_retry == "true") {
+    verdict.retryable = true;
+  } else if (should_retry == "false") {
+    verdict.retryable = false;
+  } else {
+    verdict.retryable = status == 408 || status == 409 || status == 429 || status >= 500;
+  }
+  return verdict;
+}
+
+std::optional<double> ServerRetryDelaySeconds(const HttpResponse& response, double max_s) {
+  std::optional<double> delay_s;
+  if (std::string ms = response.Header("retry-after-ms"); !ms.empty()) {
+    char* end = nullptr;
+    double v = std::strtod(ms.c_str(), &end);
+    if (end != ms.c_str()) delay_s = v / 1000.0;
+  }
+  if (!delay_s) {
+    if (std::string s = response.Header("retry-after"); !s.empty()) {
+      char* end = nullptr;
+      double v = std::strtod(s.c_str(), &end);
+      delay_s = (end != s.c_str() && *end == '\0') ? std::optional<double>(v) : SecondsUntilHttpDate(s);
+    }
+  }
+  if (delay_s && *delay_s >= 0.0 && *delay_s <= max_s) return delay_s;
+  return std::nullopt;
+}
+
+double RetryDelaySeconds(const HttpResponse& response, int retry_index, const RetryPolicy& policy,
+                         double jitter01) {
+  if (auto server = ServerRetryDelaySeconds(response, policy.max_retry_after_s)) return *server;
+  double backoff = std::min(policy.initial_backoff_s * std::pow(2.0, retry_index), policy.max_backoff_s);
+  return backoff * (1.0 - 0.25 * jitter01);
+}
+
+SendResult SendWithRetries(HttpRequest request, const SendContext& context) {
+  static const Redactor kNoSecret;
+  const Redactor& redactor = context.redactor != nullptr ? *context.redactor : kNoSecret;
+  const double base_timeout_s = request.timeout_s;
+  std::string label = context.tag.empty() ? context.model : context.model + " [" + context.tag + "]";
+  for (int attempt = 1;; ++attempt) {
+    bool cut_by_deadline = false;
+    request.timeout_s = base_timeout_s;
+    if (context.deadline) {
+      double remaining_s = std::chrono::duration<double>(*context.deadline - Clock::now()).count();
+      if (remaining_s <= 0.0) {
+        throw ChatError(ChatErrorKind::kDeadline,
+                        fmt::format("{}: the call's deadline passed before attempt {}", label, attempt),
+                        0, attempt - 1);
+      }
+      if (remaining_s < request.timeout_s) {
+        request.timeout_s = remaining_s;
+        cut_by_deadline = true;
+      }
+    }
+    Clock::time_point start = Clock::now();
+    HttpResponse response = HttpPost(request);
+    AttemptRecord record{context.model, context.tag, attempt, response.status, "ok",
+                         RequestId(response), SecondsSince(start), 0.0, ""};
+
+    ChatErrorKind kind;
+    bool retryable;
+    std::string what;
+    if (response.transport == HttpResponse::Transport::kTimeout) {
+      kind = cut_by_deadline ? ChatErrorKind::kDeadline : ChatErrorKind::kTimeout;
+      retryable = !cut_by_deadline;
+      what = cut_by_deadline ? fmt::format("no answer before the call's deadline ({:.1f} s)",
+                                           request.timeout_s)
+                             : fmt::format("no answer within {:.1f} s ({})", request.timeout_s,
+                                           response.transport_error);
+    } else if (response.transport == HttpResponse::Transport::kConnection) {
+      kind = ChatErrorKind::kConnection;
+      retryable = true;
+      what = fmt::format("could not reach {}: {}", request.url, response.transport_error);
+    } else if (response.status >= 200 && response.status < 300) {
+      if (context.observer) context.observer(record);
+      return SendResult{std::move(response), attempt};
+    } else {
+      ErrorVerdict verdict = ClassifyHttpError(response);
+      kind = verdict.kind;
+      retryable = verdict.retryable;
+      what = fmt::format("HTTP {}{}: {}", response.status,
+                         verdict.code.empty() ? "" : " " + verdict.code, verdict.message);
+    }
+    what = redactor.Redact(what);
+    record.outcome = response.transport == HttpResponse::Transport::kOk ? ChatErrorKindName(kind)
+                     : response.transport == HttpResponse::Transport::kTimeout ? "timeout"
+                                                                                : "connection";
+    record.error = what;
+
+    bool may_retry = retryable && attempt <= context.policy.max_retries;
+    double wait_s = may_retry ? RetryDelaySeconds(response, attempt - 1, context.policy, Jitter01()) : 0;
+    if (may_retry && context.deadline &&
+        Clock::now() + std::chrono::duration<double>(wait_s) >= *context.deadline) {
+      record.wait_s = 0;
+      if (context.observer) context.observer(record);
+      throw ChatError(ChatErrorKind::kDeadline,
+                      fmt::format("{}: the call's deadline would pass while waiting {:.2f} s to retry "
+                                  "after attempt {} ({})",
+                                  label, wait_s, attempt, what),
+                      response.status, attempt);
+    }
+    record.wait_s = may_retry ? wait_s : 0.0;
+    if (context.observer) context.observer(record);
+    spdlog::log(may_retry ? spdlog::level::info : spdlog::level::debug,
+                "{}: attempt {} failed ({}){}", label, attempt, what,
+                may_retry ? fmt::format(", retrying in {:.2f} s", wait_s) : std::string());
+    if (!may_retry) {
+      std::string fix = Fix(kind, context.key_hint);
+      throw ChatError(kind,
+                      fmt::format("{}: {} (after {} attempt{}){}", label, what, attempt,
+                                  attempt == 1 ? "" : "s", fix.empty() ? "" : "; " + fix),
+                      response.status, attempt);
+    }
+    std::this_thread::sleep_for(std::chrono::duration<double>(wait_s));
+  }
+}
+
+}  // namespace replan
