@@ -25,7 +25,7 @@
   <worldbody>
     <light pos="0.3 0 2.2" dir="0 0 -1" diffuse="0.6 0.6 0.6"/>
     <geom name="floor" type="plane" size="3 3 0.1" material="floor_mat" friction="0.9 0.005 0.0001"/>
-    <camera name="scene" pos="0.05 1.25 1.25" xyaxes="-0.995 0.1 0 -0.06 -0.6 0.8" fovy="55"/>
+    <camera name="scene" pos="-0.45 1.05 1.6" xyaxes="-0.788 -0.616 0 0.410 -0.524 0.747" fovy="45"/>
 
     <body name="wooden_cabinet" pos="0.76 0 0">
       <geom name="cabinet_base" type="box" pos="0 0 0.15" size="0.15 0.25 0.15" material="wood"/>
