@@ -47,8 +47,8 @@ struct FunctionSpec {
   std::vector<ParamSpec> params;
 };
 
-const ParamSpec kPrimaryParam{"primary_reward", ArgType::kBool, Slot::kPrimary, false,
-                              std::nullopt, "", "False"};
+const ParamSpec kPrimaryParam{
+    "primary_reward", ArgType::kBool, Slot::kPrimary, false, std::nullopt, "", "False"};
 
 // The one table of program functions. Add a function here and in docs/reward-api.md.
 const std::vector<FunctionSpec>& Functions() {
@@ -114,7 +114,15 @@ std::string FormatNumber(double x) {
   return buffer;
 }
 
-std::string Quote(std::string_view s) { return "'" + std::string(s) + "'"; }
+// 'text', built by appending (GCC 12 warns falsely on "'" + std::string(...)).
+std::string Quote(std::string_view text) {
+  std::string out;
+  out.reserve(text.size() + 2);
+  out += '\'';
+  out += text;
+  out += '\'';
+  return out;
+}
 
 // "(0, 2] m"
 std::string DescribeRange(const Range& r, std::string_view unit) {
@@ -175,6 +183,30 @@ std::string DescribeGot(const CallValue& v) {
   return "";
 }
 
+int CommonSubsequence(std::string_view a, std::string_view b) {
+  std::vector<int> prev(b.size() + 1, 0), cur(b.size() + 1, 0);
+  for (size_t i = 1; i <= a.size(); ++i) {
+    for (size_t j = 1; j <= b.size(); ++j) {
+      cur[j] = a[i - 1] == b[j - 1] ? prev[j - 1] + 1 : std::max(prev[j], cur[j - 1]);
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+// The up to 3 parts closest to a misspelled part name. Most characters in common ranks first:
+// plain edit distance prefers a short unrelated part ("inside") to the one with a word left out
+// ("left_handle" for "handel").
+std::vector<std::string> ClosestParts(std::string_view name, std::vector<std::string> parts) {
+  std::stable_sort(parts.begin(), parts.end(), [&](const std::string& x, const std::string& y) {
+    const int cx = CommonSubsequence(name, x), cy = CommonSubsequence(name, y);
+    if (cx != cy) return cx > cy;
+    return EditDistance(name, x) < EditDistance(name, y);
+  });
+  if (parts.size() > 3) parts.resize(3);
+  return parts;
+}
+
 bool Contains(const std::vector<std::string>& names, std::string_view name) {
   return std::find(names.begin(), names.end(), name) != names.end();
 }
@@ -191,8 +223,10 @@ class Validator {
   Validator(const ProgramNames& names, std::vector<ProgramError>* errors)
       : names_(names), errors_(errors) {}
 
-  // Checks every call in order, then the rules that span the whole program.
-  void Run(const std::vector<Call>& calls, SourcePos program_start) {
+  // Checks every call in order, then the rules that span the whole program. `syntax_ok` false
+  // means some statement could not be read at all.
+  void Run(const std::vector<Call>& calls, SourcePos program_start, bool syntax_ok) {
+    incomplete_ = !syntax_ok;
     for (size_t i = 0; i < calls.size(); ++i) CheckCall(calls[i], i);
     CheckProgram(program_start);
   }
@@ -208,7 +242,9 @@ class Validator {
   void CheckCall(const Call& call, size_t index) {
     const FunctionSpec* f = FindFunction(call.name);
     if (!f) {
-      Error(call.pos, "unknown function " + Quote(call.name) + "; valid functions (closest first): " +
+      incomplete_ = true;
+      Error(call.pos, "unknown function " + Quote(call.name) +
+                          "; valid functions (closest first): " +
                           JoinNames(ClosestNames(call.name, RewardFunctionNames(),
                                                  static_cast<int>(Functions().size()))));
       return;
@@ -219,8 +255,9 @@ class Validator {
       reported_after_execute_ = true;
     }
     if (f->role == Role::kReset && index != 0) {
-      Error(call.pos, "reset_reward() is allowed only as the first call; move it to the top or "
-                      "remove it");
+      Error(call.pos,
+            "reset_reward() is allowed only as the first call; move it to the top or "
+            "remove it");
     }
     if (f->role == Role::kExecute) after_execute_ = true;
 
@@ -242,7 +279,7 @@ class Validator {
       const CallValue& v = bound[p]->value;
       if (v.kind == CallValue::Kind::kNone && !param.required) continue;
       if (!CheckValue(*f, param, v)) {
-        if (param.slot == Slot::kPrimary) primary_arg_invalid_ = true;
+        if (param.slot == Slot::kPrimary || param.slot == Slot::kIndex) incomplete_ = true;
         continue;
       }
       switch (param.slot) {
@@ -296,6 +333,7 @@ class Validator {
                                "; call it as " + Signature(f));
             reported_extra = true;
           }
+          incomplete_ = true;
           continue;
         }
       } else {
@@ -303,6 +341,7 @@ class Validator {
         if (p == f.params.size()) {
           std::vector<std::string> valid;
           for (const auto& param : f.params) valid.emplace_back(param.name);
+          incomplete_ = true;
           Error(arg.pos, "unknown argument " + Quote(arg.keyword) + " for " + call.name +
                              (valid.empty() ? "; it takes no arguments"
                                             : "; valid arguments: " + JoinNames(valid)) +
@@ -366,12 +405,24 @@ class Validator {
                                                                              : names_.objects;
     if (Contains(valid, v.text)) return true;
     std::string what = type == ArgType::kArticulation ? "joint" : "object";
+    std::vector<std::string> parts;
     if (type == ArgType::kPoint) {
+      // "<object>_<typo>" means a part of that object: suggest its parts, not the object.
       what = "object or part";
+      std::string_view owner;
       for (const auto& object : names_.objects) {
-        if (v.text.size() > object.size() && v.text.compare(0, object.size(), object) == 0 &&
-            v.text[object.size()] == '_') {
-          what = "part";
+        if (v.text.size() > object.size() + 1 && v.text.compare(0, object.size(), object) == 0 &&
+            v.text[object.size()] == '_' && object.size() > owner.size()) {
+          owner = object;
+        }
+      }
+      if (!owner.empty()) {
+        what = "part";
+        for (const auto& point : valid) {
+          if (point.size() > owner.size() + 1 && point.compare(0, owner.size(), owner) == 0 &&
+              point[owner.size()] == '_') {
+            parts.push_back(point);
+          }
         }
       }
     }
@@ -382,7 +433,9 @@ class Validator {
     if (valid.empty()) {
       message += "; this scene has no valid names of this kind";
     } else {
-      message += "; closest valid names: " + JoinNames(ClosestNames(v.text, valid, 3));
+      message +=
+          "; closest valid names: " +
+          JoinNames(parts.empty() ? ClosestNames(v.text, valid, 3) : ClosestParts(v.text, parts));
     }
     Error(v.pos, std::move(message));
     return false;
@@ -392,9 +445,11 @@ class Validator {
   void CheckProgram(SourcePos program_start) {
     const int count = static_cast<int>(program_.terms.size());
     if (count == 0) {
-      Error(program_start, "the program has no reward terms; add at least one, e.g. "
-                           "minimize_l2_distance_reward(\"palm\", \"yellow_cube\", "
-                           "primary_reward=True)");
+      if (incomplete_) return;
+      Error(program_start,
+            "the program has no reward terms; add at least one, e.g. "
+            "minimize_l2_distance_reward(\"palm\", \"yellow_cube\", "
+            "primary_reward=True)");
       return;
     }
     std::vector<PrimaryMark> marks = primary_marks_;
@@ -418,9 +473,10 @@ class Validator {
       if (!seen) distinct.push_back(mark);
     }
     if (distinct.empty()) {
-      if (!primary_arg_invalid_ && set_primary_.empty()) {
-        Error(first_term_pos_, "no primary term; exactly one term must have primary_reward=True: "
-                               "the term whose completion means the subtask is done");
+      if (!incomplete_ && set_primary_.empty()) {
+        Error(first_term_pos_,
+              "no primary term; exactly one term must have primary_reward=True: "
+              "the term whose completion means the subtask is done");
       }
       return;
     }
@@ -446,7 +502,8 @@ class Validator {
   RewardProgram program_;
   bool after_execute_ = false;
   bool reported_after_execute_ = false;
-  bool primary_arg_invalid_ = false;
+  // A call was not fully understood, so a missing term or primary may be a consequence.
+  bool incomplete_ = false;
   SourcePos first_term_pos_;
   std::vector<PrimaryMark> primary_marks_;  // from primary_reward=True
   std::vector<PrimaryMark> set_primary_;    // from set_primary_reward(index)
@@ -482,7 +539,7 @@ ParseResult ParseRewardProgram(std::string_view text, const ProgramNames& names)
   const ProgramBlock block = ExtractProgramBlock(text);
   const std::vector<Call> calls = ParseCalls(block, &errors);
   Validator validator(names, &errors);
-  validator.Run(calls, {block.first_line, 1});
+  validator.Run(calls, {block.first_line, 1}, errors.empty());
   if (!errors.empty()) {
     std::stable_sort(errors.begin(), errors.end(),
                      [](const ProgramError& x, const ProgramError& y) {

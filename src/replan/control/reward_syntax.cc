@@ -18,7 +18,7 @@ enum class TokenKind {
   kComma,
   kEquals,
   kSemicolon,
-  kSign,     // '-' or '+'
+  kSign,  // '-' or '+'
   kNewline,
   kOther,    // any other ASCII punctuation: '.', '[', '*', ...
   kInvalid,  // a lexing error; `error` says what
@@ -32,6 +32,16 @@ struct Token {
   bool line_start = false;  // first token of its line
   std::string error;        // kInvalid only
 };
+
+// 'text', built by appending (GCC 12 warns falsely on "'" + std::string(...)).
+std::string Quoted(std::string_view text) {
+  std::string out;
+  out.reserve(text.size() + 2);
+  out += '\'';
+  out += text;
+  out += '\'';
+  return out;
+}
 
 bool IsDigit(char c) { return c >= '0' && c <= '9'; }
 bool IsNameStart(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
@@ -56,7 +66,7 @@ class Lexer {
       if (c == '\n') {
         Push(TokenKind::kNewline, i_, i_ + 1);
         ++line_;
-        line_begin_ = ++i_;
+        line_begin_ = i_;
         at_line_start_ = true;
       } else if (c == ' ' || c == '\t' || c == '\r') {
         ++i_;
@@ -121,8 +131,8 @@ class Lexer {
       size_t word = end;
       while (word < text_.size() && IsNameChar(text_[word])) ++word;
       Push(TokenKind::kInvalid, i_, word,
-           "'" + std::string(text_.substr(i_, word - i_)) +
-               "' is not a number; write plain numbers without units (metres and seconds are "
+           Quoted(text_.substr(i_, word - i_)) +
+               " is not a number; write plain numbers without units (metres and seconds are "
                "implied)");
       return;
     }
@@ -148,8 +158,8 @@ class Lexer {
     size_t end = i_ + 1;
     while (end < text_.size() && (static_cast<unsigned char>(text_[end]) & 0xC0) == 0x80) ++end;
     Push(TokenKind::kInvalid, i_, end,
-         "unexpected character '" + std::string(text_.substr(i_, end - i_)) +
-             "'; use only plain ASCII, with straight quotes \" or '");
+         "unexpected character " + Quoted(text_.substr(i_, end - i_)) +
+             "; use only plain ASCII, with straight quotes \" or '");
   }
 
   std::string_view text_;
@@ -178,7 +188,7 @@ std::string Unescape(std::string_view quoted) {
 std::string Describe(const Token& t) {
   if (t.kind == TokenKind::kEnd) return "the end of the program";
   if (t.kind == TokenKind::kNewline) return "the end of the line";
-  return "'" + std::string(t.text) + "'";
+  return Quoted(t.text);
 }
 
 // Reads statements of the form `name(arg, key=value, ...)` separated by newlines or ';'.
@@ -202,7 +212,10 @@ class CallParser {
         continue;
       }
       calls.push_back(std::move(call));
-      if (Peek().kind == TokenKind::kSemicolon) Next();
+      if (Peek().kind == TokenKind::kSemicolon) {
+        Next();  // another call may follow on the same line
+        continue;
+      }
       if (Peek().kind != TokenKind::kNewline && Peek().kind != TokenKind::kEnd &&
           !StartsCall(Peek(), Peek(1))) {
         Error(Peek().pos, "expected a new line or ';' after the call, found " + Describe(Peek()) +
@@ -274,17 +287,18 @@ class CallParser {
       return false;
     }
     if (after.kind == TokenKind::kEquals) {
-      Error(t.pos, "assignments are not allowed; write only reward calls, one per line, with "
-                   "literal arguments");
+      Error(t.pos,
+            "assignments are not allowed; write only reward calls, one per line, with "
+            "literal arguments");
       return false;
     }
     if (after.kind == TokenKind::kOther && after.text == ".") {
-      Error(t.pos, "write the function name alone, without the prefix '" + std::string(t.text) +
-                       ".'");
+      Error(t.pos, "write the function name alone, without the prefix " +
+                       Quoted(std::string(t.text) + "."));
       return false;
     }
     if (after.kind != TokenKind::kLParen) {
-      Error(t.pos, "'" + std::string(t.text) + "' is not a reward call; write only calls such as " +
+      Error(t.pos, Quoted(t.text) + " is not a reward call; write only calls such as " +
                        std::string(kCallExample) + ", one per line");
       return false;
     }
@@ -308,7 +322,6 @@ class CallParser {
       }
       if (crossed && StartsCall(Peek(), Peek(1))) return MissingParen(*call, open);
       CallArg arg;
-      bool keep = true;
       if (Peek().kind == TokenKind::kName && Peek(1).kind == TokenKind::kEquals) {
         arg.keyword = std::string(Peek().text);
         arg.pos = Peek().pos;
@@ -318,13 +331,14 @@ class CallParser {
       } else {
         arg.pos = Peek().pos;
         if (seen_keyword) {
-          Error(arg.pos, "positional argument after a keyword argument; give it by name, e.g. "
-                         "primary_reward=True, or move it before the keyword arguments");
-          keep = false;
+          Error(arg.pos,
+                "positional argument after a keyword argument; give it by name, e.g. "
+                "primary_reward=True, or move it before the keyword arguments");
+          return false;
         }
       }
       if (!ParseValue(&arg.value)) return false;
-      if (keep) call->args.push_back(std::move(arg));
+      call->args.push_back(std::move(arg));
       crossed = SkipNewlines();
       if (Peek().kind == TokenKind::kComma) {
         Next();
@@ -337,8 +351,9 @@ class CallParser {
       if (crossed && StartsCall(Peek(), Peek(1))) return MissingParen(*call, open);
       const Token& t = Peek();
       if (t.kind == TokenKind::kSign || t.kind == TokenKind::kOther) {
-        Error(t.pos, "expressions are not allowed; write each argument as one literal value, "
-                     "e.g. 0.3, \"palm\" or True");
+        Error(t.pos,
+              "expressions are not allowed; write each argument as one literal value, "
+              "e.g. 0.3, \"palm\" or True");
       } else if (t.kind == TokenKind::kInvalid) {
         Error(t.pos, t.error);
       } else {
@@ -365,7 +380,7 @@ class CallParser {
       case TokenKind::kSign: {
         const Token& number = Peek(1);
         if (number.kind != TokenKind::kNumber) {
-          Error(t.pos, "expected a number after '" + std::string(t.text) + "'");
+          Error(t.pos, "expected a number after " + Quoted(t.text));
           return false;
         }
         Next();
@@ -379,8 +394,9 @@ class CallParser {
         return true;
       case TokenKind::kName:
         if (Peek(1).kind == TokenKind::kLParen) {
-          Error(t.pos, "nested calls are not allowed; each argument must be a literal such as "
-                       "\"palm\", 0.5 or True");
+          Error(t.pos,
+                "nested calls are not allowed; each argument must be a literal such as "
+                "\"palm\", 0.5 or True");
           return false;
         }
         value->text = std::string(t.text);
@@ -406,7 +422,8 @@ class CallParser {
 
   static void SetNumber(const Token& t, bool negative, CallValue* value) {
     value->kind = CallValue::Kind::kNumber;
-    value->text = (negative ? "-" : "") + std::string(t.text);
+    value->text = negative ? "-" : "";
+    value->text += t.text;
     value->number = std::strtod(std::string(t.text).c_str(), nullptr) * (negative ? -1 : 1);
     value->integer = t.text.find_first_of(".eE") == std::string_view::npos;
   }
