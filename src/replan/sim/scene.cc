@@ -35,6 +35,37 @@ bool IsSnakeCase(const std::string& s) {
   return true;
 }
 
+// A snake_case spelling of `s` ("YellowCube", "yellow-cube", "Yellow cube" -> "yellow_cube").
+std::string ToSnakeCase(const std::string& s) {
+  std::string out;
+  for (size_t i = 0; i < s.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    if (std::isupper(c)) {
+      if (i > 0 && std::islower(static_cast<unsigned char>(s[i - 1])) && out.back() != '_') out += '_';
+      out += static_cast<char>(std::tolower(c));
+    } else if (std::isalnum(c)) {
+      out += static_cast<char>(c);
+    } else if (!out.empty() && out.back() != '_') {
+      out += '_';
+    }
+  }
+  while (!out.empty() && out.back() == '_') out.pop_back();
+  return out;
+}
+
+const char* JointTypeName(int type) {
+  switch (type) {
+    case mjJNT_FREE:
+      return "free";
+    case mjJNT_BALL:
+      return "ball";
+    case mjJNT_SLIDE:
+      return "slide";
+    default:
+      return "hinge";
+  }
+}
+
 // Every name of one kind of MJCF element, for "closest names" hints.
 std::vector<std::string> ElementNames(const mjModel* m, mjtObj type, int count) {
   std::vector<std::string> names;
@@ -64,6 +95,7 @@ std::string DisplayPath(const fs::path& path) {
 }
 
 // Folders searched for bare scene names: $REPLAN_SCENES (colon-separated), then the source tree.
+// A bare name not found there may still name a package folder in the working directory.
 std::vector<fs::path> SceneDirs() {
   std::vector<fs::path> dirs;
   if (const char* env = std::getenv("REPLAN_SCENES"); env && *env) {
@@ -109,6 +141,8 @@ fs::path ResolveCatalogue(const std::string& name_or_path) {
       }
     }
   }
+  // A folder of that name in the working directory is a package too.
+  if (fs::path file = given / kCatalogueFile; fs::is_regular_file(file, ec)) return file;
   std::sort(available.begin(), available.end());
   available.erase(std::unique(available.begin(), available.end()), available.end());
   throw InputError(fmt::format("scene '{}' not found in {}; closest scenes: {}", name_or_path,
@@ -219,7 +253,7 @@ std::array<double, 3> HalfExtents(const mjModel* m, const mjData* d, int root,
 class SceneLoader {
  public:
   explicit SceneLoader(fs::path catalogue)
-      : catalogue_(std::move(catalogue)), file_(DisplayPath(catalogue_)) {}
+      : catalogue_(fs::absolute(catalogue).lexically_normal()), file_(DisplayPath(catalogue_)) {}
 
   // Parses, loads and validates; the returned scene owns its model.
   std::unique_ptr<Scene> Load() {
@@ -229,7 +263,7 @@ class SceneLoader {
     if (!root.IsMap()) Fail(root, "", "expected a map with keys scene, model, cameras, objects");
     CheckKeys(root, {"scene", "model", "cameras", "objects"}, "");
     auto [name, name_node] = RequireString(root, "scene", "");
-    if (!IsSnakeCase(name)) Fail(name_node, "", fmt::format("scene name '{}' is not snake_case", name));
+    CheckSnakeCase(name, name_node, "scene: ");
     scene_->name_ = name;
     LoadModel(root);
     m_ = scene_->model_;
@@ -255,14 +289,35 @@ class SceneLoader {
     }
   }
 
+  // Rejects a name that is not snake_case, suggesting a spelling that is.
+  void CheckSnakeCase(const std::string& name, const YAML::Node& at,
+                      const std::string& context) const {
+    if (IsSnakeCase(name)) return;
+    std::string fixed = ToSnakeCase(name);
+    Fail(at, context,
+         fmt::format("name '{}' is not snake_case (lower-case words joined by '_'){}", name,
+                     IsSnakeCase(fixed) ? fmt::format("; did you mean '{}'?", fixed) : ""));
+  }
+
+  // The scalar under `key` if there is one, for naming an entry before it is validated.
+  static std::string PeekName(const YAML::Node& map, const char* key = "name") {
+    YAML::Node value = map[key];
+    return value.IsDefined() && value.IsScalar() ? value.Scalar() : "";
+  }
+
   // Rejects keys outside `valid`, naming the valid ones.
   void CheckKeys(const YAML::Node& map, const std::vector<std::string>& valid,
                  const std::string& context) const {
     for (auto it = map.begin(); it != map.end(); ++it) {
       std::string key = it->first.IsScalar() ? it->first.Scalar() : "?";
       if (std::find(valid.begin(), valid.end(), key) == valid.end()) {
+        std::string hint;
+        std::vector<std::string> close = ClosestNames(key, valid, 1);
+        if (!close.empty() && EditDistance(key, close[0]) <= 2) {
+          hint = fmt::format(" (did you mean '{}'?)", close[0]);
+        }
         Fail(it->first, context,
-             fmt::format("unknown key '{}'; valid keys: {}", key, JoinNames(valid)));
+             fmt::format("unknown key '{}'{}; valid keys: {}", key, hint, JoinNames(valid)));
       }
     }
   }
@@ -281,7 +336,10 @@ class SceneLoader {
                                                    const std::string& context) const {
     YAML::Node value = Require(map, key, context);
     if (!value.IsScalar() || value.Scalar().empty()) {
-      Fail(value, context, fmt::format("'{}' must be a non-empty string", key));
+      Fail(value, context,
+           value.IsScalar() ? fmt::format("'{}' must be a non-empty string", key)
+                            : fmt::format("'{}' must be a non-empty string, not a {}", key,
+                                          value.IsSequence() ? "list" : "map"));
     }
     return {value.Scalar(), value};
   }
@@ -299,7 +357,8 @@ class SceneLoader {
     YAML::Node value = Require(map, key, context);
     double out = 0;
     if (!value.IsScalar() || !YAML::convert<double>::decode(value, out) || !std::isfinite(out)) {
-      Fail(value, context, fmt::format("'{}' must be a number", key));
+      Fail(value, context, fmt::format("'{}' must be a number, not '{}'", key,
+                                       value.IsScalar() ? value.Scalar() : YAML::Dump(value)));
     }
     return {out, value};
   }
@@ -316,17 +375,32 @@ class SceneLoader {
     return value;
   }
 
-  // Resolves an MJCF element by name or fails with the closest names of that kind.
-  int Resolve(mjtObj type, int count, const char* kind, const std::string& name,
-              const YAML::Node& at, const std::string& context) const {
+  // Resolves an MJCF element by name or fails with the closest of `candidates` (default: every
+  // element of that kind).
+  int Resolve(mjtObj type, int count, const char* kind, const char* kinds, const std::string& name,
+              const YAML::Node& at, const std::string& context,
+              std::vector<std::string> candidates = {}) const {
     int id = mj_name2id(m_, type, name.c_str());
     if (id < 0) {
-      std::vector<std::string> close = ClosestNames(name, ElementNames(m_, type, count));
+      if (candidates.empty()) candidates = ElementNames(m_, type, count);
+      std::vector<std::string> close = ClosestNames(name, candidates);
       Fail(at, context,
-           fmt::format("{} '{}' not found in {}; closest {}s: {}", kind, name, model_name_, kind,
+           fmt::format("{} '{}' not found in {}; closest {}: {}", kind, name, model_name_, kinds,
                        close.empty() ? "(none)" : JoinNames(close)));
     }
     return id;
+  }
+
+  // Names of the sites (or joints) on the bodies of the object at `index`.
+  std::vector<std::string> NamesOnObject(mjtObj type, int index) const {
+    const int count = type == mjOBJ_SITE ? m_->nsite : m_->njnt;
+    const int* body_of = type == mjOBJ_SITE ? m_->site_bodyid : m_->jnt_bodyid;
+    std::vector<std::string> names;
+    for (int i = 0; i < count; ++i) {
+      const char* n = mj_id2name(m_, type, i);
+      if (n && *n && BelongsTo(index, body_of[i])) names.emplace_back(n);
+    }
+    return names;
   }
 
   // Claims a full name in the one namespace shared by objects, parts and articulations.
@@ -354,9 +428,13 @@ class SceneLoader {
       while (!message.empty() && std::isspace(static_cast<unsigned char>(message.back()))) {
         message.pop_back();
       }
-      for (char& c : message) {
+      // One line: MuJoCo separates the problem from the element and line with blank lines.
+      std::string flat;
+      for (char c : message) {
         if (c == '\n') c = ' ';
+        if (c != ' ' || flat.empty() || flat.back() != ' ') flat += c;
       }
+      message = flat;
       Fail(node, "", fmt::format("MuJoCo could not load {}: {}", model_display_, message));
     }
     scene_->model_ = m;
@@ -368,7 +446,7 @@ class SceneLoader {
     CheckKeys(cameras, {"scene", "wrist"}, "cameras: ");
     for (const char* key : {"scene", "wrist"}) {
       auto [camera, node] = RequireString(cameras, key, "cameras: ");
-      Resolve(mjOBJ_CAMERA, m_->ncam, "camera", camera, node, "cameras: ");
+      Resolve(mjOBJ_CAMERA, m_->ncam, "camera", "cameras", camera, node, "cameras: ");
       (std::string(key) == "scene" ? scene_->scene_camera_ : scene_->wrist_camera_) = camera;
     }
   }
@@ -394,12 +472,14 @@ class SceneLoader {
   }
 
   void LoadObject(const YAML::Node& node, const mjData* d) {
+    const std::string peek = PeekName(node);
+    const std::string early = peek.empty() ? "object: " : fmt::format("object '{}': ", peek);
     CheckKeys(node, {"name", "category", "colour", "description", "body", "parts", "articulations"},
-              "object: ");
+              early);
     SceneObject obj;
-    auto [name, name_node] = RequireString(node, "name", "object: ");
+    auto [name, name_node] = RequireString(node, "name", early);
     const std::string context = fmt::format("object '{}': ", name);
-    if (!IsSnakeCase(name)) Fail(name_node, context, fmt::format("name '{}' is not snake_case", name));
+    CheckSnakeCase(name, name_node, context);
     ClaimName(name, fmt::format("object '{}'", name), name_node, context);
     obj.name = name;
     obj.category = RequireString(node, "category", context).first;
@@ -407,7 +487,7 @@ class SceneLoader {
     obj.description = OptionalString(node, "description", context);
 
     auto [body, body_node] = RequireString(node, "body", context);
-    obj.body_id = Resolve(mjOBJ_BODY, m_->nbody, "body", body, body_node, context);
+    obj.body_id = Resolve(mjOBJ_BODY, m_->nbody, "body", "bodies", body, body_node, context);
     if (obj.body_id == 0) Fail(body_node, context, "body 'world' cannot be an object");
     if (scene_->robot_.OwnsBody(obj.body_id)) {
       Fail(body_node, context, fmt::format("body '{}' belongs to the robot", body));
@@ -462,16 +542,20 @@ class SceneLoader {
 
   Part LoadPart(const YAML::Node& node, const SceneObject& obj, int index,
                 const std::string& object_context) {
-    CheckKeys(node, {"name", "site", "grasp"}, object_context + "part: ");
-    auto [name, name_node] = RequireString(node, "name", object_context + "part: ");
+    const std::string peek = PeekName(node);
+    const std::string early =
+        object_context + (peek.empty() ? "part: " : fmt::format("part '{}': ", peek));
+    CheckKeys(node, {"name", "site", "grasp"}, early);
+    auto [name, name_node] = RequireString(node, "name", early);
     const std::string context = fmt::format("{}part '{}': ", object_context, name);
-    if (!IsSnakeCase(name)) Fail(name_node, context, fmt::format("name '{}' is not snake_case", name));
+    CheckSnakeCase(name, name_node, context);
     Part part;
     part.name = obj.name + "_" + name;
     ClaimName(part.name, fmt::format("part '{}' of object '{}'", name, obj.name), name_node, context);
 
     auto [site, site_node] = RequireString(node, "site", context);
-    part.site_id = Resolve(mjOBJ_SITE, m_->nsite, "site", site, site_node, context);
+    part.site_id = Resolve(mjOBJ_SITE, m_->nsite, "site", "sites", site, site_node, context,
+                           NamesOnObject(mjOBJ_SITE, index));
     const int body = m_->site_bodyid[part.site_id];
     if (!BelongsTo(index, body)) {
       Fail(site_node, context,
@@ -491,20 +575,25 @@ class SceneLoader {
 
   Articulation LoadArticulation(const YAML::Node& node, const SceneObject& obj, int index,
                                 const std::string& object_context) {
-    CheckKeys(node, {"name", "joint", "closed", "open"}, object_context + "articulation: ");
-    auto [name, name_node] = RequireString(node, "name", object_context + "articulation: ");
+    const std::string peek = PeekName(node);
+    const std::string early =
+        object_context + (peek.empty() ? "articulation: " : fmt::format("articulation '{}': ", peek));
+    CheckKeys(node, {"name", "joint", "closed", "open"}, early);
+    auto [name, name_node] = RequireString(node, "name", early);
     const std::string context = fmt::format("{}articulation '{}': ", object_context, name);
-    if (!IsSnakeCase(name)) Fail(name_node, context, fmt::format("name '{}' is not snake_case", name));
+    CheckSnakeCase(name, name_node, context);
     Articulation art;
     art.name = obj.name + "_" + name;
     ClaimName(art.name, fmt::format("articulation '{}' of object '{}'", name, obj.name), name_node,
               context);
 
     auto [joint, joint_node] = RequireString(node, "joint", context);
-    art.joint_id = Resolve(mjOBJ_JOINT, m_->njnt, "joint", joint, joint_node, context);
+    art.joint_id = Resolve(mjOBJ_JOINT, m_->njnt, "joint", "joints", joint, joint_node, context,
+                            NamesOnObject(mjOBJ_JOINT, index));
     const int type = m_->jnt_type[art.joint_id];
     if (type != mjJNT_HINGE && type != mjJNT_SLIDE) {
-      Fail(joint_node, context, fmt::format("joint '{}' must be a hinge or slide joint", joint));
+      Fail(joint_node, context, fmt::format("joint '{}' is a {} joint; expected a hinge or slide joint",
+                                            joint, JointTypeName(type)));
     }
     const int body = m_->jnt_bodyid[art.joint_id];
     if (!BelongsTo(index, body)) {
