@@ -422,8 +422,9 @@ class CallParser {
 
   static void SetNumber(const Token& t, bool negative, CallValue* value) {
     value->kind = CallValue::Kind::kNumber;
-    value->text = negative ? "-" : "";
-    value->text += t.text;
+    value->text.clear();
+    if (negative) value->text.push_back('-');
+    value->text.append(t.text.data(), t.text.size());
     value->number = std::strtod(std::string(t.text).c_str(), nullptr) * (negative ? -1 : 1);
     value->integer = t.text.find_first_of(".eE") == std::string_view::npos;
   }
