@@ -221,15 +221,16 @@ TEST(SceneErrors, UnknownKeyListsTheValidKeys) {
 }
 
 TEST(SceneErrors, NameThatIsNotSnakeCaseGetsASnakeCaseSuggestion) {
-  EXPECT_THAT(LoadError("not_snake_case.yaml"),
-              AllOf(HasSubstr("not_snake_case.yaml:6:"), HasSubstr("'YellowCube' is not snake_case"),
-                    HasSubstr("did you mean 'yellow_cube'?")));
+  EXPECT_THAT(LoadError("not_snake_case.yaml"), AllOf(HasSubstr("not_snake_case.yaml:6:"),
+                                                      HasSubstr("'YellowCube' is not snake_case"),
+                                                      HasSubstr("did you mean 'yellow_cube'?")));
 }
 
 TEST(SceneErrors, DuplicateObjectNameCitesTheFirstUse) {
-  EXPECT_THAT(LoadError("duplicate_object.yaml"),
-              AllOf(HasSubstr("duplicate_object.yaml:10:"),
-                    HasSubstr("name 'yellow_cube' is already used by object 'yellow_cube' (line 6)")));
+  EXPECT_THAT(
+      LoadError("duplicate_object.yaml"),
+      AllOf(HasSubstr("duplicate_object.yaml:10:"),
+            HasSubstr("name 'yellow_cube' is already used by object 'yellow_cube' (line 6)")));
 }
 
 TEST(SceneErrors, ObjectNameCollidingWithAPartFullNameIsRejected) {
@@ -282,10 +283,11 @@ TEST(SceneErrors, ArticulationOnAFreeJointIsRejected) {
 }
 
 TEST(SceneErrors, ArticulationValueOutsideTheJointRangeIsRejected) {
-  EXPECT_THAT(LoadError("value_out_of_range.yaml"),
-              AllOf(HasSubstr("value_out_of_range.yaml:11:"), HasSubstr("articulation 'right_door'"),
-                    HasSubstr("open value 2 is outside the range [0, 1.75] of joint "
-                              "'wooden_cabinet_right_hinge'")));
+  EXPECT_THAT(
+      LoadError("value_out_of_range.yaml"),
+      AllOf(HasSubstr("value_out_of_range.yaml:11:"), HasSubstr("articulation 'right_door'"),
+            HasSubstr("open value 2 is outside the range [0, 1.75] of joint "
+                      "'wooden_cabinet_right_hinge'")));
 }
 
 TEST(SceneErrors, EqualClosedAndOpenValuesAreRejected) {
@@ -338,8 +340,8 @@ TEST(SceneErrors, UnknownSceneNameSuggestsClosestScenes) {
   } catch (const InputError& e) {
     message = e.what();
   }
-  EXPECT_THAT(message, AllOf(HasSubstr("scene 'cabinett' not found"),
-                             HasSubstr("closest scenes: cabinet")));
+  EXPECT_THAT(message,
+              AllOf(HasSubstr("scene 'cabinett' not found"), HasSubstr("closest scenes: cabinet")));
 }
 
 TEST(SceneErrors, ScenesFolderFromTheEnvironmentIsSearchedFirst) {
@@ -355,9 +357,8 @@ TEST(SceneErrors, ScenesFolderFromTheEnvironmentIsSearchedFirst) {
 }
 
 TEST(RobotFromModelErrors, MissingArmElementIsNamedWithTheFile) {
-  EXPECT_THAT(LoadError("no_robot"),
-              AllOf(HasSubstr("tests/sim/data/no_robot/scene.xml"),
-                    HasSubstr("robot: joint 'joint1' not found")));
+  EXPECT_THAT(LoadError("no_robot"), AllOf(HasSubstr("tests/sim/data/no_robot/scene.xml"),
+                                           HasSubstr("robot: joint 'joint1' not found")));
 }
 
 }  // namespace

@@ -101,9 +101,10 @@ Robot Robot::FromModel(const mjModel* m, const std::string& file) {
   for (int b = r.first_body; b <= r.last_body; ++b) {
     if (!in_robot[b]) {
       const char* name = mj_id2name(m, mjOBJ_BODY, b);
-      throw InputError(fmt::format("{}: robot: body '{}' lies inside the robot's body range but is "
-                                   "not part of the robot; declare the robot contiguously",
-                                   file, name ? name : "?"));
+      throw InputError(
+          fmt::format("{}: robot: body '{}' lies inside the robot's body range but is "
+                      "not part of the robot; declare the robot contiguously",
+                      file, name ? name : "?"));
     }
   }
   if (!r.OwnsBody(r.hand_body)) {
