@@ -751,5 +751,33 @@ TEST(RewardProgramTest, ApiDocumentDescribesEveryFunction) {
   }
 }
 
+TEST(RewardProgramTest, EveryExampleInTheApiDocumentIsValid) {
+  std::ifstream in(std::string(REPLAN_SOURCE_DIR) + "/docs/reward-api.md");
+  ASSERT_TRUE(in) << "docs/reward-api.md is missing";
+  std::string line, block;
+  bool inside = false;
+  int examples = 0;
+  while (std::getline(in, line)) {
+    if (!inside && line == "```python") {
+      inside = true;
+      block.clear();
+    } else if (inside && line == "```") {
+      inside = false;
+      ++examples;
+      ParseOk(block);
+    } else if (inside) {
+      block += line + "\n";
+    }
+  }
+  EXPECT_GE(examples, 5);
+}
+
+TEST(RewardProgramTest, WindowsLineEndingsAreAccepted) {
+  const RewardProgram program = ParseOk(
+      "```python\r\nreset_reward()\r\nlift('yellow_cube', 0.1, True)\r\nexecute_plan()\r\n```\r\n");
+  ASSERT_EQ(program.terms.size(), 1u);
+  EXPECT_EQ(program.terms[0].line, 3);
+}
+
 }  // namespace
 }  // namespace replan
