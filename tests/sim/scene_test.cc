@@ -7,6 +7,7 @@
 #include <string>
 
 #include "replan/common/error.h"
+#include "replan/sim/object_box.h"
 
 namespace replan {
 namespace {
@@ -190,6 +191,36 @@ TEST(RobotFromModel, ResolvesJointsActuatorsAndLimits) {
   EXPECT_TRUE(r.OwnsBody(mj_name2id(m, mjOBJ_BODY, "left_finger")));
   EXPECT_FALSE(r.OwnsBody(mj_name2id(m, mjOBJ_BODY, "yellow_cube")));
   EXPECT_NE(r.finger_qpos_adr[0], r.finger_qpos_adr[1]);
+}
+
+TEST(BoundingHalfExtents, BoundsRotatedAndChildGeomsInTheRootFrame) {
+  char error[512] = "";
+  mjModel* m = mj_loadXML((kData + "rotated_geoms.xml").c_str(), nullptr, error, sizeof(error));
+  ASSERT_NE(m, nullptr) << error;
+  mjData* d = mj_makeData(m);
+  mj_kinematics(m, d);
+  const int root = mj_name2id(m, mjOBJ_BODY, "thing");
+  const int arm = mj_name2id(m, mjOBJ_BODY, "thing_arm");
+  auto box_only = BoundingHalfExtents(m, d, root, {root});
+  EXPECT_NEAR(box_only[0], 0.2, 1e-9);
+  EXPECT_NEAR(box_only[1], 0.1, 1e-9);
+  EXPECT_NEAR(box_only[2], 0.3, 1e-9);
+  auto with_arm = BoundingHalfExtents(m, d, root, {root, arm});
+  EXPECT_NEAR(with_arm[0], (0.55 + 0.2) / 2, 1e-9);
+  EXPECT_NEAR(with_arm[1], 0.1, 1e-9);
+  EXPECT_NEAR(with_arm[2], 0.3, 1e-9);
+  const int rod = mj_name2id(m, mjOBJ_BODY, "thing_rod");
+  const int disc = mj_name2id(m, mjOBJ_BODY, "thing_disc");
+  auto with_rod = BoundingHalfExtents(m, d, root, {root, rod, disc});
+  EXPECT_NEAR(with_rod[0], 0.2, 1e-9);
+  EXPECT_NEAR(with_rod[1], 0.27, 1e-9);
+  EXPECT_NEAR(with_rod[2], 0.3, 1e-9);
+  auto disc_only = BoundingHalfExtents(m, d, disc, {disc});
+  EXPECT_NEAR(disc_only[0], 0.1, 1e-9);
+  EXPECT_NEAR(disc_only[1], 0.1, 1e-9);
+  EXPECT_NEAR(disc_only[2], 0.01, 1e-9);
+  mj_deleteData(d);
+  mj_deleteModel(m);
 }
 
 // Each broken package under tests/sim/data/ fails with file:line, the offending name and a hint.

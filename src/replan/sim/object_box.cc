@@ -87,11 +87,29 @@ std::array<double, 3> BoundingHalfExtents(const mjModel* m, const mjData* d, int
         for (int k = 0; k < 3; ++k) rel[3 * i + j] += rr[3 * k + i] * gr[3 * k + j];
       }
     }
+    const mjtNum* size = m->geom_size + 3 * g;
     for (int i = 0; i < 3; ++i) {
+      const double* row = rel + 3 * i;
       double centre = pos[i], half = 0;
-      for (int j = 0; j < 3; ++j) {
-        centre += rel[3 * i + j] * c[j];
-        half += std::abs(rel[3 * i + j]) * h[j];
+      for (int j = 0; j < 3; ++j) centre += row[j] * c[j];
+      // Round geoms have exact extents along any axis; the rest bound their local box.
+      switch (m->geom_type[g]) {
+        case mjGEOM_SPHERE:
+          half = size[0];
+          break;
+        case mjGEOM_CAPSULE:
+          half = std::abs(row[2]) * size[1] + size[0];
+          break;
+        case mjGEOM_CYLINDER:
+          half = std::abs(row[2]) * size[1] +
+                 size[0] * std::sqrt(std::max(0.0, 1.0 - row[2] * row[2]));
+          break;
+        case mjGEOM_ELLIPSOID:
+          half = std::sqrt(std::pow(row[0] * size[0], 2) + std::pow(row[1] * size[1], 2) +
+                           std::pow(row[2] * size[2], 2));
+          break;
+        default:
+          for (int j = 0; j < 3; ++j) half += std::abs(row[j]) * h[j];
       }
       lo[i] = std::min(lo[i], centre - half);
       hi[i] = std::max(hi[i], centre + half);
