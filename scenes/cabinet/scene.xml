@@ -5,7 +5,7 @@
      by setting their free joints before the first step. -->
 <mujoco model="cabinet">
   <compiler autolimits="true" angle="radian"/>
-  <option timestep="0.003" integrator="implicit" cone="elliptic" impratio="5"/>
+  <option timestep="0.003" integrator="Euler" cone="pyramidal"/>
   <size njmax="400" nconmax="100" nstack="200000"/>
   <visual>
     <global offwidth="1280" offheight="960"/>
@@ -69,4 +69,10 @@
       <site name="red_block_left_side" pos="0 0.17 0" xyaxes="0 1 0 0 0 1" size="0.01" group="3"/>
     </body>
   </worldbody>
+
+  <!-- The doors hang in the cabinet's frame: their hinges, not contacts, hold them. -->
+  <contact>
+    <exclude body1="wooden_cabinet" body2="wooden_cabinet_right_door"/>
+    <exclude body1="wooden_cabinet" body2="wooden_cabinet_left_door"/>
+  </contact>
 </mujoco>

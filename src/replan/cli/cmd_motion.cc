@@ -1,0 +1,86 @@
+// `replan motion`: run one reward program in a scene and print the MotionResult.
+#include <fmt/format.h>
+
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "replan/cli/commands.h"
+#include "replan/common/error.h"
+#include "replan/control/motion_controller.h"
+#include "replan/control/motion_json.h"
+#include "replan/sim/scene.h"
+#include "replan/sim/world.h"
+
+namespace {
+
+struct MotionOptions {
+  std::string scene = "cabinet";
+  std::string program;
+  std::string program_file;
+  uint64_t seed = 0;
+  std::string video;
+  bool json = false;
+  bool quiet = false;
+  int threads = 2;
+  int rollouts = 60;
+  std::string spline = "linear";
+};
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw replan::InputError("cannot read program file '" + path + "'");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+REPLAN_COMMAND(Motion) {
+  auto opts = std::make_shared<MotionOptions>();
+  auto* sub = app.add_subcommand("motion", "Run one reward program in a scene with the MPC");
+  sub->add_option("--scene", opts->scene, "scene package name or path")->capture_default_str();
+  sub->add_option("--program", opts->program, "reward program text");
+  sub->add_option("--program-file", opts->program_file, "file holding the reward program");
+  sub->add_option("--seed", opts->seed, "MPC noise seed")->capture_default_str();
+  sub->add_option("--video", opts->video, "record the run as MP4 to this path");
+  sub->add_option("--threads", opts->threads, "rollout threads")->capture_default_str();
+  sub->add_option("--rollouts", opts->rollouts, "rollouts per planning iteration")->capture_default_str();
+  sub->add_option("--spline", opts->spline, "zero|linear|cubic")->capture_default_str();
+  sub->add_flag("--json", opts->json, "print the result as JSON");
+  sub->add_flag("--quiet", opts->quiet, "no progress line");
+  return [opts]() -> int {
+    std::string text = opts->program;
+    if (!opts->program_file.empty()) text = ReadFile(opts->program_file);
+    if (text.empty()) throw replan::InputError("give a program with --program or --program-file");
+    auto scene = replan::Scene::Load(opts->scene);
+    replan::World world(*scene);
+    replan::MotionSettings settings;
+    settings.sampling.seed = opts->seed;
+    settings.sampling.num_threads = opts->threads;
+    settings.sampling.num_rollouts = opts->rollouts;
+    settings.sampling.spline = replan::ParseSplineKind(opts->spline);
+    replan::MotionController controller(settings);
+    replan::ProgressFn progress;
+    if (!opts->quiet) {
+      progress = [](const replan::MotionProgress& p) {
+        if (p.step % 5 != 0) return;
+        std::cerr << fmt::format("\r{} attempt {} step {:4d}  primary cost {:8.4f}  total {:8.4f}  "
+                                 "sim/real {:4.2f}   ",
+                                 p.retracting ? "retract" : "program", p.attempt, p.step,
+                                 p.primary_cost, p.total_cost, p.realtime_factor)
+                  << std::flush;
+      };
+    }
+    replan::MotionResult result = controller.Run(world, text, progress);
+    if (!opts->quiet) std::cerr << "\n";
+    if (opts->json) {
+      std::cout << replan::ToJson(result).dump(2) << "\n";
+    } else {
+      std::cout << replan::Summary(result);
+    }
+    return result.success ? 0 : 1;
+  };
+}

@@ -1,0 +1,166 @@
+#include "replan/control/cost.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace replan {
+namespace {
+
+constexpr double kDistanceSmoothing = 0.01;
+constexpr double kJointSmoothing = 0.003;
+// An unset push distance means "the current distance plus this" (m).
+constexpr double kDefaultPushDistance = 0.3;
+
+std::string Label(const RewardTerm& t) {
+  std::string out = std::string(TermFunctionName(t.kind)) + "(";
+  if (!t.a.empty()) out += t.a;
+  if (!t.b.empty()) out += ", " + t.b;
+  if (t.has_value) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%s%g", t.a.empty() ? "" : ", ", t.value);
+    out += buf;
+  }
+  return out + ")";
+}
+
+PointRef MustFindPoint(const Scene& scene, const std::string& name) {
+  auto p = scene.FindPoint(name);
+  if (!p) throw std::invalid_argument("cost: unknown point '" + name + "'");
+  return *p;
+}
+
+const mjtNum* Position(const mjData* d, const PointRef& p) {
+  return p.kind == PointRef::Kind::kSite ? d->site_xpos + 3 * p.id : d->xpos + 3 * p.id;
+}
+
+}  // namespace
+
+double SmoothL2(const double* residual, int n, double q) {
+  double sq = 0;
+  for (int i = 0; i < n; ++i) sq += residual[i] * residual[i];
+  return std::sqrt(sq + q * q) - q;
+}
+
+ProgramNames NamesOf(const Scene& scene) {
+  return {scene.PointNames(), scene.ArticulationNames(), scene.ObjectNames()};
+}
+
+Cost Cost::Compile(const RewardProgram& program, const Scene& scene, const mjData* d) {
+  Cost cost;
+  cost.scene_ = &scene;
+  for (const RewardTerm& t : program.terms) {
+    CostTerm c;
+    c.kind = t.kind;
+    c.label = Label(t);
+    c.primary = t.primary;
+    c.smoothing = kDistanceSmoothing;
+    switch (t.kind) {
+      case TermKind::kMinimizeDistance:
+        c.a = MustFindPoint(scene, t.a);
+        c.b = MustFindPoint(scene, t.b);
+        break;
+      case TermKind::kMaximizeDistance: {
+        c.a = MustFindPoint(scene, t.a);
+        c.b = MustFindPoint(scene, t.b);
+        if (t.has_value) {
+          c.target = t.value;
+        } else {
+          const mjtNum *pa = Position(d, c.a), *pb = Position(d, c.b);
+          c.target = mju_dist3(pa, pb) + kDefaultPushDistance;
+        }
+        break;
+      }
+      case TermKind::kJointFraction: {
+        const Articulation* art = scene.FindArticulation(t.a);
+        if (!art) throw std::invalid_argument("cost: unknown articulation '" + t.a + "'");
+        c.qpos_adr = art->qpos_adr;
+        c.target = art->closed + t.value * (art->open - art->closed);
+        c.smoothing = kJointSmoothing;
+        break;
+      }
+      case TermKind::kLift: {
+        c.a = MustFindPoint(scene, t.a);
+        c.target = Position(d, c.a)[2] + t.value;
+        break;
+      }
+      case TermKind::kStack: {
+        c.a = MustFindPoint(scene, t.a);
+        c.b = MustFindPoint(scene, t.b);
+        const SceneObject* oa = scene.FindObject(t.a);
+        const SceneObject* ob = scene.FindObject(t.b);
+        c.stack_offset_m = (oa ? oa->half_extents[2] : 0) + (ob ? ob->half_extents[2] : 0);
+        break;
+      }
+      case TermKind::kGripper:
+        c.qpos_adr = scene.robot().finger_qpos_adr[0];
+        c.target = t.value * scene.robot().finger_open_m;
+        c.smoothing = kJointSmoothing;
+        break;
+    }
+    // The gripper takes the frame of the part the palm is sent to, when the part declares one.
+    if (t.kind == TermKind::kMinimizeDistance && cost.grasp_frame_site_ < 0) {
+      const PointRef* other = t.a == "palm" ? &c.b : (t.b == "palm" ? &c.a : nullptr);
+      if (other && other->part && other->part->grasp_frame) cost.grasp_frame_site_ = other->id;
+    }
+    cost.terms_.push_back(std::move(c));
+  }
+  cost.primary_index_ = program.primary_index;
+  return cost;
+}
+
+int Cost::AddTerm(CostTerm term) {
+  terms_.push_back(std::move(term));
+  return static_cast<int>(terms_.size()) - 1;
+}
+
+double Cost::TermCost(const mjData* d, int index) const {
+  const CostTerm& t = terms_[index];
+  double r[3] = {0, 0, 0};
+  int n = 1;
+  switch (t.kind) {
+    case TermKind::kMinimizeDistance: {
+      mju_sub3(r, Position(d, t.a), t.b_fixed ? t.fixed_b.data() : Position(d, t.b));
+      n = 3;
+      break;
+    }
+    case TermKind::kMaximizeDistance:
+      r[0] = std::max(0.0, t.target - mju_dist3(Position(d, t.a), Position(d, t.b)));
+      break;
+    case TermKind::kJointFraction:
+    case TermKind::kGripper:
+      r[0] = d->qpos[t.qpos_adr] - t.target;
+      break;
+    case TermKind::kLift:
+      r[0] = std::max(0.0, t.target - Position(d, t.a)[2]);
+      break;
+    case TermKind::kStack: {
+      mju_sub3(r, Position(d, t.a), Position(d, t.b));
+      r[2] -= t.stack_offset_m;
+      n = 3;
+      break;
+    }
+  }
+  return t.weight * SmoothL2(r, n, t.smoothing);
+}
+
+double Cost::Evaluate(const mjData* d, double* per_term) const {
+  double total = 0;
+  for (int i = 0; i < static_cast<int>(terms_.size()); ++i) {
+    double c = TermCost(d, i);
+    if (per_term) per_term[i] = c;
+    total += c;
+  }
+  return total;
+}
+
+double Cost::PrimaryCost(const mjData* d) const {
+  return primary_index_ >= 0 ? TermCost(d, primary_index_) : Evaluate(d);
+}
+
+double Cost::total_weight() const {
+  double w = 0;
+  for (const auto& t : terms_) w += t.weight;
+  return w;
+}
+
+}  // namespace replan

@@ -1,0 +1,68 @@
+// Cost terms compiled from a reward program, evaluated on mjData without allocating.
+//
+// Each term is weight * smooth_l2(residual), smooth_l2(r) = sqrt(|r|^2 + q^2) - q, with
+// q = 0.01 for distances (m) and 0.003 for joint fractions (rad or m).
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "replan/control/reward_program.h"
+#include "replan/sim/scene.h"
+
+namespace replan {
+
+struct CostTerm {
+  TermKind kind = TermKind::kMinimizeDistance;
+  std::string label;       // e.g. minimize_l2_distance_reward(palm, yellow_cube)
+  PointRef a, b;           // points (distance terms), objects' bodies (lift, stack)
+  bool b_fixed = false;    // distance terms: b is the world point fixed_b instead of a PointRef
+  std::array<double, 3> fixed_b{};  // m, world frame
+  int qpos_adr = -1;       // joint address (joint fraction), first finger (gripper)
+  double target = 0;       // joint value (rad or m), distance (m), height (m), or fraction
+  double stack_offset_m = 0;  // a's centre above b's centre when stacked
+  double weight = 1;
+  double smoothing = 0.01; // q of the smooth-L2 norm
+  bool primary = false;
+};
+
+// Names the program may use, from the scene's catalogue.
+ProgramNames NamesOf(const Scene& scene);
+
+class Cost {
+ public:
+  // Compiles a validated program against the scene; `d` is the state the program starts from
+  // (for targets relative to it: unset push distances and lift heights).
+  static Cost Compile(const RewardProgram& program, const Scene& scene, const mjData* d);
+
+  // Adds a term that is not part of the program (e.g. the retract pose); returns its index.
+  int AddTerm(CostTerm term);
+
+  // Total weighted cost; writes each term's cost into `per_term` when it is not null.
+  double Evaluate(const mjData* d, double* per_term = nullptr) const;
+  // Cost of one term.
+  double TermCost(const mjData* d, int index) const;
+  // Cost of the primary term, or the total when there is none.
+  double PrimaryCost(const mjData* d) const;
+
+  const std::vector<CostTerm>& terms() const { return terms_; }
+  std::vector<CostTerm>& mutable_terms() { return terms_; }
+  int primary_index() const { return primary_index_; }
+  double total_weight() const;
+  // The site whose frame the gripper should take (the palm's target part), or -1 for top-down.
+  int grasp_frame_site() const { return grasp_frame_site_; }
+
+ private:
+  const Scene* scene_ = nullptr;
+  std::vector<CostTerm> terms_;
+  int primary_index_ = -1;
+  int grasp_frame_site_ = -1;
+};
+
+// sqrt(|r|^2 + q^2) - q.
+double SmoothL2(const double* residual, int n, double q);
+
+}  // namespace replan

@@ -1,0 +1,177 @@
+#include "replan/control/motion_controller.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace replan {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point since) {
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+}  // namespace
+
+const char* MotionReasonName(MotionReason reason) {
+  switch (reason) {
+    case MotionReason::kConverged: return "converged";
+    case MotionReason::kTimeout: return "timeout";
+    case MotionReason::kDiverged: return "diverged";
+    case MotionReason::kInvalidProgram: return "invalid program";
+  }
+  return "?";
+}
+
+MotionResult MotionController::Run(World& world, const std::string& text, const ProgressFn& progress,
+                                   const FrameFn& frame) {
+  ParseResult parsed = ParseRewardProgram(text, NamesOf(world.scene()));
+  if (!parsed.ok()) {
+    MotionResult result;
+    result.reason = MotionReason::kInvalidProgram;
+    result.detail = FormatProgramErrors(parsed.errors());
+    return result;
+  }
+  return Run(world, parsed.program(), progress, frame);
+}
+
+MotionResult MotionController::Run(World& world, const RewardProgram& program,
+                                   const ProgressFn& progress, const FrameFn& frame) {
+  const auto wall_start = Clock::now();
+  const MotionSettings& s = settings_;
+  MotionResult result;
+  mjData* d = world.data();
+  const mjModel* m = world.model();
+  mj_kinematics(m, d);
+
+  Cost cost = Cost::Compile(program, world.scene(), d);
+  std::vector<double> term_costs(cost.terms().size());
+  cost.Evaluate(d, term_costs.data());
+  for (size_t i = 0; i < cost.terms().size(); ++i) {
+    result.terms.push_back({cost.terms()[i].label, cost.terms()[i].primary, term_costs[i], 0});
+  }
+
+  // The planner plans on the scene's model: the World's hidden mechanisms are not in it.
+  PredictiveSampling planner(world.scene().model(), world.scene().robot(),
+                             world.controller().settings(), s.sampling);
+  planner.SetCost(&cost, cost.grasp_frame_site());
+  world.controller().set_frame_site(cost.grasp_frame_site());
+  world.ClearStatistics();
+
+  const double control_dt = s.physics_steps_per_control * m->opt.timestep;
+  int max_steps = s.max_steps_per_attempt;
+  if (program.duration_s) {
+    max_steps = std::max(s.warmup_steps + 1,
+                         std::min(max_steps, static_cast<int>(*program.duration_s / control_dt)));
+  }
+  const double sim_start = d->time;
+  bool done = false;
+  for (int attempt = 1; attempt <= s.max_attempts && !done; ++attempt) {
+    result.attempts = attempt;
+    planner.ResetPolicy(world.controller().CurrentAction(d), d->time);
+    std::vector<double> best_so_far;
+    double best = std::numeric_limits<double>::infinity();
+    const auto attempt_wall = Clock::now();
+    const double attempt_sim = d->time;
+    for (int step = 0; step < max_steps; ++step) {
+      planner.Optimize(d);
+      for (int k = 0; k < s.physics_steps_per_control; ++k) {
+        if (!world.Step(planner.ActionAt(d->time))) break;
+      }
+      ++result.control_steps;
+      if (world.diverged()) {
+        result.reason = MotionReason::kDiverged;
+        result.detail = world.divergence();
+        done = true;
+        break;
+      }
+      mj_kinematics(m, d);
+      const double primary = cost.PrimaryCost(d);
+      best = std::min(best, primary);
+      best_so_far.push_back(best);
+      if (frame) frame(world);
+      if (progress) {
+        double wall = Seconds(attempt_wall);
+        progress({attempt, step, primary, cost.Evaluate(d),
+                  wall > 0 ? (d->time - attempt_sim) / wall : 0, false});
+      }
+      if (step + 1 >= s.warmup_steps && primary <= s.success_cost) {
+        result.success = true;
+        result.reason = MotionReason::kConverged;
+        done = true;
+        break;
+      }
+      if (step + 1 >= s.min_steps && step >= s.improvement_window &&
+          best_so_far[step - s.improvement_window] - best < s.min_improvement) {
+        break;  // this attempt stopped improving
+      }
+    }
+  }
+  if (!result.success && result.reason != MotionReason::kDiverged) {
+    result.reason = MotionReason::kTimeout;
+  }
+  result.sim_time_s = d->time - sim_start;
+  mj_kinematics(m, d);
+  cost.Evaluate(d, term_costs.data());
+  for (size_t i = 0; i < term_costs.size(); ++i) result.terms[i].end_cost = term_costs[i];
+  result.touched = world.TouchedObjects();
+  result.max_speed_ratio = world.max_speed_ratio();
+  if (s.retract && !world.diverged()) Retract(world, planner, cost, progress, frame);
+  result.rollout_steps = planner.stats().rollout_steps;
+  result.max_speed_ratio = std::max(result.max_speed_ratio, world.max_speed_ratio());
+  result.wall_time_s = Seconds(wall_start);
+  return result;
+}
+
+void MotionController::Retract(World& world, PredictiveSampling& planner, const Cost& program_cost,
+                               const ProgressFn& progress, const FrameFn& frame) {
+  const MotionSettings& s = settings_;
+  mjData* d = world.data();
+  const mjModel* m = world.model();
+  // The last primary term keeps its weight (a door held open stays open).
+  Cost retract;
+  if (program_cost.primary_index() >= 0) {
+    retract.AddTerm(program_cost.terms()[program_cost.primary_index()]);
+  }
+  CostTerm pose;
+  pose.kind = TermKind::kMinimizeDistance;
+  pose.label = "retract";
+  pose.a = *world.scene().FindPoint("palm");
+  pose.b_fixed = true;
+  pose.fixed_b = s.retract_position;
+  pose.weight = s.retract_weight;
+  retract.AddTerm(pose);
+  CostTerm open;
+  open.kind = TermKind::kGripper;
+  open.label = "open gripper";
+  open.qpos_adr = world.scene().robot().finger_qpos_adr[0];
+  open.target = world.scene().robot().finger_open_m;
+  open.smoothing = 0.003;
+  open.weight = 0.5;
+  retract.AddTerm(open);
+
+  planner.SetCost(&retract, -1);
+  world.controller().set_frame_site(-1);
+  planner.ResetPolicy(world.controller().CurrentAction(d), d->time);
+  const auto wall = Clock::now();
+  const double sim = d->time;
+  for (int step = 0; step < s.retract_steps; ++step) {
+    planner.Optimize(d);
+    for (int k = 0; k < s.physics_steps_per_control; ++k) {
+      if (!world.Step(planner.ActionAt(d->time))) return;
+    }
+    mj_kinematics(m, d);
+    if (frame) frame(world);
+    if (progress) {
+      double w = Seconds(wall);
+      progress({0, step, retract.TermCost(d, retract.terms().size() - 2), retract.Evaluate(d),
+                w > 0 ? (d->time - sim) / w : 0, true});
+    }
+    const mjtNum* palm = d->site_xpos + 3 * world.scene().robot().palm_site;
+    if (step > 20 && mju_dist3(palm, s.retract_position.data()) < 0.03) break;
+  }
+}
+
+}  // namespace replan

@@ -1,0 +1,91 @@
+// Runs one reward program in the World with the MPC until the primary term is satisfied or the
+// attempt stops improving, then retracts the arm to a camera-clear pose.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "replan/control/cost.h"
+#include "replan/control/predictive_sampling.h"
+#include "replan/control/reward_program.h"
+#include "replan/sim/world.h"
+
+namespace replan {
+
+struct MotionSettings {
+  SamplingSettings sampling;           // the MPC
+  int physics_steps_per_control = 5;   // World physics steps per control step (3 ms each)
+  int warmup_steps = 20;               // control steps before success may be declared
+  double success_cost = 0.02;          // primary term's cost at or under this is success
+  int min_steps = 500;                 // an attempt may time out only after this many steps
+  int improvement_window = 200;        // ... and when the last this-many steps improved
+  double min_improvement = 0.01;       // ... the best primary cost by less than this
+  int max_steps_per_attempt = 1500;    // hard cap on control steps per attempt
+  int max_attempts = 2;                // attempts, each from the state the previous left
+  bool retract = true;                 // retract to a camera-clear pose afterwards
+  int retract_steps = 120;             // control steps of the retract motion
+  std::array<double, 3> retract_position = {0.25, 0.0, 0.72};  // m: palm target when retracting
+  double retract_weight = 4.0;         // weight of the retract pose term
+};
+
+enum class MotionReason { kConverged, kTimeout, kDiverged, kInvalidProgram };
+const char* MotionReasonName(MotionReason reason);
+
+struct TermReport {
+  std::string label;
+  bool primary = false;
+  double start_cost = 0;
+  double end_cost = 0;
+};
+
+struct MotionResult {
+  bool success = false;
+  MotionReason reason = MotionReason::kTimeout;
+  std::string detail;            // e.g. the divergence message or the program's errors
+  int attempts = 0;
+  int control_steps = 0;         // control steps of the program (without the retract)
+  double sim_time_s = 0;         // simulated time of the program (without the retract)
+  double wall_time_s = 0;        // wall time of everything, retract included
+  std::vector<TermReport> terms;
+  std::vector<std::string> touched;  // catalogue objects the robot touched
+  double max_speed_ratio = 0;    // peak |joint speed| / limit over the run
+  long rollout_steps = 0;        // physics steps inside the planner
+};
+
+// Per-control-step progress: step, primary cost, total cost, sim-time factor (sim s / wall s).
+struct MotionProgress {
+  int attempt = 0;
+  int step = 0;
+  double primary_cost = 0;
+  double total_cost = 0;
+  double realtime_factor = 0;
+  bool retracting = false;
+};
+using ProgressFn = std::function<void(const MotionProgress&)>;
+// Called with the World after every control step (e.g. to record video frames).
+using FrameFn = std::function<void(const World&)>;
+
+class MotionController {
+ public:
+  explicit MotionController(MotionSettings settings = {}) : settings_(std::move(settings)) {}
+
+  // Runs `program` from the World's current state.
+  MotionResult Run(World& world, const RewardProgram& program, const ProgressFn& progress = {},
+                   const FrameFn& frame = {});
+  // Parses and validates `text` against the World's scene first; an invalid program is a result
+  // with reason kInvalidProgram and the errors in `detail`.
+  MotionResult Run(World& world, const std::string& text, const ProgressFn& progress = {},
+                   const FrameFn& frame = {});
+
+  const MotionSettings& settings() const { return settings_; }
+
+ private:
+  void Retract(World& world, PredictiveSampling& planner, const Cost& program_cost,
+               const ProgressFn& progress, const FrameFn& frame);
+
+  MotionSettings settings_;
+};
+
+}  // namespace replan

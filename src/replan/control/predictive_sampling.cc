@@ -1,0 +1,138 @@
+#include "replan/control/predictive_sampling.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "replan/sim/world.h"
+
+namespace replan {
+namespace {
+
+// SplitMix64: a small, allocation-free generator; each rollout seeds its own.
+struct Rng {
+  uint64_t state;
+  uint64_t Next() {
+    uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+  double Uniform() { return (Next() >> 11) * (1.0 / 9007199254740992.0); }
+  double Gaussian() {
+    double u1 = std::max(Uniform(), 1e-300), u2 = Uniform();
+    return std::sqrt(-2 * std::log(u1)) * std::cos(2 * M_PI * u2);
+  }
+};
+
+bool RolloutDiverged(const mjModel* m, const mjData* d) {
+  if (d->warning[mjWARN_BADQACC].number || d->warning[mjWARN_BADQVEL].number ||
+      d->warning[mjWARN_BADQPOS].number) {
+    return true;
+  }
+  for (int i = 0; i < m->nv; ++i) {
+    if (!std::isfinite(d->qvel[i])) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+PredictiveSampling::PredictiveSampling(const mjModel* model, const Robot& robot,
+                                       ArmControllerSettings controller, SamplingSettings settings)
+    : settings_(settings),
+      model_(mj_copyModel(nullptr, model)),
+      controller_(model_, robot, controller) {
+  settings_.num_rollouts = std::max(1, settings_.num_rollouts);
+  settings_.num_threads = std::max(1, settings_.num_threads);
+  model_->opt.timestep = settings_.rollout_timestep_s;
+  steps_per_rollout_ = std::max(1, static_cast<int>(std::lround(settings_.horizon_s /
+                                                                settings_.rollout_timestep_s)));
+  for (int w = 0; w < settings_.num_threads; ++w) {
+    worker_data_.push_back(mj_makeData(model_));
+    workspaces_.emplace_back(model_);
+  }
+  nominal_ = SplinePolicy(settings_.spline, settings_.num_knots, settings_.horizon_s);
+  previous_ = nominal_;
+  candidates_.assign(settings_.num_rollouts, nominal_);
+  costs_.assign(settings_.num_rollouts, 0.0);
+  const Action& lo = ArmController::ActionLower();
+  const Action& hi = ArmController::ActionUpper();
+  for (int i = 0; i < kActionDim; ++i) noise_std_[i] = settings_.noise_scale * (hi[i] - lo[i]);
+  pool_ = std::make_unique<ThreadPool>(settings_.num_threads);
+}
+
+PredictiveSampling::~PredictiveSampling() {
+  pool_.reset();
+  for (mjData* d : worker_data_) mj_deleteData(d);
+  mj_deleteModel(model_);
+}
+
+void PredictiveSampling::SetCost(const Cost* cost, int frame_site) {
+  cost_ = cost;
+  controller_.set_frame_site(frame_site);
+}
+
+void PredictiveSampling::ResetPolicy(const Action& action, double time) { nominal_.Hold(action, time); }
+
+void PredictiveSampling::Perturb(int index, SplinePolicy& policy) const {
+  Rng rng{settings_.seed * 0x100000001B3ull ^ (static_cast<uint64_t>(stats_.iterations) << 20) ^
+          static_cast<uint64_t>(index)};
+  rng.Next();
+  const Action& lo = ArmController::ActionLower();
+  const Action& hi = ArmController::ActionUpper();
+  const bool yaw_free = controller_.frame_site() < 0;
+  for (int k = 0; k < policy.num_knots(); ++k) {
+    double* knot = policy.knot(k);
+    for (int i = 0; i < kActionDim; ++i) {
+      if (i == 3 && !yaw_free) continue;  // the part's frame fixes the yaw
+      knot[i] = std::clamp(knot[i] + noise_std_[i] * rng.Gaussian(), lo[i], hi[i]);
+    }
+  }
+}
+
+double PredictiveSampling::Rollout(int index, int worker, const mjData* state) {
+  mjData* d = worker_data_[worker];
+  CopyDynamicState(model_, state, d);
+  for (auto& w : d->warning) w.number = 0;
+  const SplinePolicy& policy = candidates_[index];
+  const double dt = model_->opt.timestep;
+  double total = 0;
+  for (int s = 0; s < steps_per_rollout_; ++s) {
+    mj_step1(model_, d);
+    total += cost_->Evaluate(d) * dt;
+    controller_.Compute(model_, d, policy.Evaluate(d->time), workspaces_[worker]);
+    mj_step2(model_, d);
+    if (RolloutDiverged(model_, d)) return std::numeric_limits<double>::infinity();
+  }
+  mj_step1(model_, d);  // terminal state's kinematics
+  total += cost_->Evaluate(d) * dt;
+  return std::isfinite(total) ? total : std::numeric_limits<double>::infinity();
+}
+
+double PredictiveSampling::Optimize(const mjData* state) {
+  // Warm start: the previous best, re-sampled from now.
+  previous_.CopyKnotsFrom(nominal_);
+  nominal_.ResampleFrom(previous_, state->time);
+  for (int i = 0; i < settings_.num_rollouts; ++i) {
+    candidates_[i].CopyKnotsFrom(nominal_);
+    if (i > 0) Perturb(i, candidates_[i]);
+  }
+  auto start = std::chrono::steady_clock::now();
+  pool_->ParallelFor(settings_.num_rollouts,
+                     [&](int i, int worker) { costs_[i] = Rollout(i, worker, state); });
+  stats_.rollout_seconds +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  stats_.rollout_steps += static_cast<long>(settings_.num_rollouts) * (steps_per_rollout_ + 1);
+  int best = 0;
+  for (int i = 0; i < settings_.num_rollouts; ++i) {
+    if (!std::isfinite(costs_[i])) ++stats_.diverged_rollouts;
+    if (costs_[i] < costs_[best]) best = i;
+  }
+  nominal_.CopyKnotsFrom(candidates_[best]);
+  ++stats_.iterations;
+  return costs_[best];
+}
+
+}  // namespace replan

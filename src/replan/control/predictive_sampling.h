@@ -1,0 +1,76 @@
+// Predictive sampling: a spline policy over the horizon; each iteration rolls out the nominal
+// and noisy copies of it from the current state and keeps the cheapest (greedy), warm-started
+// by re-sampling the previous best from the current time.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "replan/control/cost.h"
+#include "replan/control/spline.h"
+#include "replan/control/thread_pool.h"
+#include "replan/sim/arm_controller.h"
+
+namespace replan {
+
+struct SamplingSettings {
+  int num_rollouts = 60;              // nominal + (num_rollouts - 1) noisy rollouts per iteration
+  double horizon_s = 0.5;             // s: length of each rollout
+  int num_knots = 7;                  // spline knots over the horizon
+  SplineKind spline = SplineKind::kLinear;  // zero | linear | cubic interpolation
+  double noise_scale = 0.1;           // Gaussian noise std as a fraction of each action range
+  double rollout_timestep_s = 0.009;  // s: physics step inside rollouts (the World uses its own)
+  int num_threads = 2;                // rollout threads, including the caller
+  uint64_t seed = 0;                  // noise seed; same seed + thread count -> same result
+};
+
+struct SamplingStats {
+  long iterations = 0;
+  long rollout_steps = 0;    // physics steps taken inside rollouts
+  double rollout_seconds = 0;  // wall time spent in rollouts
+  int diverged_rollouts = 0;
+};
+
+class PredictiveSampling {
+ public:
+  // `model` is copied (with the rollout timestep); hidden mechanisms of the World are not.
+  PredictiveSampling(const mjModel* model, const Robot& robot, ArmControllerSettings controller,
+                     SamplingSettings settings);
+  ~PredictiveSampling();
+
+  // Uses `cost` (kept by pointer; must outlive the planner's use) and the gripper frame site.
+  void SetCost(const Cost* cost, int frame_site);
+  // Nominal policy = hold `action` from `time`.
+  void ResetPolicy(const Action& action, double time);
+  // One planning iteration from the state in `state`; returns the best rollout cost.
+  double Optimize(const mjData* state);
+  // The nominal policy's action at `time`.
+  Action ActionAt(double time) const { return nominal_.Evaluate(time); }
+
+  const SamplingSettings& settings() const { return settings_; }
+  const SamplingStats& stats() const { return stats_; }
+  const mjModel* model() const { return model_; }
+
+ private:
+  double Rollout(int index, int worker, const mjData* state);
+  void Perturb(int index, SplinePolicy& policy) const;
+
+  SamplingSettings settings_;
+  mjModel* model_ = nullptr;
+  ArmController controller_;
+  const Cost* cost_ = nullptr;
+  std::vector<mjData*> worker_data_;
+  std::vector<ArmControllerWorkspace> workspaces_;
+  std::vector<SplinePolicy> candidates_;
+  std::vector<double> costs_;
+  SplinePolicy nominal_, previous_;
+  Action noise_std_{};
+  int steps_per_rollout_ = 0;
+  std::unique_ptr<ThreadPool> pool_;
+  SamplingStats stats_;
+};
+
+}  // namespace replan

@@ -1,0 +1,135 @@
+#include "replan/sim/arm_controller.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace replan {
+namespace {
+
+// Columns of a row-major 3x3 rotation matrix.
+void Axes(const mjtNum* mat, mjtNum x[3], mjtNum y[3], mjtNum z[3]) {
+  for (int i = 0; i < 3; ++i) {
+    x[i] = mat[3 * i];
+    y[i] = mat[3 * i + 1];
+    z[i] = mat[3 * i + 2];
+  }
+}
+
+void ClipNorm(mjtNum* v, int n, mjtNum max_norm) {
+  mjtNum norm = mju_norm(v, n);
+  if (norm > max_norm) mju_scl(v, v, max_norm / norm, n);
+}
+
+}  // namespace
+
+ArmControllerWorkspace::ArmControllerWorkspace(const mjModel* m)
+    : jacp(3 * m->nv), jacr(3 * m->nv) {}
+
+ArmController::ArmController(const mjModel*, const Robot& robot, ArmControllerSettings settings)
+    : robot_(robot), settings_(settings) {}
+
+const Action& ArmController::ActionLower() {
+  static const Action lower = {0.05, -0.75, 0.0, -M_PI, 0.0};
+  return lower;
+}
+
+const Action& ArmController::ActionUpper() {
+  static const Action upper = {0.95, 0.75, 1.0, M_PI, 1.0};
+  return upper;
+}
+
+Action ArmController::CurrentAction(const mjData* d) const {
+  const mjtNum* p = d->site_xpos + 3 * robot_.palm_site;
+  const mjtNum* mat = d->site_xmat + 9 * robot_.palm_site;
+  double yaw = std::atan2(mat[3], mat[0]);  // palm x axis projected on the floor
+  double opening = 0;
+  for (int f = 0; f < 2; ++f) opening += d->qpos[robot_.finger_qpos_adr[f]];
+  opening = std::clamp(opening / (2 * robot_.finger_open_m), 0.0, 1.0);
+  return {p[0], p[1], p[2], yaw, opening};
+}
+
+void ArmController::Compute(const mjModel* m, mjData* d, const Action& action,
+                            ArmControllerWorkspace& ws) const {
+  const ArmControllerSettings& s = settings_;
+  const int palm = robot_.palm_site;
+
+  // Position error -> linear velocity.
+  mjtNum twist[6];
+  for (int i = 0; i < 3; ++i) twist[i] = action[i] - d->site_xpos[3 * palm + i];
+  ClipNorm(twist, 3, s.position_error_clip_m);
+  mju_scl3(twist, twist, s.position_gain);
+  ClipNorm(twist, 3, s.max_linear_speed);
+
+  // Orientation error from axis cross products; the gripper is symmetric under a half turn about
+  // its approach axis, so aim for whichever of the two equivalent frames is closer.
+  mjtNum x[3], y[3], z[3], xd[3], yd[3], zd[3];
+  Axes(d->site_xmat + 9 * palm, x, y, z);
+  if (frame_site_ >= 0) {
+    Axes(d->site_xmat + 9 * frame_site_, xd, yd, zd);
+  } else {
+    const double c = std::cos(action[3]), sn = std::sin(action[3]);
+    xd[0] = c, xd[1] = sn, xd[2] = 0;
+    yd[0] = sn, yd[1] = -c, yd[2] = 0;
+    zd[0] = 0, zd[1] = 0, zd[2] = -1;
+  }
+  if (mju_dot3(x, xd) + mju_dot3(y, yd) < 0) {
+    mju_scl3(xd, xd, -1);
+    mju_scl3(yd, yd, -1);
+  }
+  mjtNum err[3] = {0, 0, 0}, cross[3];
+  mju_cross(cross, x, xd), mju_addTo3(err, cross);
+  mju_cross(cross, y, yd), mju_addTo3(err, cross);
+  mju_cross(cross, z, zd), mju_addTo3(err, cross);
+  mju_scl3(twist + 3, err, 0.5 * s.orientation_gain);
+  ClipNorm(twist + 3, 3, s.max_angular_speed);
+
+  // Palm Jacobian restricted to the arm joints: J is 6 x 7.
+  mj_jacSite(m, d, ws.jacp.data(), ws.jacr.data(), palm);
+  mjtNum jac[6 * kArmDof];
+  for (int r = 0; r < 3; ++r) {
+    for (int j = 0; j < kArmDof; ++j) {
+      jac[r * kArmDof + j] = ws.jacp[r * m->nv + robot_.dof_adr[j]];
+      jac[(r + 3) * kArmDof + j] = ws.jacr[r * m->nv + robot_.dof_adr[j]];
+    }
+  }
+
+  // Damped least squares: qd = J^T (J J^T + lambda^2 I)^-1 twist.
+  mjtNum a[36];
+  mju_mulMatMatT(a, jac, jac, 6, kArmDof, 6);
+  for (int i = 0; i < 6; ++i) a[7 * i] += s.damping * s.damping;
+  mju_cholFactor(a, 6, 1e-9);
+  mjtNum tmp6[6], qd[kArmDof];
+  mju_cholSolve(tmp6, a, twist, 6);
+  mju_mulMatTVec(qd, jac, tmp6, 6, kArmDof);
+
+  // Null-space posture term: (I - J+ J) k (home - q).
+  mjtNum posture[kArmDof], jz[6], back[kArmDof];
+  for (int j = 0; j < kArmDof; ++j) {
+    posture[j] = s.posture_gain * (robot_.home[j] - d->qpos[robot_.qpos_adr[j]]);
+  }
+  mju_mulMatVec(jz, jac, posture, 6, kArmDof);
+  mju_cholSolve(tmp6, a, jz, 6);
+  mju_mulMatTVec(back, jac, tmp6, 6, kArmDof);
+  for (int j = 0; j < kArmDof; ++j) qd[j] += posture[j] - back[j];
+
+  // Stay off the joint limits, then scale uniformly under the speed limits.
+  double scale = 1.0;
+  for (int j = 0; j < kArmDof; ++j) {
+    const double q = d->qpos[robot_.qpos_adr[j]];
+    if ((q < robot_.q_min[j] + s.joint_limit_margin && qd[j] < 0) ||
+        (q > robot_.q_max[j] - s.joint_limit_margin && qd[j] > 0)) {
+      qd[j] = 0;
+    }
+    scale = std::max(scale, std::abs(qd[j]) / (0.95 * robot_.speed_max[j]));
+  }
+
+  // Velocity servo with gravity and Coriolis compensation, within the torque limits.
+  for (int j = 0; j < kArmDof; ++j) {
+    const int dof = robot_.dof_adr[j];
+    double tau = d->qfrc_bias[dof] + s.velocity_gain[j] * (qd[j] / scale - d->qvel[dof]);
+    d->ctrl[robot_.actuator_id[j]] = std::clamp(tau, -robot_.torque_max[j], robot_.torque_max[j]);
+  }
+  d->ctrl[robot_.gripper_actuator] = std::clamp(action[4], 0.0, 1.0) * robot_.finger_open_m;
+}
+
+}  // namespace replan

@@ -1,0 +1,70 @@
+// The arm's joint-space servo that tracks an end-effector target inside every physics step.
+//
+// The MPC's action is a palm target (position, yaw about the approach axis) and a gripper
+// opening. Between mj_step1 and mj_step2 the controller turns it into joint torques: pose error
+// -> desired palm twist -> damped least squares on the palm Jacobian + a null-space posture term
+// -> joint velocities scaled to the arm's speed limits -> velocity servo with gravity
+// compensation (qfrc_bias), clamped to the torque limits. The same code runs in the World and in
+// every MPC rollout, so the planner predicts what the servo will do.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <vector>
+
+#include "replan/sim/robot.h"
+
+namespace replan {
+
+// Action layout: palm target x, y, z (m, world), yaw (rad), gripper opening (0 closed .. 1 open).
+inline constexpr int kActionDim = 5;
+using Action = std::array<double, kActionDim>;
+
+struct ArmControllerSettings {
+  double position_gain = 6.0;           // 1/s: palm speed per metre of position error
+  double position_error_clip_m = 0.10;  // m: position error is clipped to this length
+  double max_linear_speed = 0.6;        // m/s: palm speed limit
+  double orientation_gain = 5.0;        // 1/s: angular speed per radian of orientation error
+  double max_angular_speed = 2.0;       // rad/s
+  double damping = 0.05;                // damped-least-squares lambda
+  double posture_gain = 1.5;            // 1/s: null-space pull towards the home posture
+  double joint_limit_margin = 0.05;     // rad: commanded motion into a limit stops this close to it
+  std::array<double, kArmDof> velocity_gain = {60, 60, 60, 60, 12, 12, 5};  // N m s/rad
+};
+
+// Scratch memory for one thread; sized once for the model, reused every step.
+struct ArmControllerWorkspace {
+  explicit ArmControllerWorkspace(const mjModel* m);
+  std::vector<mjtNum> jacp, jacr;  // 3 x nv each
+};
+
+class ArmController {
+ public:
+  ArmController(const mjModel* m, const Robot& robot, ArmControllerSettings settings = {});
+
+  // Orients the gripper like this site's frame (its z = approach axis) instead of top-down with
+  // the action's yaw; -1 restores top-down. Part of the per-program configuration.
+  void set_frame_site(int site_id) { frame_site_ = site_id; }
+  int frame_site() const { return frame_site_; }
+
+  // Writes arm torques and the gripper command into d->ctrl. Needs mj_step1-level data.
+  void Compute(const mjModel* m, mjData* d, const Action& action, ArmControllerWorkspace& ws) const;
+
+  // The palm pose as an action (position, yaw; gripper from the finger opening).
+  Action CurrentAction(const mjData* d) const;
+
+  // Lower and upper bounds of each action dimension (the MPC samples inside them).
+  static const Action& ActionLower();
+  static const Action& ActionUpper();
+
+  const Robot& robot() const { return robot_; }
+  const ArmControllerSettings& settings() const { return settings_; }
+
+ private:
+  Robot robot_;
+  ArmControllerSettings settings_;
+  int frame_site_ = -1;
+};
+
+}  // namespace replan
