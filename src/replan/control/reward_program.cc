@@ -1,118 +1,18 @@
 #include "replan/control/reward_program.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <stdexcept>
 #include <utility>
 
 #include "replan/common/strings.h"
+#include "replan/control/reward_functions.h"
 
 namespace replan {
 namespace {
 
-// What an argument must be.
-enum class ArgType { kPoint, kObject, kArticulation, kNumber, kIndex, kBool };
-
-// Where a checked argument goes in the program.
-enum class Slot { kA, kB, kValue, kPrimary, kIndex, kDuration };
-
-// What a call does to the program.
-enum class Role { kReset, kTerm, kSetPrimary, kExecute };
-
-// An interval of allowed numbers.
-struct Range {
-  double lo = 0;
-  double hi = 0;
-  bool lo_open = false;  // true: lo itself is not allowed
-  bool hi_open = false;  // true: hi itself is not allowed
-};
-
-constexpr Range Closed(double lo, double hi) { return {lo, hi, false, false}; }
-constexpr Range OpenClosed(double lo, double hi) { return {lo, hi, true, false}; }
-
-struct ParamSpec {
-  std::string_view name;
-  ArgType type;
-  Slot slot;
-  bool required;
-  std::optional<Range> range = std::nullopt;  // for numbers
-  std::string_view unit = "";                 // "m", "s" or empty
-  std::string_view default_text = "";         // shown in the signature of optional arguments
-};
-
-struct FunctionSpec {
-  std::string_view name;
-  Role role;
-  TermKind kind;  // for Role::kTerm
-  std::vector<ParamSpec> params;
-};
-
-const ParamSpec kPrimaryParam{
-    "primary_reward", ArgType::kBool, Slot::kPrimary, false, std::nullopt, "", "False"};
-
-// The one table of program functions. Add a function here and in docs/reward-api.md.
-const std::vector<FunctionSpec>& Functions() {
-  static const auto* const kFunctions = new std::vector<FunctionSpec>{
-      {"reset_reward", Role::kReset, TermKind::kMinimizeDistance, {}},
-      {"minimize_l2_distance_reward",
-       Role::kTerm,
-       TermKind::kMinimizeDistance,
-       {{"a", ArgType::kPoint, Slot::kA, true},
-        {"b", ArgType::kPoint, Slot::kB, true},
-        kPrimaryParam}},
-      {"maximize_l2_distance_reward",
-       Role::kTerm,
-       TermKind::kMaximizeDistance,
-       {{"a", ArgType::kPoint, Slot::kA, true},
-        {"b", ArgType::kPoint, Slot::kB, true},
-        {"distance", ArgType::kNumber, Slot::kValue, false, OpenClosed(0, 2), "m", "None"},
-        kPrimaryParam}},
-      {"set_joint_fraction_reward",
-       Role::kTerm,
-       TermKind::kJointFraction,
-       {{"joint", ArgType::kArticulation, Slot::kA, true},
-        {"fraction", ArgType::kNumber, Slot::kValue, true, Closed(0, 1)},
-        kPrimaryParam}},
-      {"lift",
-       Role::kTerm,
-       TermKind::kLift,
-       {{"obj", ArgType::kObject, Slot::kA, true},
-        {"height", ArgType::kNumber, Slot::kValue, true, OpenClosed(0, 0.5), "m"},
-        kPrimaryParam}},
-      {"stack_reward",
-       Role::kTerm,
-       TermKind::kStack,
-       {{"a", ArgType::kObject, Slot::kA, true},
-        {"b", ArgType::kObject, Slot::kB, true},
-        kPrimaryParam}},
-      {"set_gripper_reward",
-       Role::kTerm,
-       TermKind::kGripper,
-       {{"fraction", ArgType::kNumber, Slot::kValue, true, Closed(0, 1)}, kPrimaryParam}},
-      {"set_primary_reward",
-       Role::kSetPrimary,
-       TermKind::kMinimizeDistance,
-       {{"index", ArgType::kIndex, Slot::kIndex, true}}},
-      {"execute_plan",
-       Role::kExecute,
-       TermKind::kMinimizeDistance,
-       {{"duration", ArgType::kNumber, Slot::kDuration, false, OpenClosed(0, 120), "s", "None"}}},
-  };
-  return *kFunctions;
-}
-
-const FunctionSpec* FindFunction(std::string_view name) {
-  for (const auto& f : Functions()) {
-    if (f.name == name) return &f;
-  }
-  return nullptr;
-}
-
-std::string FormatNumber(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%g", x);
-  return buffer;
-}
+using Type = RewardParam::Type;
+using Slot = RewardParam::Slot;
+using Role = RewardFunction::Role;
 
 // 'text', built by appending (GCC 12 warns falsely on "'" + std::string(...)).
 std::string Quote(std::string_view text) {
@@ -124,44 +24,19 @@ std::string Quote(std::string_view text) {
   return out;
 }
 
-// "(0, 2] m"
-std::string DescribeRange(const Range& r, std::string_view unit) {
-  std::string out = std::string(r.lo_open ? "(" : "[") + FormatNumber(r.lo) + ", " +
-                    FormatNumber(r.hi) + (r.hi_open ? ")" : "]");
-  if (!unit.empty()) out += " " + std::string(unit);
-  return out;
-}
-
-bool InRange(double x, const Range& r) {
-  const bool above = r.lo_open ? x > r.lo : x >= r.lo;
-  const bool below = r.hi_open ? x < r.hi : x <= r.hi;
-  return above && below;
-}
-
-// "minimize_l2_distance_reward(a, b, primary_reward=False)"
-std::string Signature(const FunctionSpec& f) {
-  std::string out = std::string(f.name) + "(";
-  for (size_t i = 0; i < f.params.size(); ++i) {
-    if (i) out += ", ";
-    out += f.params[i].name;
-    if (!f.params[i].required) out += "=" + std::string(f.params[i].default_text);
-  }
-  return out + ")";
-}
-
-std::string DescribeExpected(const ParamSpec& p) {
+std::string DescribeExpected(const RewardParam& p) {
   switch (p.type) {
-    case ArgType::kPoint:
+    case Type::kPoint:
       return "a quoted point name (\"palm\", an object or a part)";
-    case ArgType::kObject:
+    case Type::kObject:
       return "a quoted object name";
-    case ArgType::kArticulation:
+    case Type::kArticulation:
       return "a quoted joint name (an articulated object or one of its joints)";
-    case ArgType::kNumber:
-      return p.range ? "a number in " + DescribeRange(*p.range, p.unit) : "a number";
-    case ArgType::kIndex:
+    case Type::kNumber:
+      return p.range ? "a number in " + p.range->ToString(p.unit) : "a number";
+    case Type::kIndex:
       return "a term index (an integer, 0 for the first reward term)";
-    case ArgType::kBool:
+    case Type::kBool:
       return "True or False";
   }
   return "";
@@ -240,13 +115,13 @@ class Validator {
   }
 
   void CheckCall(const Call& call, size_t index) {
-    const FunctionSpec* f = FindFunction(call.name);
+    const RewardFunction* f = FindRewardFunction(call.name);
     if (!f) {
       incomplete_ = true;
       Error(call.pos, "unknown function " + Quote(call.name) +
                           "; valid functions (closest first): " +
                           JoinNames(ClosestNames(call.name, RewardFunctionNames(),
-                                                 static_cast<int>(Functions().size()))));
+                                                 static_cast<int>(RewardFunctions().size()))));
       return;
     }
     if (after_execute_ && !reported_after_execute_) {
@@ -261,41 +136,62 @@ class Validator {
     }
     if (f->role == Role::kExecute) after_execute_ = true;
 
-    const std::vector<const CallArg*> bound = Bind(call, *f);
+    CallTerm made = ApplyArguments(call, *f, Bind(call, *f));
+    if (f->role != Role::kTerm) return;
+    RewardTerm& term = made.term;
+    if (!term.a.empty() && term.a == term.b) {
+      Error(made.b_pos, call.name + " compares " + Quote(term.a) +
+                            " with itself; a and b must name two different " +
+                            (f->kind == TermKind::kStack ? "objects" : "points"));
+    }
+    const int term_index = static_cast<int>(program_.terms.size());
+    if (made.primary_pos) primary_marks_.push_back({term_index, *made.primary_pos});
+    if (program_.terms.empty()) first_term_pos_ = call.pos;
+    program_.terms.push_back(std::move(term));
+  }
+
+  // What a call's arguments make: a term (for term calls) and where its parts were written.
+  struct CallTerm {
     RewardTerm term;
-    term.kind = f->kind;
-    term.line = call.pos.line;
-    std::optional<SourcePos> primary_pos;
-    SourcePos b_pos;
-    for (size_t p = 0; p < f->params.size(); ++p) {
-      const ParamSpec& param = f->params[p];
+    std::optional<SourcePos> primary_pos;  // of primary_reward=True, when given
+    SourcePos b_pos;                       // of argument b
+  };
+
+  // Checks each bound argument and puts its value in its slot; reports missing arguments.
+  CallTerm ApplyArguments(const Call& call, const RewardFunction& f,
+                          const std::vector<const CallArg*>& bound) {
+    CallTerm out;
+    out.term.kind = f.kind;
+    out.term.line = call.pos.line;
+    for (size_t p = 0; p < f.params.size(); ++p) {
+      const RewardParam& param = f.params[p];
       if (!bound[p]) {
         if (param.required) {
           Error(call.pos, call.name + " is missing the required argument " + Quote(param.name) +
-                              " (" + DescribeExpected(param) + "); call it as " + Signature(*f));
+                              " (" + DescribeExpected(param) + "); call it as " + Signature(f));
         }
         continue;
       }
       const CallValue& v = bound[p]->value;
       if (v.kind == CallValue::Kind::kNone && !param.required) continue;
-      if (!CheckValue(*f, param, v)) {
+      if (!CheckValue(f, param, v)) {
         if (param.slot == Slot::kPrimary || param.slot == Slot::kIndex) incomplete_ = true;
         continue;
       }
       switch (param.slot) {
         case Slot::kA:
-          term.a = v.text;
+          out.term.a = v.text;
           break;
         case Slot::kB:
-          term.b = v.text;
-          b_pos = v.pos;
+          out.term.b = v.text;
+          out.b_pos = v.pos;
           break;
         case Slot::kValue:
-          term.value = v.number;
-          term.has_value = true;
+          out.term.value = v.number;
+          out.term.has_value = true;
           break;
         case Slot::kPrimary:
-          if (v.number != 0) primary_pos = v.pos;
+          if (v.number != 0) out.primary_pos = v.pos;
           break;
         case Slot::kIndex:
           set_primary_.push_back({static_cast<int>(v.number), call.pos});
@@ -305,20 +201,11 @@ class Validator {
           break;
       }
     }
-    if (f->role != Role::kTerm) return;
-    if (!term.a.empty() && term.a == term.b) {
-      Error(b_pos, call.name + " compares " + Quote(term.a) +
-                       " with itself; a and b must name two different " +
-                       (f->kind == TermKind::kStack ? "objects" : "points"));
-    }
-    const int term_index = static_cast<int>(program_.terms.size());
-    if (primary_pos) primary_marks_.push_back({term_index, *primary_pos});
-    if (program_.terms.empty()) first_term_pos_ = call.pos;
-    program_.terms.push_back(std::move(term));
+    return out;
   }
 
   // Matches arguments to parameters; entry i is the argument for parameter i, or nullptr.
-  std::vector<const CallArg*> Bind(const Call& call, const FunctionSpec& f) {
+  std::vector<const CallArg*> Bind(const Call& call, const RewardFunction& f) {
     std::vector<const CallArg*> bound(f.params.size(), nullptr);
     size_t positional = 0;
     bool reported_extra = false;
@@ -365,48 +252,48 @@ class Validator {
   }
 
   // Checks one value's type, range or name; records an error and returns false when it is bad.
-  bool CheckValue(const FunctionSpec& f, const ParamSpec& p, const CallValue& v) {
+  bool CheckValue(const RewardFunction& f, const RewardParam& p, const CallValue& v) {
     const auto wrong_type = [&] {
       Error(v.pos, "argument " + Quote(p.name) + " of " + std::string(f.name) + " must be " +
                        DescribeExpected(p) + ", got " + DescribeGot(v));
       return false;
     };
     switch (p.type) {
-      case ArgType::kPoint:
-      case ArgType::kObject:
-      case ArgType::kArticulation:
+      case Type::kPoint:
+      case Type::kObject:
+      case Type::kArticulation:
         if (v.kind != CallValue::Kind::kString) return wrong_type();
         return CheckName(p.type, v);
-      case ArgType::kNumber:
+      case Type::kNumber:
         if (v.kind != CallValue::Kind::kNumber) return wrong_type();
-        if (p.range && !InRange(v.number, *p.range)) {
+        if (p.range && !p.range->Contains(v.number)) {
           Error(v.pos, std::string(p.name) + " " + v.text + " is out of range for " +
                            std::string(f.name) + "; expected a value in " +
-                           DescribeRange(*p.range, p.unit));
+                           p.range->ToString(p.unit));
           return false;
         }
         return true;
-      case ArgType::kIndex:
+      case Type::kIndex:
         if (v.kind != CallValue::Kind::kNumber || v.number < 0 || v.number > 1e6 ||
             v.number != static_cast<int>(v.number)) {
           return wrong_type();
         }
         return true;
-      case ArgType::kBool:
+      case Type::kBool:
         if (v.kind != CallValue::Kind::kBool) return wrong_type();
         return true;
     }
     return false;
   }
 
-  bool CheckName(ArgType type, const CallValue& v) {
-    const std::vector<std::string>& valid = type == ArgType::kPoint          ? names_.points
-                                            : type == ArgType::kArticulation ? names_.articulations
-                                                                             : names_.objects;
+  bool CheckName(Type type, const CallValue& v) {
+    const std::vector<std::string>& valid = type == Type::kPoint          ? names_.points
+                                            : type == Type::kArticulation ? names_.articulations
+                                                                          : names_.objects;
     if (Contains(valid, v.text)) return true;
-    std::string what = type == ArgType::kArticulation ? "joint" : "object";
+    std::string what = type == Type::kArticulation ? "joint" : "object";
     std::vector<std::string> parts;
-    if (type == ArgType::kPoint) {
+    if (type == Type::kPoint) {
       // "<object>_<typo>" means a part of that object: suggest its parts, not the object.
       what = "object or part";
       std::string_view owner;
@@ -427,7 +314,7 @@ class Validator {
       }
     }
     std::string message = "unknown " + what + " " + Quote(v.text);
-    if (type == ArgType::kObject && Contains(names_.points, v.text)) {
+    if (type == Type::kObject && Contains(names_.points, v.text)) {
       message += " (it is a part or the gripper point; this argument takes a whole object)";
     }
     if (valid.empty()) {
@@ -558,19 +445,6 @@ std::string FormatProgramErrors(const std::vector<ProgramError>& errors) {
     out += "line " + std::to_string(e.line) + ", column " + std::to_string(e.column) + ": " +
            e.message + "\n";
   }
-  return out;
-}
-
-std::string_view TermFunctionName(TermKind kind) {
-  for (const auto& f : Functions()) {
-    if (f.role == Role::kTerm && f.kind == kind) return f.name;
-  }
-  return "";
-}
-
-std::vector<std::string> RewardFunctionNames() {
-  std::vector<std::string> out;
-  for (const auto& f : Functions()) out.emplace_back(f.name);
   return out;
 }
 
