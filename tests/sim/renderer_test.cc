@@ -6,8 +6,8 @@
 
 #include <array>
 #include <cmath>
-#include <cstring>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -183,9 +183,10 @@ TEST(Renderer, UnknownCameraListsTheValidCameras) {
   mj_forward(m, d);
   {
     Renderer renderer(m, 64, 48);
-    EXPECT_THAT([&] { renderer.RenderRgb(d, "overhead"); },
-                ::testing::ThrowsMessage<InputError>(::testing::AllOf(
-                    ::testing::HasSubstr("'overhead'"), ::testing::HasSubstr("valid cameras: down"))));
+    EXPECT_THAT(
+        [&] { renderer.RenderRgb(d, "overhead"); },
+        ::testing::ThrowsMessage<InputError>(::testing::AllOf(
+            ::testing::HasSubstr("'overhead'"), ::testing::HasSubstr("valid cameras: down"))));
   }
   mj_deleteData(d);
   mj_deleteModel(m);
@@ -202,8 +203,10 @@ TEST(Renderer, SizeOverTheOffscreenBufferIsAnError) {
 
 // Number of video frames ffprobe counts in `path`, or -1.
 int CountFrames(const std::string& path) {
-  const std::string command = "ffprobe -v error -count_frames -select_streams v:0 "
-                              "-show_entries stream=nb_read_frames -of csv=p=0 '" + path + "'";
+  const std::string command =
+      "ffprobe -v error -count_frames -select_streams v:0 "
+      "-show_entries stream=nb_read_frames -of csv=p=0 '" +
+      path + "'";
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return -1;
   int frames = -1;

@@ -117,12 +117,24 @@ RgbImage SegmentationToColour(const SegmentationImage& segmentation) {
     float f = hue - std::floor(hue);
     float r = 0, g = 0, b = 0;
     switch (static_cast<int>(hue)) {
-      case 0: r = 1, g = f; break;
-      case 1: r = 1 - f, g = 1; break;
-      case 2: g = 1, b = f; break;
-      case 3: g = 1 - f, b = 1; break;
-      case 4: r = f, b = 1; break;
-      default: r = 1, b = 1 - f; break;
+      case 0:
+        r = 1, g = f;
+        break;
+      case 1:
+        r = 1 - f, g = 1;
+        break;
+      case 2:
+        g = 1, b = f;
+        break;
+      case 3:
+        g = 1 - f, b = 1;
+        break;
+      case 4:
+        r = f, b = 1;
+        break;
+      default:
+        r = 1, b = 1 - f;
+        break;
     }
     colour.rgb[i * 3] = static_cast<uint8_t>(55 + 200 * r);
     colour.rgb[i * 3 + 1] = static_cast<uint8_t>(55 + 200 * g);

@@ -40,8 +40,8 @@ struct SegmentationImage {
 
   int width = 0;
   int height = 0;
-  std::vector<int> object;       // per pixel: index into `objects`, or -1 (background, robot, clutter)
-  std::vector<Object> objects;   // every object the labelling knows, including those not visible
+  std::vector<int> object;  // per pixel: index into `objects`, or -1 (background, robot, clutter)
+  std::vector<Object> objects;  // every object the labelling knows, including those not visible
 
   // Index into `objects` of pixel (x, y), or -1.
   int At(int x, int y) const { return object[static_cast<size_t>(y) * width + x]; }

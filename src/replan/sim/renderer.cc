@@ -35,7 +35,8 @@ EGLDisplay SharedDisplay() {
   }
   EGLDisplay d = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
   if (d == EGL_NO_DISPLAY) {
-    throw std::runtime_error(EglErrorText("eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA)"));
+    throw std::runtime_error(
+        EglErrorText("eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA)"));
   }
   EGLint major = 0, minor = 0;
   if (!eglInitialize(d, &major, &minor)) throw std::runtime_error(EglErrorText("eglInitialize"));
@@ -164,8 +165,8 @@ std::vector<std::string> Renderer::CameraNames() const {
 int Renderer::CameraId(const std::string& camera_name) const {
   int id = mj_name2id(model_, mjOBJ_CAMERA, camera_name.c_str());
   if (id < 0) {
-    throw InputError("unknown camera '" + camera_name + "'; valid cameras: " +
-                     JoinNames(CameraNames()));
+    throw InputError("unknown camera '" + camera_name +
+                     "'; valid cameras: " + JoinNames(CameraNames()));
   }
   return id;
 }

@@ -3,11 +3,10 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
+#include <spdlog/spdlog.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <spdlog/spdlog.h>
 
 #include <cerrno>
 #include <cstdlib>
@@ -94,10 +93,11 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
   std::ostringstream fps_text, size_text;
   fps_text << fps;
   size_text << width << "x" << height;
-  std::vector<std::string> args = {ffmpeg,  "-nostdin", "-hide_banner", "-loglevel",   "error",
-                                   "-y",    "-f",       "rawvideo",     "-pix_fmt",    "rgb24",
-                                   "-s",    size_text.str(), "-r",      fps_text.str(), "-i",
-                                   "-",     "-c:v",     "libx264",      "-pix_fmt",    "yuv420p",
+  std::vector<std::string> args = {ffmpeg,     "-nostdin",     "-hide_banner", "-loglevel",
+                                   "error",    "-y",           "-f",           "rawvideo",
+                                   "-pix_fmt", "rgb24",        "-s",           size_text.str(),
+                                   "-r",       fps_text.str(), "-i",           "-",
+                                   "-c:v",     "libx264",      "-pix_fmt",     "yuv420p",
                                    path};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());

@@ -37,8 +37,8 @@ class VideoWriter {
   int width_;
   int height_;
   int frames_ = 0;
-  int pipe_fd_ = -1;     // write end of ffmpeg's stdin
-  pid_t pid_ = -1;       // ffmpeg's process id, -1 once reaped
+  int pipe_fd_ = -1;      // write end of ffmpeg's stdin
+  pid_t pid_ = -1;        // ffmpeg's process id, -1 once reaped
   std::string log_path_;  // ffmpeg's stderr, removed on Close
 };
 
