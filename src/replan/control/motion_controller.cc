@@ -13,6 +13,12 @@ double Seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
 }
 
+// The World's servo and the planner's copy take the same gripper frame.
+void SetGraspFrame(World& world, PredictiveSampling& planner, int site) {
+  world.controller().set_frame_site(site);
+  static_cast<ArmController&>(planner.servo()).set_frame_site(site);
+}
+
 }  // namespace
 
 const char* MotionReasonName(MotionReason reason) {
@@ -54,10 +60,9 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
   }
 
   // The planner plans on the scene's model: the World's hidden mechanisms are not in it.
-  PredictiveSampling planner(world.scene().model(), world.scene().robot(),
-                             world.controller().settings(), s.sampling);
-  planner.SetCost(&cost, cost.grasp_frame_site());
-  world.controller().set_frame_site(cost.grasp_frame_site());
+  PredictiveSampling planner(world.scene().model(), world.controller(), s.sampling);
+  SetGraspFrame(world, planner, cost.grasp_frame_site());
+  planner.SetCost(&cost);
   world.ClearStatistics();
 
   const double control_dt = s.physics_steps_per_control * m->opt.timestep;
@@ -152,8 +157,8 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
   open.weight = 0.5;
   retract.AddTerm(open);
 
-  planner.SetCost(&retract, -1);
-  world.controller().set_frame_site(-1);
+  planner.SetCost(&retract);
+  SetGraspFrame(world, planner, -1);
   planner.ResetPolicy(world.controller().CurrentAction(d), d->time);
   const auto wall = Clock::now();
   const double sim = d->time;

@@ -39,26 +39,23 @@ bool RolloutDiverged(const mjModel* m, const mjData* d) {
 
 }  // namespace
 
-PredictiveSampling::PredictiveSampling(const mjModel* model, const Robot& robot,
-                                       ArmControllerSettings controller, SamplingSettings settings)
-    : settings_(settings),
-      model_(mj_copyModel(nullptr, model)),
-      controller_(model_, robot, controller) {
+PredictiveSampling::PredictiveSampling(const mjModel* model, const Servo& servo,
+                                       SamplingSettings settings)
+    : settings_(settings), model_(mj_copyModel(nullptr, model)), servo_(servo.Clone()) {
   settings_.num_rollouts = std::max(1, settings_.num_rollouts);
   settings_.num_threads = std::max(1, settings_.num_threads);
   model_->opt.timestep = settings_.rollout_timestep_s;
   steps_per_rollout_ = std::max(1, static_cast<int>(std::lround(settings_.horizon_s /
                                                                 settings_.rollout_timestep_s)));
-  for (int w = 0; w < settings_.num_threads; ++w) {
-    worker_data_.push_back(mj_makeData(model_));
-    workspaces_.emplace_back(model_);
-  }
-  nominal_ = SplinePolicy(settings_.spline, settings_.num_knots, settings_.horizon_s);
+  for (int w = 0; w < settings_.num_threads; ++w) worker_data_.push_back(mj_makeData(model_));
+  servo_->Reserve(model_, settings_.num_threads);
+  nominal_ = SplinePolicy(settings_.spline, settings_.num_knots,
+                          settings_.horizon_s * std::clamp(settings_.knot_span, 0.05, 1.0));
   previous_ = nominal_;
   candidates_.assign(settings_.num_rollouts, nominal_);
   costs_.assign(settings_.num_rollouts, 0.0);
-  const Action& lo = ArmController::ActionLower();
-  const Action& hi = ArmController::ActionUpper();
+  const Action& lo = servo_->lower();
+  const Action& hi = servo_->upper();
   for (int i = 0; i < kActionDim; ++i) noise_std_[i] = settings_.noise_scale * (hi[i] - lo[i]);
   pool_ = std::make_unique<ThreadPool>(settings_.num_threads);
 }
@@ -69,27 +66,40 @@ PredictiveSampling::~PredictiveSampling() {
   mj_deleteModel(model_);
 }
 
-void PredictiveSampling::SetCost(const Cost* cost, int frame_site) {
-  cost_ = cost;
-  controller_.set_frame_site(frame_site);
-}
-
 void PredictiveSampling::ResetPolicy(const Action& action, double time) { nominal_.Hold(action, time); }
 
 void PredictiveSampling::Perturb(int index, SplinePolicy& policy) const {
   Rng rng{settings_.seed * 0x100000001B3ull ^ (static_cast<uint64_t>(stats_.iterations) << 20) ^
           static_cast<uint64_t>(index)};
   rng.Next();
-  const Action& lo = ArmController::ActionLower();
-  const Action& hi = ArmController::ActionUpper();
-  const bool yaw_free = controller_.frame_site() < 0;
+  const Action& lo = servo_->lower();
+  const Action& hi = servo_->upper();
+  static constexpr double kNoiseLevels[3] = {1.0, 1.0 / 3.0, 0.1};
+  const double level = kNoiseLevels[(index - 1) % 3];
   for (int k = 0; k < policy.num_knots(); ++k) {
     double* knot = policy.knot(k);
     for (int i = 0; i < kActionDim; ++i) {
-      if (i == 3 && !yaw_free) continue;  // the part's frame fixes the yaw
-      knot[i] = std::clamp(knot[i] + noise_std_[i] * rng.Gaussian(), lo[i], hi[i]);
+      if (!servo_->active(i)) continue;
+      knot[i] = std::clamp(knot[i] + level * noise_std_[i] * rng.Gaussian(), lo[i], hi[i]);
     }
   }
+}
+
+// Sum over knots of the squared change from the previous knot (the first from the current
+// action), in units of each dimension's range: keeps knots that the horizon barely sees from
+// drifting.
+double PredictiveSampling::Roughness(const SplinePolicy& policy) const {
+  double sum = 0;
+  const Action& lo = servo_->lower();
+  const Action& hi = servo_->upper();
+  for (int k = 1; k < policy.num_knots(); ++k) {
+    for (int i = 0; i < kActionDim; ++i) {
+      if (!servo_->active(i)) continue;
+      double delta = (policy.knot(k)[i] - policy.knot(k - 1)[i]) / (hi[i] - lo[i]);
+      sum += delta * delta;
+    }
+  }
+  return sum;
 }
 
 double PredictiveSampling::Rollout(int index, int worker, const mjData* state) {
@@ -102,12 +112,13 @@ double PredictiveSampling::Rollout(int index, int worker, const mjData* state) {
   for (int s = 0; s < steps_per_rollout_; ++s) {
     mj_step1(model_, d);
     total += cost_->Evaluate(d) * dt;
-    controller_.Compute(model_, d, policy.Evaluate(d->time), workspaces_[worker]);
+    servo_->Apply(model_, d, policy.Evaluate(d->time), worker);
     mj_step2(model_, d);
     if (RolloutDiverged(model_, d)) return std::numeric_limits<double>::infinity();
   }
   mj_step1(model_, d);  // terminal state's kinematics
   total += cost_->Evaluate(d) * dt;
+  total += settings_.smoothness_weight * Roughness(policy);
   return std::isfinite(total) ? total : std::numeric_limits<double>::infinity();
 }
 

@@ -12,7 +12,7 @@
 #include "replan/control/cost.h"
 #include "replan/control/spline.h"
 #include "replan/control/thread_pool.h"
-#include "replan/sim/arm_controller.h"
+#include "replan/sim/servo.h"
 
 namespace replan {
 
@@ -20,8 +20,13 @@ struct SamplingSettings {
   int num_rollouts = 60;              // nominal + (num_rollouts - 1) noisy rollouts per iteration
   double horizon_s = 0.5;             // s: length of each rollout
   int num_knots = 7;                  // spline knots over the horizon
+  double knot_span = 0.6;             // knots cover this fraction of the horizon; the last is
+                                      // held to its end, so every knot still moves the cost
   SplineKind spline = SplineKind::kLinear;  // zero | linear | cubic interpolation
-  double noise_scale = 0.1;           // Gaussian noise std as a fraction of each action range
+  double noise_scale = 0.1;           // Gaussian noise std as a fraction of each action range;
+                                      // rollouts cycle through 1, 1/3 and 1/10 of it, so the
+                                      // planner both explores and refines
+  double smoothness_weight = 0.05;    // cost per squared knot-to-knot change (in action ranges)
   double rollout_timestep_s = 0.009;  // s: physics step inside rollouts (the World uses its own)
   int num_threads = 2;                // rollout threads, including the caller
   uint64_t seed = 0;                  // noise seed; same seed + thread count -> same result
@@ -37,12 +42,14 @@ struct SamplingStats {
 class PredictiveSampling {
  public:
   // `model` is copied (with the rollout timestep); hidden mechanisms of the World are not.
-  PredictiveSampling(const mjModel* model, const Robot& robot, ArmControllerSettings controller,
-                     SamplingSettings settings);
+  // `servo` is cloned: the planner owns its copy.
+  PredictiveSampling(const mjModel* model, const Servo& servo, SamplingSettings settings);
   ~PredictiveSampling();
 
-  // Uses `cost` (kept by pointer; must outlive the planner's use) and the gripper frame site.
-  void SetCost(const Cost* cost, int frame_site);
+  // Uses `cost` (kept by pointer; it must outlive the planner's use of it).
+  void SetCost(const Cost* cost) { cost_ = cost; }
+  // The planner's copy of the servo (to configure it like the World's, e.g. the grasp frame).
+  Servo& servo() { return *servo_; }
   // Nominal policy = hold `action` from `time`.
   void ResetPolicy(const Action& action, double time);
   // One planning iteration from the state in `state`; returns the best rollout cost.
@@ -57,13 +64,13 @@ class PredictiveSampling {
  private:
   double Rollout(int index, int worker, const mjData* state);
   void Perturb(int index, SplinePolicy& policy) const;
+  double Roughness(const SplinePolicy& policy) const;
 
   SamplingSettings settings_;
   mjModel* model_ = nullptr;
-  ArmController controller_;
+  std::unique_ptr<Servo> servo_;
   const Cost* cost_ = nullptr;
   std::vector<mjData*> worker_data_;
-  std::vector<ArmControllerWorkspace> workspaces_;
   std::vector<SplinePolicy> candidates_;
   std::vector<double> costs_;
   SplinePolicy nominal_, previous_;

@@ -28,6 +28,21 @@ ArmControllerWorkspace::ArmControllerWorkspace(const mjModel* m)
 ArmController::ArmController(const mjModel*, const Robot& robot, ArmControllerSettings settings)
     : robot_(robot), settings_(settings) {}
 
+std::unique_ptr<Servo> ArmController::Clone() const {
+  auto copy = std::make_unique<ArmController>(*this);
+  copy->workspaces_.clear();
+  return copy;
+}
+
+void ArmController::Reserve(const mjModel* m, int workers) {
+  workspaces_.clear();
+  for (int w = 0; w < workers; ++w) workspaces_.emplace_back(m);
+}
+
+void ArmController::Apply(const mjModel* m, mjData* d, const Action& action, int worker) {
+  Compute(m, d, action, workspaces_[worker]);
+}
+
 const Action& ArmController::ActionLower() {
   static const Action lower = {0.05, -0.75, 0.0, -M_PI, 0.0};
   return lower;

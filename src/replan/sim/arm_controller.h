@@ -14,12 +14,9 @@
 #include <vector>
 
 #include "replan/sim/robot.h"
+#include "replan/sim/servo.h"
 
 namespace replan {
-
-// Action layout: palm target x, y, z (m, world), yaw (rad), gripper opening (0 closed .. 1 open).
-inline constexpr int kActionDim = 5;
-using Action = std::array<double, kActionDim>;
 
 struct ArmControllerSettings {
   double position_gain = 6.0;           // 1/s: palm speed per metre of position error
@@ -39,9 +36,18 @@ struct ArmControllerWorkspace {
   std::vector<mjtNum> jacp, jacr;  // 3 x nv each
 };
 
-class ArmController {
+class ArmController : public Servo {
  public:
   ArmController(const mjModel* m, const Robot& robot, ArmControllerSettings settings = {});
+
+  std::unique_ptr<Servo> Clone() const override;
+  void Reserve(const mjModel* m, int workers) override;
+  void Apply(const mjModel* m, mjData* d, const Action& action, int worker) override;
+  Action CurrentAction(const mjData* d) const override;
+  const Action& lower() const override { return ActionLower(); }
+  const Action& upper() const override { return ActionUpper(); }
+  // The yaw is fixed by the part's frame while one is set.
+  bool active(int i) const override { return i != 3 || frame_site_ < 0; }
 
   // Orients the gripper like this site's frame (its z = approach axis) instead of top-down with
   // the action's yaw; -1 restores top-down. Part of the per-program configuration.
@@ -51,8 +57,6 @@ class ArmController {
   // Writes arm torques and the gripper command into d->ctrl. Needs mj_step1-level data.
   void Compute(const mjModel* m, mjData* d, const Action& action, ArmControllerWorkspace& ws) const;
 
-  // The palm pose as an action (position, yaw; gripper from the finger opening).
-  Action CurrentAction(const mjData* d) const;
 
   // Lower and upper bounds of each action dimension (the MPC samples inside them).
   static const Action& ActionLower();
@@ -65,6 +69,7 @@ class ArmController {
   Robot robot_;
   ArmControllerSettings settings_;
   int frame_site_ = -1;
+  std::vector<ArmControllerWorkspace> workspaces_;
 };
 
 }  // namespace replan

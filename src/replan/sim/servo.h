@@ -1,0 +1,35 @@
+// What turns an MPC action into actuator commands inside every physics step.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <memory>
+
+namespace replan {
+
+// Action layout used by every servo: up to five numbers; the arm uses palm target x, y, z (m),
+// yaw (rad) and gripper opening (0 closed .. 1 open).
+inline constexpr int kActionDim = 5;
+using Action = std::array<double, kActionDim>;
+
+class Servo {
+ public:
+  virtual ~Servo() = default;
+  // An independent copy (the planner keeps its own).
+  virtual std::unique_ptr<Servo> Clone() const = 0;
+  // Allocates scratch memory for `workers` threads; Apply's `worker` must be below it.
+  virtual void Reserve(const mjModel* m, int workers) = 0;
+  // Writes d->ctrl from `action`; called between mj_step1 and mj_step2. Threads must use
+  // distinct `worker` indices.
+  virtual void Apply(const mjModel* m, mjData* d, const Action& action, int worker) = 0;
+  // The action that holds the current state (the planner's starting policy).
+  virtual Action CurrentAction(const mjData* d) const = 0;
+  // Bounds of each action dimension.
+  virtual const Action& lower() const = 0;
+  virtual const Action& upper() const = 0;
+  // Whether dimension i is currently meaningful (the planner does not perturb the others).
+  virtual bool active(int i) const { return i >= 0 && i < kActionDim; }
+};
+
+}  // namespace replan
