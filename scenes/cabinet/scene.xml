@@ -58,13 +58,13 @@
 
     <body name="yellow_cube" pos="0.45 0.22 0.03">
       <freejoint name="yellow_cube_free"/>
-      <geom type="box" size="0.03 0.03 0.03" mass="0.3" rgba="0.95 0.85 0.1 1" friction="1.0 0.01 0.001" condim="4"/>
+      <geom type="box" size="0.03 0.03 0.03" mass="0.3" rgba="0.95 0.85 0.1 1" friction="1.0 0.01 0.001" condim="3"/>
     </body>
 
     <!-- The red block lies on the floor out of the way unless a task puts it through the handles. -->
     <body name="red_block" pos="0.30 -0.45 0.022">
       <freejoint name="red_block_free"/>
-      <geom type="box" size="0.022 0.2 0.022" mass="0.1" rgba="0.85 0.1 0.1 1" friction="1.0 0.01 0.001" condim="4"/>
+      <geom type="box" size="0.022 0.2 0.022" mass="0.1" rgba="0.85 0.1 0.1 1" friction="1.0 0.01 0.001" condim="3"/>
       <site name="red_block_right_side" pos="0 -0.17 0" xyaxes="0 1 0 0 0 1" size="0.01" group="3"/>
       <site name="red_block_left_side" pos="0 0.17 0" xyaxes="0 1 0 0 0 1" size="0.01" group="3"/>
     </body>

@@ -9,7 +9,7 @@
 <mujoco model="panda">
   <default>
     <default class="panda">
-      <joint damping="2" armature="0.1" frictionloss="0.1"/>
+      <joint damping="2" armature="0.1"/>
       <geom contype="2" conaffinity="1" group="1" rgba="0.92 0.92 0.95 1" condim="3" friction="0.8 0.005 0.0001"/>
       <default class="panda_dark">
         <geom rgba="0.25 0.25 0.28 1"/>

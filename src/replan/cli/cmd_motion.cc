@@ -10,7 +10,9 @@
 #include "replan/common/error.h"
 #include "replan/control/motion_controller.h"
 #include "replan/control/motion_json.h"
+#include "replan/sim/renderer.h"
 #include "replan/sim/scene.h"
+#include "replan/sim/video_writer.h"
 #include "replan/sim/world.h"
 
 namespace {
@@ -21,6 +23,7 @@ struct MotionOptions {
   std::string program_file;
   uint64_t seed = 0;
   std::string video;
+  std::string camera;
   bool json = false;
   bool quiet = false;
   int threads = 2;
@@ -46,6 +49,7 @@ REPLAN_COMMAND(Motion) {
   sub->add_option("--program-file", opts->program_file, "file holding the reward program");
   sub->add_option("--seed", opts->seed, "MPC noise seed")->capture_default_str();
   sub->add_option("--video", opts->video, "record the run as MP4 to this path");
+  sub->add_option("--camera", opts->camera, "camera for --video (default: the scene camera)");
   sub->add_option("--threads", opts->threads, "rollout threads")->capture_default_str();
   sub->add_option("--rollouts", opts->rollouts, "rollouts per planning iteration")->capture_default_str();
   sub->add_option("--spline", opts->spline, "zero|linear|cubic")->capture_default_str();
@@ -74,7 +78,25 @@ REPLAN_COMMAND(Motion) {
                   << std::flush;
       };
     }
-    replan::MotionResult result = controller.Run(world, text, progress);
+    // Video: one frame per control step (15 ms of simulated time by default).
+    std::unique_ptr<replan::Renderer> renderer;
+    std::unique_ptr<replan::VideoWriter> video;
+    replan::FrameFn frame;
+    if (!opts->video.empty()) {
+      const std::string camera = opts->camera.empty() ? scene->scene_camera() : opts->camera;
+      renderer = std::make_unique<replan::Renderer>(world.model(), 640, 480);
+      const double fps = 1.0 / (settings.physics_steps_per_control * world.model()->opt.timestep);
+      video = std::make_unique<replan::VideoWriter>(opts->video, 640, 480, fps);
+      video->AddFrame(renderer->RenderRgb(world.data(), camera));
+      frame = [&renderer, &video, camera](const replan::World& w) {
+        video->AddFrame(renderer->RenderRgb(w.data(), camera));
+      };
+    }
+    replan::MotionResult result = controller.Run(world, text, progress, frame);
+    if (video) {
+      video->Close();
+      std::cerr << "video: " << opts->video << " (" << video->frames() << " frames)\n";
+    }
     if (!opts->quiet) std::cerr << "\n";
     if (opts->json) {
       std::cout << replan::ToJson(result).dump(2) << "\n";
