@@ -1,0 +1,105 @@
+// Cost terms against values computed by hand from the cabinet scene's state.
+#include "replan/control/cost.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "replan/sim/world.h"
+
+namespace replan {
+namespace {
+
+class CostOnCabinet : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { scene_ = Scene::Load("cabinet").release(); }
+  static void TearDownTestSuite() { delete scene_; }
+  void SetUp() override { world_ = std::make_unique<World>(*scene_); }
+
+  Cost Compile(const std::string& text) {
+    ParseResult parsed = ParseRewardProgram(text, NamesOf(*scene_));
+    EXPECT_TRUE(parsed.ok()) << FormatProgramErrors(parsed.errors());
+    return Cost::Compile(parsed.program(), *scene_, world_->data());
+  }
+  const mjtNum* Pos(const std::string& name) {
+    return world_->data()->xpos + 3 * scene_->FindObject(name)->body_id;
+  }
+  const mjtNum* SitePos(const std::string& site) {
+    return world_->data()->site_xpos + 3 * mj_name2id(scene_->model(), mjOBJ_SITE, site.c_str());
+  }
+
+  static Scene* scene_;
+  std::unique_ptr<World> world_;
+};
+Scene* CostOnCabinet::scene_ = nullptr;
+
+double Smooth(double r, double q) { return std::sqrt(r * r + q * q) - q; }
+
+TEST_F(CostOnCabinet, SmoothL2MatchesItsFormula) {
+  double r[3] = {0.3, -0.4, 0};
+  EXPECT_NEAR(SmoothL2(r, 3, 0.01), std::sqrt(0.25 + 0.0001) - 0.01, 1e-15);
+  double zero[1] = {0};
+  EXPECT_EQ(SmoothL2(zero, 1, 0.003), 0.0);
+}
+
+TEST_F(CostOnCabinet, MinimizeDistanceIsTheSmoothNormOfTheOffset) {
+  Cost cost = Compile(R"(minimize_l2_distance_reward("palm", "yellow_cube", primary_reward=True))");
+  const mjtNum* palm = SitePos("palm");
+  const mjtNum* cube = Pos("yellow_cube");
+  double d = std::sqrt(std::pow(palm[0] - cube[0], 2) + std::pow(palm[1] - cube[1], 2) +
+                       std::pow(palm[2] - cube[2], 2));
+  EXPECT_NEAR(cost.Evaluate(world_->data()), Smooth(d, 0.01), 1e-12);
+  EXPECT_NEAR(cost.PrimaryCost(world_->data()), Smooth(d, 0.01), 1e-12);
+}
+
+TEST_F(CostOnCabinet, JointFractionTargetsTheCatalogueRange) {
+  Cost cost = Compile(R"(set_joint_fraction_reward("wooden_cabinet", 0.5, primary_reward=True))");
+  // Right door: closed 0, open 1.5 -> target 0.75 rad; the door starts closed.
+  EXPECT_NEAR(cost.Evaluate(world_->data()), Smooth(0.75, 0.003), 1e-12);
+  Cost left = Compile(R"(set_joint_fraction_reward("wooden_cabinet_left_door", 1, primary_reward=True))");
+  EXPECT_NEAR(left.Evaluate(world_->data()), Smooth(1.5, 0.003), 1e-12);
+}
+
+TEST_F(CostOnCabinet, PushDistanceIsOneSided) {
+  const double d0 = mju_dist3(Pos("yellow_cube"), Pos("wooden_cabinet"));
+  Cost near = Compile(R"(maximize_l2_distance_reward("yellow_cube", "wooden_cabinet", distance=0.1, primary_reward=True))");
+  EXPECT_EQ(near.Evaluate(world_->data()), 0.0);  // already farther than 0.1 m
+  Cost far = Compile(R"(maximize_l2_distance_reward("yellow_cube", "wooden_cabinet", distance=1.0, primary_reward=True))");
+  EXPECT_NEAR(far.Evaluate(world_->data()), Smooth(1.0 - d0, 0.01), 1e-12);
+  // Unset: the current distance plus 0.3 m.
+  Cost unset = Compile(R"(maximize_l2_distance_reward("yellow_cube", "wooden_cabinet", primary_reward=True))");
+  EXPECT_NEAR(unset.Evaluate(world_->data()), Smooth(0.3, 0.01), 1e-12);
+}
+
+TEST_F(CostOnCabinet, LiftIsMeasuredFromTheStartHeight) {
+  Cost cost = Compile(R"(lift("yellow_cube", 0.2, primary_reward=True))");
+  EXPECT_NEAR(cost.Evaluate(world_->data()), Smooth(0.2, 0.01), 1e-12);
+}
+
+TEST_F(CostOnCabinet, StackTargetsTopOfTheOtherObject) {
+  Cost cost = Compile(R"(stack_reward("yellow_cube", "red_block", primary_reward=True))");
+  const mjtNum* a = Pos("yellow_cube");
+  const mjtNum* b = Pos("red_block");
+  double r[3] = {a[0] - b[0], a[1] - b[1], a[2] - (b[2] + 0.03 + 0.022)};
+  EXPECT_NEAR(cost.Evaluate(world_->data()), SmoothL2(r, 3, 0.01), 1e-9);
+}
+
+TEST_F(CostOnCabinet, TotalIsTheSumOfTermsAndPerTermCostsAreReported) {
+  Cost cost = Compile(R"(minimize_l2_distance_reward("palm", "wooden_cabinet_right_handle")
+set_joint_fraction_reward("wooden_cabinet", 1, primary_reward=True))");
+  double per_term[2];
+  double total = cost.Evaluate(world_->data(), per_term);
+  EXPECT_NEAR(total, per_term[0] + per_term[1], 1e-15);
+  EXPECT_NEAR(per_term[1], Smooth(1.5, 0.003), 1e-12);
+  EXPECT_EQ(cost.primary_index(), 1);
+}
+
+TEST_F(CostOnCabinet, ThePalmTakesTheFrameOfAGraspPart) {
+  Cost handle = Compile(R"(minimize_l2_distance_reward("palm", "wooden_cabinet_right_handle", primary_reward=True))");
+  EXPECT_EQ(handle.grasp_frame_site(), scene_->FindPoint("wooden_cabinet_right_handle")->id);
+  Cost cube = Compile(R"(minimize_l2_distance_reward("palm", "yellow_cube", primary_reward=True))");
+  EXPECT_EQ(cube.grasp_frame_site(), -1);  // top-down
+}
+
+}  // namespace
+}  // namespace replan

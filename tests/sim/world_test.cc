@@ -1,0 +1,129 @@
+// The World: exact save/restore, the arm's physical limits, divergence and contact reports.
+#include "replan/sim/world.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace replan {
+namespace {
+
+class CabinetWorld : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { scene_ = Scene::Load("cabinet").release(); }
+  static void TearDownTestSuite() { delete scene_; }
+  static Scene* scene_;
+};
+Scene* CabinetWorld::scene_ = nullptr;
+
+// A target 30 cm to the side and lower: the arm moves fast.
+Action FarTarget(const World& world) {
+  Action a = world.controller().CurrentAction(world.data());
+  a[1] += 0.3;
+  a[2] -= 0.2;
+  a[4] = 0.0;
+  return a;
+}
+
+TEST_F(CabinetWorld, RestoringAStateReproducesTheTrajectoryExactly) {
+  World world(*scene_);
+  const Action target = FarTarget(world);
+  world.Step(target, 100);
+  PhysicsState saved = world.SaveState();
+  world.Step(target, 200);
+  std::vector<mjtNum> first(world.data()->qpos, world.data()->qpos + world.model()->nq);
+
+  world.Step(target, 50);  // wander off, then come back
+  world.RestoreState(saved);
+  world.Step(target, 200);
+  std::vector<mjtNum> second(world.data()->qpos, world.data()->qpos + world.model()->nq);
+  EXPECT_EQ(first, second);  // bit for bit
+}
+
+TEST_F(CabinetWorld, ResetPutsTheArmAtHomeAtRest) {
+  World world(*scene_);
+  world.Step(FarTarget(world), 100);
+  world.Reset();
+  const Robot& robot = scene_->robot();
+  for (int j = 0; j < kArmDof; ++j) {
+    EXPECT_DOUBLE_EQ(world.data()->qpos[robot.qpos_adr[j]], robot.home[j]);
+    EXPECT_EQ(world.data()->qvel[robot.dof_adr[j]], 0);
+  }
+  EXPECT_EQ(world.data()->time, 0);
+}
+
+TEST_F(CabinetWorld, HomePoseHoldsStillUnderGravity) {
+  World world(*scene_);
+  const Action hold = world.controller().CurrentAction(world.data());
+  const mjtNum z0 = world.data()->site_xpos[3 * scene_->robot().palm_site + 2];
+  world.Step(hold, 500);  // 1.5 s
+  mj_kinematics(world.model(), world.data());
+  EXPECT_NEAR(world.data()->site_xpos[3 * scene_->robot().palm_site + 2], z0, 0.005);
+}
+
+TEST_F(CabinetWorld, ArmStaysWithinItsSpeedAndTorqueLimits) {
+  World world(*scene_);
+  const Robot& robot = scene_->robot();
+  for (int i = 0; i < 4; ++i) {
+    Action a = FarTarget(world);
+    a[0] += (i % 2 ? 0.2 : -0.1);
+    a[3] = (i % 2 ? 1.5 : -1.5);
+    for (int s = 0; s < 150; ++s) {
+      ASSERT_TRUE(world.Step(a));
+      for (int j = 0; j < kArmDof; ++j) {
+        EXPECT_LE(std::abs(world.data()->actuator_force[robot.actuator_id[j]]),
+                  robot.torque_max[j] + 1e-9);
+      }
+    }
+  }
+  EXPECT_GT(world.max_speed_ratio(), 0.3);  // it did move fast
+  EXPECT_LE(world.max_speed_ratio(), 1.0);
+}
+
+TEST_F(CabinetWorld, PalmReachesAServoTarget) {
+  World world(*scene_);
+  Action a = world.controller().CurrentAction(world.data());
+  a[0] = 0.45, a[1] = 0.1, a[2] = 0.3, a[3] = 0.7;
+  world.Step(a, 700);
+  mj_kinematics(world.model(), world.data());
+  const mjtNum* palm = world.data()->site_xpos + 3 * scene_->robot().palm_site;
+  EXPECT_NEAR(palm[0], 0.45, 0.01);
+  EXPECT_NEAR(palm[1], 0.1, 0.01);
+  EXPECT_NEAR(palm[2], 0.3, 0.01);
+  Action now = world.controller().CurrentAction(world.data());
+  EXPECT_NEAR(std::remainder(now[3] - 0.7, M_PI), 0.0, 0.05);  // yaw, modulo the half turn
+}
+
+TEST_F(CabinetWorld, HooksRunAfterEveryStep) {
+  World world(*scene_);
+  int calls = 0;
+  world.AddStepHook([&](World&) { ++calls; });
+  world.Step(world.controller().CurrentAction(world.data()), 7);
+  EXPECT_EQ(calls, 7);
+}
+
+TEST_F(CabinetWorld, ABlowUpEndsWithDivergenceNotACrash) {
+  World world(*scene_);
+  world.data()->qvel[scene_->robot().dof_adr[0]] = 1e9;
+  Action hold = world.controller().CurrentAction(world.data());
+  bool ok = world.Step(hold, 10);
+  EXPECT_FALSE(ok);
+  EXPECT_TRUE(world.diverged());
+  EXPECT_FALSE(world.divergence().empty());
+  EXPECT_FALSE(world.Step(hold));  // stays stopped
+}
+
+TEST_F(CabinetWorld, ReportsTheObjectsTheRobotTouched) {
+  World world(*scene_);
+  // Press the palm down onto the yellow cube.
+  const SceneObject* cube = scene_->FindObject("yellow_cube");
+  const mjtNum* c = world.data()->xpos + 3 * cube->body_id;
+  Action a = {c[0], c[1], c[2] + 0.02, 0, 0};
+  world.Step(a, 600);
+  auto touched = world.TouchedObjects();
+  EXPECT_NE(std::find(touched.begin(), touched.end(), "yellow_cube"), touched.end());
+  EXPECT_EQ(std::find(touched.begin(), touched.end(), "wooden_cabinet"), touched.end());
+}
+
+}  // namespace
+}  // namespace replan
