@@ -91,7 +91,8 @@ std::string FormatUsage(const Usage& usage) {
 
 std::string FormatTotals(const UsageTotals& t) {
   std::string cost = t.cost_complete ? fmt::format("${:.6f}", t.cost_usd)
-                                     : fmt::format("${:.6f} (some models unpriced)", t.cost_usd);
+                     : t.cost_usd > 0 ? fmt::format("${:.6f} (some calls unpriced)", t.cost_usd)
+                                      : "cost unknown";
   return fmt::format("{} calls ({} cache hits, {} failed), in {} tok, out {} tok, {} retries, {:.2f} s, {}",
                      t.calls, t.cache_hits, t.failures, t.input_tokens, t.output_tokens, t.retries,
                      t.latency_s, cost);

@@ -201,6 +201,8 @@ SendResult SendWithRetries(HttpRequest request, const SendContext& context) {
       retryable = true;
       what = fmt::format("could not reach {}: {}", request.url, response.transport_error);
     } else if (response.status >= 200 && response.status < 300) {
+      spdlog::debug("{}: attempt {} HTTP {} in {:.2f} s{}", label, attempt, response.status,
+                    record.latency_s, record.request_id.empty() ? "" : ", request-id " + record.request_id);
       if (context.observer) context.observer(record);
       return SendResult{std::move(response), attempt};
     } else {
