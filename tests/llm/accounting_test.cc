@@ -15,9 +15,11 @@ namespace fs = std::filesystem;
 using namespace replan::testing;
 
 TEST(PriceTable, LoadsYamlAndMatchesProviderOrBareNames) {
-  fs::path path = fs::temp_directory_path() / ("replan-prices-" + std::to_string(::getpid()) + ".yaml");
-  std::ofstream(path) << "openai:test-model:\n  input_usd_per_mtok: 2.5\n  output_usd_per_mtok: 10\n"
-                         "claude-test:\n  input_usd_per_mtok: 3\n  output_usd_per_mtok: 15\n";
+  fs::path path =
+      fs::temp_directory_path() / ("replan-prices-" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(path)
+      << "openai:test-model:\n  input_usd_per_mtok: 2.5\n  output_usd_per_mtok: 10\n"
+         "claude-test:\n  input_usd_per_mtok: 3\n  output_usd_per_mtok: 15\n";
   PriceTable table = PriceTable::Load(path.string());
   EXPECT_DOUBLE_EQ(*table.CostUsd("openai:test-model", 1000000, 100000), 3.5);
   EXPECT_DOUBLE_EQ(*table.CostUsd("anthropic:claude-test", 1000, 0), 0.003);

@@ -10,7 +10,8 @@ namespace {
 using namespace replan::testing;
 
 std::string AnthropicError(const std::string& type, const std::string& message) {
-  return nlohmann::json{{"type", "error"}, {"error", {{"type", type}, {"message", message}}}}.dump();
+  return nlohmann::json{{"type", "error"}, {"error", {{"type", type}, {"message", message}}}}
+      .dump();
 }
 
 TEST(AnthropicBackend, SendsImageBlocksWithRawBase64AndASystemField) {
@@ -20,7 +21,8 @@ TEST(AnthropicBackend, SendsImageBlocksWithRawBase64AndASystemField) {
   ChatRequest request;
   request.system = "You are the RePLan verifier.";
   ChatMessage message;
-  message.parts = {ContentPart::Image(TinyPng()), ContentPart::Text("Did the subtask 'open drawer' succeed?")};
+  message.parts = {ContentPart::Image(TinyPng()),
+                   ContentPart::Text("Did the subtask 'open drawer' succeed?")};
   request.messages = {message};
   request.temperature = 0.0;
   request.max_tokens = 1024;
@@ -45,23 +47,32 @@ TEST(AnthropicBackend, SendsImageBlocksWithRawBase64AndASystemField) {
   EXPECT_FALSE(body.contains("seed"));
   ASSERT_EQ(body["messages"].size(), 1u);
   const auto& content = body["messages"][0]["content"];
-  EXPECT_EQ(content[0], (nlohmann::json{{"type", "image"},
-                                        {"source",
-                                         {{"type", "base64"},
-                                          {"media_type", "image/png"},
-                                          {"data", Base64Encode(TinyPng())}}}}));
+  EXPECT_EQ(
+      content[0],
+      (nlohmann::json{
+          {"type", "image"},
+          {"source",
+           {{"type", "base64"}, {"media_type", "image/png"}, {"data", Base64Encode(TinyPng())}}}}));
   EXPECT_EQ(content[0]["source"]["data"].get<std::string>().rfind("data:", 0), std::string::npos);
-  EXPECT_EQ(content[1], (nlohmann::json{{"type", "text"}, {"text", "Did the subtask 'open drawer' succeed?"}}));
+  EXPECT_EQ(content[1],
+            (nlohmann::json{{"type", "text"}, {"text", "Did the subtask 'open drawer' succeed?"}}));
 }
 
 TEST(AnthropicBackend, AsksForStructuredOutputThenFallsBackToAForcedTool) {
   FakeServer server;
-  server.Enqueue({400, AnthropicError("invalid_request_error", "output_config: Extra inputs are not permitted")});
-  nlohmann::json tool_answer = {
-      {"id", "msg_2"}, {"type", "message"}, {"role", "assistant"}, {"model", "claude-test"},
-      {"content", {{{"type", "tool_use"}, {"id", "toolu_1"}, {"name", "perceiver_answer"},
-                    {"input", {{"answer", "yes"}, {"confidence", 0.7}}}}}},
-      {"stop_reason", "tool_use"}, {"usage", {{"input_tokens", 60}, {"output_tokens", 12}}}};
+  server.Enqueue({400, AnthropicError("invalid_request_error",
+                                      "output_config: Extra inputs are not permitted")});
+  nlohmann::json tool_answer = {{"id", "msg_2"},
+                                {"type", "message"},
+                                {"role", "assistant"},
+                                {"model", "claude-test"},
+                                {"content",
+                                 {{{"type", "tool_use"},
+                                   {"id", "toolu_1"},
+                                   {"name", "perceiver_answer"},
+                                   {"input", {{"answer", "yes"}, {"confidence", 0.7}}}}}},
+                                {"stop_reason", "tool_use"},
+                                {"usage", {{"input_tokens", 60}, {"output_tokens", 12}}}};
   server.Enqueue({200, tool_answer.dump()});
   auto model = MakeChatModel(AnthropicSpec(server), FastOptions());
   ChatResponse response = model->Complete(SchemaRequest());
@@ -74,7 +85,8 @@ TEST(AnthropicBackend, AsksForStructuredOutputThenFallsBackToAForcedTool) {
   EXPECT_EQ(sent[0].Json()["output_config"]["format"]["type"], "json_schema");
   EXPECT_EQ(sent[0].Json()["output_config"]["format"]["schema"]["required"],
             (nlohmann::json{"answer", "confidence"}));
-  EXPECT_EQ(sent[1].Json()["tool_choice"], (nlohmann::json{{"type", "tool"}, {"name", "perceiver_answer"}}));
+  EXPECT_EQ(sent[1].Json()["tool_choice"],
+            (nlohmann::json{{"type", "tool"}, {"name", "perceiver_answer"}}));
   EXPECT_EQ(sent[1].Json()["tools"][0]["input_schema"]["type"], "object");
 }
 
@@ -106,8 +118,9 @@ TEST(AnthropicBackend, MaxTokensAndRefusalStopReasons) {
 
 TEST(AnthropicBackend, ABillingErrorFailsWithoutRetry) {
   FakeServer server;
-  server.SetDefault({400, AnthropicError("invalid_request_error",
-                                         "Your credit balance is too low to access the Anthropic API."),
+  server.SetDefault({400,
+                     AnthropicError("invalid_request_error",
+                                    "Your credit balance is too low to access the Anthropic API."),
                      {{"x-should-retry", "true"}}});
   auto model = MakeChatModel(AnthropicSpec(server), FastOptions());
   try {

@@ -1,4 +1,6 @@
 // The response cache and the key hygiene of everything the client writes.
+#include "replan/llm/cache.h"
+
 #include <gtest/gtest.h>
 #include <spdlog/sinks/ostream_sink.h>
 #include <spdlog/spdlog.h>
@@ -8,7 +10,6 @@
 #include <mutex>
 #include <sstream>
 
-#include "replan/llm/cache.h"
 #include "test_util.h"
 
 namespace replan {
@@ -100,8 +101,9 @@ TEST_F(CacheTest, ReplayAnswersFromTheCacheWithoutTheNetwork) {
   }
   // The server is gone and no key is set: replay still answers.
   unsetenv(kTestKeyEnv);
-  auto replayer = MakeChatModel("openai:test-model@http://127.0.0.1:9/v1?key_env=REPLAN_TEST_LLM_KEY",
-                                Options(CacheMode::kReplay));
+  auto replayer =
+      MakeChatModel("openai:test-model@http://127.0.0.1:9/v1?key_env=REPLAN_TEST_LLM_KEY",
+                    Options(CacheMode::kReplay));
   ChatResponse response = replayer->Complete(ImageRequest(TinyPng()));
   EXPECT_TRUE(response.usage.cache_hit);
   EXPECT_EQ((*response.json)["answer"], "no");
@@ -118,7 +120,8 @@ TEST_F(CacheTest, AReplayMissFailsNamingTheRequest) {
     std::string what = e.what();
     EXPECT_EQ(e.kind(), ChatErrorKind::kReplayMiss);
     EXPECT_NE(what.find("[perceiver]"), std::string::npos) << what;
-    EXPECT_NE(what.find(RequestKey("openai:test-model", request).substr(0, 16)), std::string::npos) << what;
+    EXPECT_NE(what.find(RequestKey("openai:test-model", request).substr(0, 16)), std::string::npos)
+        << what;
     EXPECT_NE(what.find("Is the lemon inside the bowl?"), std::string::npos) << what;
     EXPECT_NE(what.find("--cache read-write"), std::string::npos) << what;
   }
@@ -147,8 +150,8 @@ TEST_F(CacheTest, TheKeyAppearsInNoFileLogOrErrorTheClientWrites) {
   std::mutex trace_mutex;
   options.observer = [&](const AttemptRecord& r) {
     std::lock_guard<std::mutex> lock(trace_mutex);
-    trace << nlohmann::json{{"model", r.model}, {"attempt", r.attempt}, {"status", r.status},
-                            {"outcome", r.outcome}, {"error", r.error}, {"wait_s", r.wait_s}}
+    trace << nlohmann::json{{"model", r.model},     {"attempt", r.attempt}, {"status", r.status},
+                            {"outcome", r.outcome}, {"error", r.error},     {"wait_s", r.wait_s}}
                  .dump()
           << "\n";
   };

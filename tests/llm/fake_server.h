@@ -3,7 +3,6 @@
 #pragma once
 
 #include <httplib.h>
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -12,6 +11,7 @@
 #include <functional>
 #include <map>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
 #include <vector>
@@ -20,9 +20,12 @@ namespace replan::testing {
 
 // One scripted answer.
 struct Reply {
-  Reply(int status_code = 200, std::string body_text = "", std::map<std::string, std::string> header_map = {},
-        double delay = 0.0)
-      : status(status_code), body(std::move(body_text)), headers(std::move(header_map)), delay_s(delay) {}
+  Reply(int status_code = 200, std::string body_text = "",
+        std::map<std::string, std::string> header_map = {}, double delay = 0.0)
+      : status(status_code),
+        body(std::move(body_text)),
+        headers(std::move(header_map)),
+        delay_s(delay) {}
 
   int status = 200;
   std::string body;
@@ -45,7 +48,8 @@ class FakeServer {
  public:
   FakeServer() : start_(std::chrono::steady_clock::now()) {
     server_.new_task_queue = [] { return new httplib::ThreadPool(16); };
-    server_.Post(".*", [this](const httplib::Request& req, httplib::Response& res) { Handle(req, res); });
+    server_.Post(".*",
+                 [this](const httplib::Request& req, httplib::Response& res) { Handle(req, res); });
     port_ = server_.bind_to_any_port("127.0.0.1");
     thread_ = std::thread([this] { server_.listen_after_bind(); });
     // stop() before the accept loop runs would be lost, so wait for it.
@@ -120,7 +124,8 @@ class FakeServer {
     }
     if (reply.delay_s > 0) {
       std::unique_lock<std::mutex> lock(mutex_);
-      cv_.wait_for(lock, std::chrono::duration<double>(reply.delay_s), [this] { return stopping_; });
+      cv_.wait_for(lock, std::chrono::duration<double>(reply.delay_s),
+                   [this] { return stopping_; });
     }
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -146,7 +151,8 @@ class FakeServer {
 };
 
 // A chat.completion body with one choice.
-inline std::string OpenAiAnswer(const std::string& content, const std::string& finish_reason = "stop",
+inline std::string OpenAiAnswer(const std::string& content,
+                                const std::string& finish_reason = "stop",
                                 const nlohmann::json& refusal = nullptr) {
   nlohmann::json body = {
       {"id", "chatcmpl-1"},
@@ -161,7 +167,8 @@ inline std::string OpenAiAnswer(const std::string& content, const std::string& f
 }
 
 // An Anthropic message body with one text block.
-inline std::string AnthropicAnswer(const std::string& text, const std::string& stop_reason = "end_turn") {
+inline std::string AnthropicAnswer(const std::string& text,
+                                   const std::string& stop_reason = "end_turn") {
   nlohmann::json body = {{"id", "msg_1"},
                          {"type", "message"},
                          {"role", "assistant"},
@@ -176,18 +183,19 @@ inline std::string AnthropicAnswer(const std::string& text, const std::string& s
 // An OpenAI-shaped error body.
 inline std::string OpenAiError(const std::string& message, const std::string& type,
                                const std::string& code) {
-  return nlohmann::json{{"error", {{"message", message}, {"type", type}, {"param", nullptr}, {"code", code}}}}
+  return nlohmann::json{
+      {"error", {{"message", message}, {"type", type}, {"param", nullptr}, {"code", code}}}}
       .dump();
 }
 
 // A tiny valid PNG (1x1, red).
 inline std::string TinyPng() {
   static const unsigned char kBytes[] = {
-      0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0x00, 0x00, 0x00, 0x0d, 0x49, 0x48, 0x44,
-      0x52, 0x00, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00, 0x01, 0x08, 0x02, 0x00, 0x00, 0x00, 0x90,
-      0x77, 0x53, 0xde, 0x00, 0x00, 0x00, 0x0c, 0x49, 0x44, 0x41, 0x54, 0x08, 0xd7, 0x63, 0xf8,
-      0xcf, 0xc0, 0x00, 0x00, 0x03, 0x01, 0x01, 0x00, 0x18, 0xdd, 0x8d, 0xb0, 0x00, 0x00, 0x00,
-      0x00, 0x49, 0x45, 0x4e, 0x44, 0xae, 0x42, 0x60, 0x82};
+      0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0x00, 0x00, 0x00, 0x0d, 0x49, 0x48,
+      0x44, 0x52, 0x00, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00, 0x01, 0x08, 0x02, 0x00, 0x00,
+      0x00, 0x90, 0x77, 0x53, 0xde, 0x00, 0x00, 0x00, 0x0c, 0x49, 0x44, 0x41, 0x54, 0x08,
+      0xd7, 0x63, 0xf8, 0xcf, 0xc0, 0x00, 0x00, 0x03, 0x01, 0x01, 0x00, 0x18, 0xdd, 0x8d,
+      0xb0, 0x00, 0x00, 0x00, 0x00, 0x49, 0x45, 0x4e, 0x44, 0xae, 0x42, 0x60, 0x82};
   return std::string(reinterpret_cast<const char*>(kBytes), sizeof(kBytes));
 }
 

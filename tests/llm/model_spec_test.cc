@@ -17,7 +17,8 @@ TEST(ModelSpec, ParsesProviderModelBaseUrlAndOptions) {
   EXPECT_EQ(a.base_url, "https://api.openai.com/v1");
   EXPECT_TRUE(a.IsPublicApi());
 
-  ModelSpec b = ParseModelSpec("openai:qwen2.5-vl@http://localhost:8000/v1/?key_env=MY_KEY&retries=4");
+  ModelSpec b =
+      ParseModelSpec("openai:qwen2.5-vl@http://localhost:8000/v1/?key_env=MY_KEY&retries=4");
   EXPECT_EQ(b.model, "qwen2.5-vl");
   EXPECT_EQ(b.base_url, "http://localhost:8000/v1");
   EXPECT_EQ(b.Option("key_env"), "MY_KEY");
@@ -34,8 +35,8 @@ TEST(ModelSpec, ParsesProviderModelBaseUrlAndOptions) {
 }
 
 TEST(ModelSpec, RejectsBadSpecsWithTheAcceptedForm) {
-  for (const char* bad : {"gpt-4o", "mistral:x", "openai:", "openai:m@localhost:8000",
-                          "openai:m?keyenv=X"}) {
+  for (const char* bad :
+       {"gpt-4o", "mistral:x", "openai:", "openai:m@localhost:8000", "openai:m?keyenv=X"}) {
     try {
       ParseModelSpec(bad);
       ADD_FAILURE() << bad << " was accepted";
@@ -69,7 +70,8 @@ TEST(ApiKey, LocalServersNeedNoKeyAndNeverGetThePublicOne) {
   std::string key_env;
   EXPECT_EQ(ResolveApiKey(ParseModelSpec("vllm:qwen"), &key_env), "");
   EXPECT_EQ(key_env, "");
-  EXPECT_EQ(ResolveApiKey(ParseModelSpec("openai:gpt-4o"), &key_env), "sk-public-key-should-stay-home");
+  EXPECT_EQ(ResolveApiKey(ParseModelSpec("openai:gpt-4o"), &key_env),
+            "sk-public-key-should-stay-home");
   EXPECT_EQ(key_env, "OPENAI_API_KEY");
   unsetenv("OPENAI_API_KEY");
 }
@@ -77,7 +79,8 @@ TEST(ApiKey, LocalServersNeedNoKeyAndNeverGetThePublicOne) {
 TEST(ApiKey, ANamedVariableIsUsedAndMustBeSet) {
   setenv("REPLAN_SPEC_TEST_KEY", "local-secret", 1);
   std::string key_env;
-  EXPECT_EQ(ResolveApiKey(ParseModelSpec("openai:m@http://h:1/v1?key_env=REPLAN_SPEC_TEST_KEY"), &key_env),
+  EXPECT_EQ(ResolveApiKey(ParseModelSpec("openai:m@http://h:1/v1?key_env=REPLAN_SPEC_TEST_KEY"),
+                          &key_env),
             "local-secret");
   EXPECT_EQ(key_env, "REPLAN_SPEC_TEST_KEY");
   unsetenv("REPLAN_SPEC_TEST_KEY");

@@ -44,10 +44,12 @@ TEST(OpenAiBackend, SendsTextAndImageAsADataUrlAndReadsTheAnswer) {
   EXPECT_EQ(body["top_p"], 1.0);
   EXPECT_FALSE(body.contains("response_format"));
   ASSERT_EQ(body["messages"].size(), 2u);
-  EXPECT_EQ(body["messages"][0], (nlohmann::json{{"role", "system"}, {"content", "You are the RePLan perceiver."}}));
+  EXPECT_EQ(body["messages"][0],
+            (nlohmann::json{{"role", "system"}, {"content", "You are the RePLan perceiver."}}));
   const auto& content = body["messages"][1]["content"];
   EXPECT_EQ(body["messages"][1]["role"], "user");
-  EXPECT_EQ(content[0], (nlohmann::json{{"type", "text"}, {"text", "Is the lemon inside the bowl?"}}));
+  EXPECT_EQ(content[0],
+            (nlohmann::json{{"type", "text"}, {"text", "Is the lemon inside the bowl?"}}));
   EXPECT_EQ(content[1]["type"], "image_url");
   EXPECT_EQ(content[1]["image_url"]["url"], "data:image/png;base64," + Base64Encode(TinyPng()));
   EXPECT_EQ(content[1]["image_url"]["detail"], "low");
@@ -70,11 +72,14 @@ TEST(OpenAiBackend, SendsTheSchemaAsJsonSchemaAndParsesTheAnswer) {
 
 TEST(OpenAiBackend, FallsBackToJsonObjectThenTextWhenTheServerRejectsTheSchema) {
   FakeServer server;
-  std::string rejected = OpenAiError("Either \"json_schema\" or \"grammar\" can be specified, but not both",
-                                     "invalid_request_error", "");
+  std::string rejected =
+      OpenAiError("Either \"json_schema\" or \"grammar\" can be specified, but not both",
+                  "invalid_request_error", "");
   server.Enqueue({400, rejected});
-  server.Enqueue({400, OpenAiError("response_format json_object unsupported", "invalid_request_error", "")});
-  server.Enqueue({200, OpenAiAnswer("Sure:\n```json\n{\"answer\":\"no\",\"confidence\":0.3}\n```")});
+  server.Enqueue(
+      {400, OpenAiError("response_format json_object unsupported", "invalid_request_error", "")});
+  server.Enqueue(
+      {200, OpenAiAnswer("Sure:\n```json\n{\"answer\":\"no\",\"confidence\":0.3}\n```")});
   server.Enqueue({200, OpenAiAnswer(R"({"answer":"yes","confidence":0.9})")});
   auto model = MakeChatModel(OpenAiSpec(server), FastOptions());
 
@@ -100,7 +105,8 @@ TEST(OpenAiBackend, FallsBackToJsonObjectThenTextWhenTheServerRejectsTheSchema) 
 
 TEST(OpenAiBackend, HonoursRetryAfterOn429) {
   FakeServer server;
-  server.Enqueue({429, OpenAiError("Rate limit reached", "requests", "rate_limit_exceeded"),
+  server.Enqueue({429,
+                  OpenAiError("Rate limit reached", "requests", "rate_limit_exceeded"),
                   {{"Retry-After", "1"}}});
   server.Enqueue({200, OpenAiAnswer("ok")});
   auto model = MakeChatModel(OpenAiSpec(server), FastOptions());
@@ -118,7 +124,8 @@ TEST(OpenAiBackend, HonoursRetryAfterOn429) {
 
 TEST(OpenAiBackend, PrefersRetryAfterMs) {
   FakeServer server;
-  server.Enqueue({429, OpenAiError("Rate limit reached", "requests", "rate_limit_exceeded"),
+  server.Enqueue({429,
+                  OpenAiError("Rate limit reached", "requests", "rate_limit_exceeded"),
                   {{"retry-after-ms", "300"}, {"Retry-After", "5"}}});
   server.Enqueue({200, OpenAiAnswer("ok")});
   auto model = MakeChatModel(OpenAiSpec(server), FastOptions());
@@ -203,7 +210,8 @@ TEST(OpenAiBackend, RetriesATimeoutAndSucceeds) {
 
 TEST(OpenAiBackend, TheTotalDeadlineCutsRetriesShort) {
   FakeServer server;
-  server.SetDefault({429, OpenAiError("Rate limit reached", "requests", "rate_limit_exceeded"),
+  server.SetDefault({429,
+                     OpenAiError("Rate limit reached", "requests", "rate_limit_exceeded"),
                      {{"Retry-After", "2"}}});
   auto model = MakeChatModel(OpenAiSpec(server, "&retries=5"), FastOptions());
   ChatRequest request;
@@ -272,10 +280,11 @@ TEST(OpenAiBackend, AnAnswerThatBreaksTheSchemaSaysWhere) {
 
 TEST(OpenAiBackend, AQuotaErrorFailsAtOnceAndSaysWhatToFix) {
   FakeServer server;
-  server.SetDefault({429,
-                     OpenAiError("You exceeded your current quota, please check your plan and billing details.",
-                                 "insufficient_quota", "insufficient_quota"),
-                     {{"Retry-After", "1"}}});
+  server.SetDefault(
+      {429,
+       OpenAiError("You exceeded your current quota, please check your plan and billing details.",
+                   "insufficient_quota", "insufficient_quota"),
+       {{"Retry-After", "1"}}});
   auto model = MakeChatModel(OpenAiSpec(server), FastOptions());
   ChatRequest request;
   request.messages = {ChatMessage::User("hi")};
@@ -329,7 +338,8 @@ TEST(OpenAiBackend, SixConcurrentRequestsAreInFlightTogether) {
   server.SetDefault({200, OpenAiAnswer("done"), {}, 0.5});
   auto model = MakeChatModel(OpenAiSpec(server), FastOptions());
   std::vector<ChatRequest> requests(6);
-  for (int i = 0; i < 6; ++i) requests[i].messages = {ChatMessage::User("question " + std::to_string(i))};
+  for (int i = 0; i < 6; ++i)
+    requests[i].messages = {ChatMessage::User("question " + std::to_string(i))};
   auto start = Clock::now();
   std::vector<ChatOutcome> outcomes = CompleteAll(*model, requests, 6);
   double elapsed_s = Since(start);

@@ -7,7 +7,8 @@
 namespace replan {
 namespace {
 
-HttpResponse Answer(int status, std::string body = "{}", std::map<std::string, std::string> headers = {}) {
+HttpResponse Answer(int status, std::string body = "{}",
+                    std::map<std::string, std::string> headers = {}) {
   HttpResponse r;
   r.status = status;
   r.body = std::move(body);
@@ -30,19 +31,21 @@ TEST(ClassifyHttpError, ObeysXShouldRetry) {
 }
 
 TEST(ClassifyHttpError, QuotaAndBillingAreFatalWhateverTheHeaders) {
-  auto quota = ClassifyHttpError(
-      Answer(429, R"({"error":{"message":"You exceeded your current quota","type":"insufficient_quota",
+  auto quota = ClassifyHttpError(Answer(
+      429, R"({"error":{"message":"You exceeded your current quota","type":"insufficient_quota",
                      "code":"insufficient_quota"}})",
-             {{"x-should-retry", "true"}}));
+      {{"x-should-retry", "true"}}));
   EXPECT_EQ(quota.kind, ChatErrorKind::kQuota);
   EXPECT_FALSE(quota.retryable);
-  auto billing = ClassifyHttpError(
-      Answer(400, R"({"type":"error","error":{"type":"invalid_request_error",
+  auto billing =
+      ClassifyHttpError(Answer(400, R"({"type":"error","error":{"type":"invalid_request_error",
                      "message":"Your credit balance is too low to access the Anthropic API."}})"));
   EXPECT_EQ(billing.kind, ChatErrorKind::kQuota);
-  EXPECT_EQ(ClassifyHttpError(Answer(402, R"({"type":"error","error":{"type":"billing_error"}})")).kind,
-            ChatErrorKind::kQuota);
-  auto rate = ClassifyHttpError(Answer(429, R"({"error":{"message":"slow down","code":"rate_limit_exceeded"}})"));
+  EXPECT_EQ(
+      ClassifyHttpError(Answer(402, R"({"type":"error","error":{"type":"billing_error"}})")).kind,
+      ChatErrorKind::kQuota);
+  auto rate = ClassifyHttpError(
+      Answer(429, R"({"error":{"message":"slow down","code":"rate_limit_exceeded"}})"));
   EXPECT_EQ(rate.kind, ChatErrorKind::kRateLimited);
   EXPECT_TRUE(rate.retryable);
   EXPECT_EQ(rate.message, "slow down");
@@ -50,16 +53,18 @@ TEST(ClassifyHttpError, QuotaAndBillingAreFatalWhateverTheHeaders) {
 
 TEST(RetryDelay, PrefersRetryAfterMsThenRetryAfterThenBackoff) {
   RetryPolicy policy;
-  EXPECT_DOUBLE_EQ(RetryDelaySeconds(Answer(429, "", {{"retry-after-ms", "250"}, {"retry-after", "3"}}), 0,
-                                     policy, 0.5),
-                   0.25);
+  EXPECT_DOUBLE_EQ(
+      RetryDelaySeconds(Answer(429, "", {{"retry-after-ms", "250"}, {"retry-after", "3"}}), 0,
+                        policy, 0.5),
+      0.25);
   EXPECT_DOUBLE_EQ(RetryDelaySeconds(Answer(429, "", {{"retry-after", "3"}}), 0, policy, 0.5), 3.0);
   EXPECT_DOUBLE_EQ(RetryDelaySeconds(Answer(500), 0, policy, 0.0), 0.5);
   EXPECT_DOUBLE_EQ(RetryDelaySeconds(Answer(500), 2, policy, 0.0), 2.0);
   EXPECT_DOUBLE_EQ(RetryDelaySeconds(Answer(500), 10, policy, 0.0), 8.0);
   EXPECT_DOUBLE_EQ(RetryDelaySeconds(Answer(500), 1, policy, 1.0), 0.75);
   // Values outside the sane window fall back to backoff.
-  EXPECT_DOUBLE_EQ(RetryDelaySeconds(Answer(429, "", {{"retry-after", "600"}}), 0, policy, 0.0), 0.5);
+  EXPECT_DOUBLE_EQ(RetryDelaySeconds(Answer(429, "", {{"retry-after", "600"}}), 0, policy, 0.0),
+                   0.5);
 }
 
 TEST(RetryDelay, ReadsAnHttpDate) {

@@ -17,7 +17,8 @@ TEST(ExtractJson, ReadsPlainFencedAndProseWrappedAnswers) {
   EXPECT_EQ((*ExtractJson(R"({"a": 1})"))["a"], 1);
   EXPECT_EQ((*ExtractJson("Here you go:\n```json\n{\"a\": 2}\n```\nHope it helps."))["a"], 2);
   EXPECT_EQ((*ExtractJson("```\n{\"a\": 3}\n```"))["a"], 3);
-  EXPECT_EQ((*ExtractJson("Sure! The answer is {\"a\": {\"b\": \"}\"}} as requested."))["a"]["b"], "}");
+  EXPECT_EQ((*ExtractJson("Sure! The answer is {\"a\": {\"b\": \"}\"}} as requested."))["a"]["b"],
+            "}");
   EXPECT_EQ((*ExtractJson("<think>maybe {\"a\": 0}?</think>{\"a\": 4}"))["a"], 4);
   EXPECT_TRUE(ExtractJson("[1, 2]")->is_array());
 }
@@ -33,9 +34,11 @@ TEST(ValidateJson, AcceptsConformingAndNamesThePathOfViolations) {
   EXPECT_NE(ValidateJson(kSchema, {{"answer", "yes"}}).find("confidence"), std::string::npos);
   EXPECT_NE(ValidateJson(kSchema, {{"answer", "maybe"}, {"confidence", 1}}).find("$.answer"),
             std::string::npos);
-  EXPECT_NE(ValidateJson(kSchema, {{"answer", "no"}, {"confidence", 2}}).find("maximum"), std::string::npos);
-  EXPECT_NE(ValidateJson(kSchema, {{"answer", "no"}, {"confidence", 1}, {"x", 1}}).find("unexpected"),
+  EXPECT_NE(ValidateJson(kSchema, {{"answer", "no"}, {"confidence", 2}}).find("maximum"),
             std::string::npos);
+  EXPECT_NE(
+      ValidateJson(kSchema, {{"answer", "no"}, {"confidence", 1}, {"x", 1}}).find("unexpected"),
+      std::string::npos);
   EXPECT_NE(ValidateJson(kSchema, nlohmann::json::parse(
                                       R"({"answer":"no","confidence":1,"objects":["a",2]})"))
                 .find("$.objects[1]"),
@@ -46,7 +49,8 @@ TEST(ParseStructuredAnswer, SaysWhyAnAnswerIsUnusable) {
   std::optional<nlohmann::json> json;
   EXPECT_EQ(ParseStructuredAnswer(R"({"answer":"no","confidence":0.1})", kSchema, &json), "");
   ASSERT_TRUE(json.has_value());
-  EXPECT_NE(ParseStructuredAnswer("I cannot tell.", kSchema, &json).find("no JSON"), std::string::npos);
+  EXPECT_NE(ParseStructuredAnswer("I cannot tell.", kSchema, &json).find("no JSON"),
+            std::string::npos);
   EXPECT_FALSE(json.has_value());
 }
 

@@ -5,8 +5,8 @@
 #include <memory>
 #include <string>
 
-#include "replan/llm/factory.h"
 #include "fake_server.h"
+#include "replan/llm/factory.h"
 
 namespace replan::testing {
 
@@ -40,12 +40,12 @@ inline ChatRequest SchemaRequest() {
   ChatRequest request;
   request.system = "You are the RePLan perceiver.";
   request.messages = {ChatMessage::User("Is the lemon inside the bowl?")};
-  request.json_schema = JsonSchema{
-      "perceiver_answer",
-      nlohmann::json::parse(R"({"type":"object","properties":{"answer":{"type":"string"},
+  request.json_schema =
+      JsonSchema{"perceiver_answer",
+                 nlohmann::json::parse(R"({"type":"object","properties":{"answer":{"type":"string"},
           "confidence":{"type":"number"}},"required":["answer","confidence"],
           "additionalProperties":false})"),
-      true};
+                 true};
   return request;
 }
 

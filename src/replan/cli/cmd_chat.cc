@@ -82,7 +82,8 @@ replan::ChatRequest BuildRequest(const ChatOptions& opts) {
       throw replan::InputError(
           fmt::format("JSON schema file '{}' does not hold a JSON object", opts.json_schema_file));
     }
-    std::string name = opts.schema_name.empty() ? SchemaNameFromPath(opts.json_schema_file) : opts.schema_name;
+    std::string name =
+        opts.schema_name.empty() ? SchemaNameFromPath(opts.json_schema_file) : opts.schema_name;
     request.json_schema = replan::JsonSchema{name, schema, true};
   }
   return request;
@@ -97,10 +98,11 @@ void PrintAnswer(const replan::ChatResponse& response, bool with_schema) {
   std::cout.flush();
   if (!response.refusal.empty()) std::cerr << "refusal: " << response.refusal << "\n";
   if (!response.json_error.empty()) std::cerr << "json: " << response.json_error << "\n";
-  std::cerr << fmt::format("finish: {}  model: {}{}{}\n", replan::FinishReasonName(response.finish_reason),
-                           response.model.empty() ? "?" : response.model,
-                           response.structured_mode.empty() ? "" : "  structured: " + response.structured_mode,
-                           response.request_id.empty() ? "" : "  request-id: " + response.request_id);
+  std::cerr << fmt::format(
+      "finish: {}  model: {}{}{}\n", replan::FinishReasonName(response.finish_reason),
+      response.model.empty() ? "?" : response.model,
+      response.structured_mode.empty() ? "" : "  structured: " + response.structured_mode,
+      response.request_id.empty() ? "" : "  request-id: " + response.request_id);
   std::cerr << "usage: " << replan::FormatUsage(response.usage) << "\n";
 }
 
@@ -108,23 +110,30 @@ void PrintAnswer(const replan::ChatResponse& response, bool with_schema) {
 
 REPLAN_COMMAND(Chat) {
   auto opts = std::make_shared<ChatOptions>();
-  auto* sub = app.add_subcommand("chat", "Send one prompt to a language model and print the answer and usage");
+  auto* sub = app.add_subcommand(
+      "chat", "Send one prompt to a language model and print the answer and usage");
   sub->add_option("--llm", opts->llm,
                   "model spec PROVIDER:MODEL[@BASE_URL][?key_env=VAR&...] (see docs/models.md)")
       ->required();
-  sub->add_option("--image", opts->images, "image file (PNG, JPEG, GIF, WebP) to attach; repeatable")
+  sub->add_option("--image", opts->images,
+                  "image file (PNG, JPEG, GIF, WebP) to attach; repeatable")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   sub->add_option("--system", opts->system, "system prompt");
-  sub->add_option("--json-schema", opts->json_schema_file, "ask for JSON following the schema in this file");
-  sub->add_option("--schema-name", opts->schema_name, "schema name sent to the server (default: file name)");
+  sub->add_option("--json-schema", opts->json_schema_file,
+                  "ask for JSON following the schema in this file");
+  sub->add_option("--schema-name", opts->schema_name,
+                  "schema name sent to the server (default: file name)");
   sub->add_option("--cache", opts->cache, "off|read-write|replay")->capture_default_str();
-  sub->add_option("--cache-dir", opts->cache_dir, "directory of cache files")->capture_default_str();
+  sub->add_option("--cache-dir", opts->cache_dir, "directory of cache files")
+      ->capture_default_str();
   sub->add_option("--prices", opts->prices_file, "price table (YAML) to report the cost");
-  sub->add_option("--temperature", opts->temperature, "sampling temperature")->capture_default_str();
+  sub->add_option("--temperature", opts->temperature, "sampling temperature")
+      ->capture_default_str();
   sub->add_option("--seed", opts->seed, "sampling seed")->capture_default_str();
   sub->add_option("--max-tokens", opts->max_tokens, "answer length limit")->capture_default_str();
-  sub->add_option("--deadline", opts->deadline_s, "total seconds for the call incl. retries (0 = none)")
+  sub->add_option("--deadline", opts->deadline_s,
+                  "total seconds for the call incl. retries (0 = none)")
       ->capture_default_str();
   sub->add_option("--parallel", opts->parallel, "send the prompt this many times at once")
       ->capture_default_str();
@@ -135,14 +144,16 @@ REPLAN_COMMAND(Chat) {
     options.cache_dir = opts->cache_dir;
     options.ledger = std::make_shared<replan::UsageLedger>();
     if (!opts->prices_file.empty()) {
-      options.prices = std::make_shared<replan::PriceTable>(replan::PriceTable::Load(opts->prices_file));
+      options.prices =
+          std::make_shared<replan::PriceTable>(replan::PriceTable::Load(opts->prices_file));
     }
     auto print_mutex = std::make_shared<std::mutex>();
     options.observer = [print_mutex](const replan::AttemptRecord& r) {
       if (r.error.empty()) return;
       std::lock_guard<std::mutex> lock(*print_mutex);
-      std::cerr << fmt::format("attempt {}: {}{}\n", r.attempt, r.error,
-                               r.wait_s > 0 ? fmt::format(" (retrying in {:.2f} s)", r.wait_s) : "");
+      std::cerr << fmt::format(
+          "attempt {}: {}{}\n", r.attempt, r.error,
+          r.wait_s > 0 ? fmt::format(" (retrying in {:.2f} s)", r.wait_s) : "");
     };
     auto model = replan::MakeChatModel(opts->llm, options);
     replan::ChatRequest request = BuildRequest(*opts);

@@ -27,10 +27,12 @@ PriceTable PriceTable::Load(const std::string& path) {
                                   path, name));
     }
     try {
-      table.Set(name, Price{node["input_usd_per_mtok"].as<double>(), node["output_usd_per_mtok"].as<double>()});
+      table.Set(name, Price{node["input_usd_per_mtok"].as<double>(),
+                            node["output_usd_per_mtok"].as<double>()});
     } catch (const YAML::Exception&) {
-      throw ChatError(ChatErrorKind::kConfig,
-                      fmt::format("price table {}: entry '{}' has a price that is not a number", path, name));
+      throw ChatError(
+          ChatErrorKind::kConfig,
+          fmt::format("price table {}: entry '{}' has a price that is not a number", path, name));
     }
   }
   return table;
@@ -42,7 +44,8 @@ std::optional<Price> PriceTable::Find(const std::string& model_name) const {
   if (auto it = prices_.find(model_name); it != prices_.end()) return it->second;
   size_t colon = model_name.find(':');
   if (colon != std::string::npos) {
-    if (auto it = prices_.find(model_name.substr(colon + 1)); it != prices_.end()) return it->second;
+    if (auto it = prices_.find(model_name.substr(colon + 1)); it != prices_.end())
+      return it->second;
   }
   return std::nullopt;
 }
@@ -51,7 +54,8 @@ std::optional<double> PriceTable::CostUsd(const std::string& model_name, int64_t
                                           int64_t output_tokens) const {
   auto price = Find(model_name);
   if (!price) return std::nullopt;
-  return (input_tokens * price->input_usd_per_mtok + output_tokens * price->output_usd_per_mtok) / 1e6;
+  return (input_tokens * price->input_usd_per_mtok + output_tokens * price->output_usd_per_mtok) /
+         1e6;
 }
 
 void UsageLedger::Record(const Usage& usage) {
@@ -90,12 +94,13 @@ std::string FormatUsage(const Usage& usage) {
 }
 
 std::string FormatTotals(const UsageTotals& t) {
-  std::string cost = t.cost_complete ? fmt::format("${:.6f}", t.cost_usd)
+  std::string cost = t.cost_complete  ? fmt::format("${:.6f}", t.cost_usd)
                      : t.cost_usd > 0 ? fmt::format("${:.6f} (some calls unpriced)", t.cost_usd)
                                       : "cost unknown";
-  return fmt::format("{} calls ({} cache hits, {} failed), in {} tok, out {} tok, {} retries, {:.2f} s, {}",
-                     t.calls, t.cache_hits, t.failures, t.input_tokens, t.output_tokens, t.retries,
-                     t.latency_s, cost);
+  return fmt::format(
+      "{} calls ({} cache hits, {} failed), in {} tok, out {} tok, {} retries, {:.2f} s, {}",
+      t.calls, t.cache_hits, t.failures, t.input_tokens, t.output_tokens, t.retries, t.latency_s,
+      cost);
 }
 
 MeteredChatModel::MeteredChatModel(std::unique_ptr<ChatModel> inner,

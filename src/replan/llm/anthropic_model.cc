@@ -27,7 +27,8 @@ FinishReason FromStopReason(const std::string& stop_reason, const std::string& m
   if (stop_reason == "end_turn" || stop_reason == "stop_sequence") return FinishReason::kStop;
   if (stop_reason == "max_tokens") return FinishReason::kLength;
   if (stop_reason == "refusal") return FinishReason::kRefusal;
-  if (stop_reason == "tool_use") return mode == "tool" ? FinishReason::kStop : FinishReason::kToolCalls;
+  if (stop_reason == "tool_use")
+    return mode == "tool" ? FinishReason::kStop : FinishReason::kToolCalls;
   return FinishReason::kOther;
 }
 
@@ -42,14 +43,16 @@ std::string AnthropicChatModel::Endpoint() const {
   return base + (has_v1 ? "/messages" : "/v1/messages");
 }
 
-std::vector<std::pair<std::string, std::string>> AnthropicChatModel::Headers(const std::string&) const {
+std::vector<std::pair<std::string, std::string>> AnthropicChatModel::Headers(
+    const std::string&) const {
   std::vector<std::pair<std::string, std::string>> headers = {{"content-type", "application/json"},
                                                               {"anthropic-version", kApiVersion}};
   if (!config_.api_key.empty()) headers.emplace_back("x-api-key", config_.api_key);
   return headers;
 }
 
-nlohmann::json AnthropicChatModel::BuildBody(const ChatRequest& request, const std::string& mode) const {
+nlohmann::json AnthropicChatModel::BuildBody(const ChatRequest& request,
+                                             const std::string& mode) const {
   nlohmann::json messages = nlohmann::json::array();
   for (const auto& message : request.messages) {
     messages.push_back({{"role", message.role == ChatMessage::Role::kUser ? "user" : "assistant"},
@@ -64,7 +67,8 @@ nlohmann::json AnthropicChatModel::BuildBody(const ChatRequest& request, const s
   std::string system = SystemFor(request, mode);
   if (!system.empty()) body["system"] = system;
   if (request.json_schema && mode == "output_config") {
-    body["output_config"] = {{"format", {{"type", "json_schema"}, {"schema", request.json_schema->schema}}}};
+    body["output_config"] = {
+        {"format", {{"type", "json_schema"}, {"schema", request.json_schema->schema}}}};
   } else if (request.json_schema && mode == "tool") {
     body["tools"] = nlohmann::json::array({{{"name", request.json_schema->name},
                                             {"description", "Report the answer."},
@@ -79,7 +83,8 @@ void AnthropicChatModel::ParseBody(const nlohmann::json& body, const std::string
   std::string raw = body.dump();
   if (!body.is_object()) throw Malformed("not a JSON object", raw);
   if (body.value("type", std::string()) == "error") throw Malformed("it carries an error", raw);
-  if (!body.contains("content") || !body["content"].is_array()) throw Malformed("no content array", raw);
+  if (!body.contains("content") || !body["content"].is_array())
+    throw Malformed("no content array", raw);
   std::string tool_input;
   for (const auto& block : body["content"]) {
     if (!block.is_object()) continue;
@@ -91,8 +96,9 @@ void AnthropicChatModel::ParseBody(const nlohmann::json& body, const std::string
     }
   }
   if (mode == "tool" && !tool_input.empty()) response->text = tool_input;
-  std::string stop_reason =
-      body.contains("stop_reason") && body["stop_reason"].is_string() ? body["stop_reason"].get<std::string>() : "";
+  std::string stop_reason = body.contains("stop_reason") && body["stop_reason"].is_string()
+                                ? body["stop_reason"].get<std::string>()
+                                : "";
   response->finish_reason = FromStopReason(stop_reason, mode);
   if (response->finish_reason == FinishReason::kRefusal) response->refusal = response->text;
   if (body.contains("model") && body["model"].is_string()) response->model = body["model"];

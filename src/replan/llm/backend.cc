@@ -15,7 +15,8 @@ using Clock = std::chrono::steady_clock;
 // A server that does not understand a response_format answers 400 (llama.cpp, older vLLM)
 // or 422 (some gateways).
 bool RejectsMode(const ChatError& e) {
-  return e.kind() == ChatErrorKind::kBadRequest && (e.http_status() == 400 || e.http_status() == 422);
+  return e.kind() == ChatErrorKind::kBadRequest &&
+         (e.http_status() == 400 || e.http_status() == 422);
 }
 
 }  // namespace
@@ -113,8 +114,9 @@ ChatResponse HttpChatModel::Complete(const ChatRequest& request) {
 
     if (request.json_schema) {
       if (response.finish_reason == FinishReason::kLength) {
-        response.json_error = "the answer was cut off at max_tokens (finish_reason length), so its "
-                              "JSON is incomplete";
+        response.json_error =
+            "the answer was cut off at max_tokens (finish_reason length), so its "
+            "JSON is incomplete";
       } else if (response.finish_reason == FinishReason::kRefusal) {
         response.json_error = "the model refused: " + response.refusal;
       } else if (response.finish_reason == FinishReason::kContentFilter) {

@@ -2,9 +2,8 @@
 // the structured-output fallback chain and the reading of answers.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <atomic>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,13 +17,13 @@ namespace replan {
 
 // Everything a backend needs besides the request.
 struct BackendConfig {
-  ModelSpec spec;                  // Parsed model spec.
-  std::string api_key;             // Secret; empty when the server needs none.
-  std::string key_env;             // Variable the key came from, for messages ("" if none).
-  double connect_timeout_s = 10.0; // Connect timeout per attempt.
-  double timeout_s = 120.0;        // Total timeout per attempt.
-  RetryPolicy retry;               // Retry counts and delays.
-  AttemptObserver observer;        // Sees every attempt (optional).
+  ModelSpec spec;                   // Parsed model spec.
+  std::string api_key;              // Secret; empty when the server needs none.
+  std::string key_env;              // Variable the key came from, for messages ("" if none).
+  double connect_timeout_s = 10.0;  // Connect timeout per attempt.
+  double timeout_s = 120.0;         // Total timeout per attempt.
+  RetryPolicy retry;                // Retry counts and delays.
+  AttemptObserver observer;         // Sees every attempt (optional).
 };
 
 // A ChatModel over HTTP. Subclasses say how to write the body and read the answer for each
@@ -43,7 +42,8 @@ class HttpChatModel : public ChatModel {
   // The URL requests are posted to.
   virtual std::string Endpoint() const = 0;
   // The HTTP headers for `mode` (the key among them).
-  virtual std::vector<std::pair<std::string, std::string>> Headers(const std::string& mode) const = 0;
+  virtual std::vector<std::pair<std::string, std::string>> Headers(
+      const std::string& mode) const = 0;
   // The JSON body for `request` asking for structured output by `mode` ("none" without schema).
   virtual nlohmann::json BuildBody(const ChatRequest& request, const std::string& mode) const = 0;
   // Reads text, finish reason, refusal, model and token counts from a 2xx body; throws

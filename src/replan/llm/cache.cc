@@ -75,9 +75,12 @@ CacheMode ParseCacheMode(const std::string& text) {
 
 const char* CacheModeName(CacheMode mode) {
   switch (mode) {
-    case CacheMode::kOff: return "off";
-    case CacheMode::kReadWrite: return "read-write";
-    case CacheMode::kReplay: return "replay";
+    case CacheMode::kOff:
+      return "off";
+    case CacheMode::kReadWrite:
+      return "read-write";
+    case CacheMode::kReplay:
+      return "replay";
   }
   return "off";
 }
@@ -134,8 +137,9 @@ std::optional<ChatResponse> ResponseCache::Load(const std::string& key) const {
   buffer << in.rdbuf();
   nlohmann::json j = nlohmann::json::parse(buffer.str(), nullptr, false);
   if (j.is_discarded() || !j.contains("response")) {
-    throw ChatError(ChatErrorKind::kConfig,
-                    "cache file " + PathFor(key) + " is not valid JSON with a \"response\"; delete it");
+    throw ChatError(
+        ChatErrorKind::kConfig,
+        "cache file " + PathFor(key) + " is not valid JSON with a \"response\"; delete it");
   }
   return ResponseFromJson(j["response"]);
 }
@@ -149,8 +153,8 @@ void ResponseCache::Store(const std::string& key, const nlohmann::json& request_
                       {"request", request_description},
                       {"response", ResponseToJson(response)}};
   std::string final_path = PathFor(key);
-  std::string temp_path = fmt::format("{}.tmp{}", final_path,
-                                      std::hash<std::thread::id>{}(std::this_thread::get_id()));
+  std::string temp_path =
+      fmt::format("{}.tmp{}", final_path, std::hash<std::thread::id>{}(std::this_thread::get_id()));
   {
     std::ofstream out(temp_path);
     if (!out) {
@@ -179,11 +183,12 @@ ChatResponse CachingChatModel::Complete(const ChatRequest& request) {
     return *cached;
   }
   if (mode_ == CacheMode::kReplay) {
-    throw ChatError(ChatErrorKind::kReplayMiss,
-                    fmt::format("replay: no cached answer for request {}{} to {} (last text: \"{}\"); "
-                                "expected the file {}; record it with --cache read-write",
-                                request.tag.empty() ? "" : "[" + request.tag + "] ", key.substr(0, 16),
-                                inner_->Name(), Excerpt(request), cache_.PathFor(key)));
+    throw ChatError(
+        ChatErrorKind::kReplayMiss,
+        fmt::format("replay: no cached answer for request {}{} to {} (last text: \"{}\"); "
+                    "expected the file {}; record it with --cache read-write",
+                    request.tag.empty() ? "" : "[" + request.tag + "] ", key.substr(0, 16),
+                    inner_->Name(), Excerpt(request), cache_.PathFor(key)));
   }
   ChatResponse response = inner_->Complete(request);
   cache_.Store(key, DescribeRequest(inner_->Name(), request), response);

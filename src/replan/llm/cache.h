@@ -1,9 +1,8 @@
 // A response cache keyed by a hash of the full request, stored as readable JSON files.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 

@@ -26,8 +26,8 @@ ChatMessage ChatMessage::User(std::string text) {
 }
 
 ChatMessage ChatMessage::UserWithImage(std::string text, std::string png_bytes) {
-  return ChatMessage{Role::kUser,
-                     {ContentPart::Text(std::move(text)), ContentPart::Image(std::move(png_bytes))}};
+  return ChatMessage{
+      Role::kUser, {ContentPart::Text(std::move(text)), ContentPart::Image(std::move(png_bytes))}};
 }
 
 ChatMessage ChatMessage::Assistant(std::string text) {
@@ -36,12 +36,18 @@ ChatMessage ChatMessage::Assistant(std::string text) {
 
 const char* FinishReasonName(FinishReason reason) {
   switch (reason) {
-    case FinishReason::kStop: return "stop";
-    case FinishReason::kLength: return "length";
-    case FinishReason::kContentFilter: return "content_filter";
-    case FinishReason::kRefusal: return "refusal";
-    case FinishReason::kToolCalls: return "tool_calls";
-    case FinishReason::kOther: return "other";
+    case FinishReason::kStop:
+      return "stop";
+    case FinishReason::kLength:
+      return "length";
+    case FinishReason::kContentFilter:
+      return "content_filter";
+    case FinishReason::kRefusal:
+      return "refusal";
+    case FinishReason::kToolCalls:
+      return "tool_calls";
+    case FinishReason::kOther:
+      return "other";
   }
   return "other";
 }
@@ -54,24 +60,34 @@ FinishReason FinishReasonFromName(const std::string& name) {
   return FinishReason::kOther;
 }
 
-bool ChatResponse::Ok() const {
-  return finish_reason == FinishReason::kStop && json_error.empty();
-}
+bool ChatResponse::Ok() const { return finish_reason == FinishReason::kStop && json_error.empty(); }
 
 const char* ChatErrorKindName(ChatErrorKind kind) {
   switch (kind) {
-    case ChatErrorKind::kConfig: return "config";
-    case ChatErrorKind::kAuthentication: return "authentication";
-    case ChatErrorKind::kQuota: return "quota";
-    case ChatErrorKind::kBadRequest: return "bad_request";
-    case ChatErrorKind::kNotFound: return "not_found";
-    case ChatErrorKind::kRateLimited: return "rate_limited";
-    case ChatErrorKind::kServer: return "server";
-    case ChatErrorKind::kTimeout: return "timeout";
-    case ChatErrorKind::kConnection: return "connection";
-    case ChatErrorKind::kDeadline: return "deadline";
-    case ChatErrorKind::kMalformedResponse: return "malformed_response";
-    case ChatErrorKind::kReplayMiss: return "replay_miss";
+    case ChatErrorKind::kConfig:
+      return "config";
+    case ChatErrorKind::kAuthentication:
+      return "authentication";
+    case ChatErrorKind::kQuota:
+      return "quota";
+    case ChatErrorKind::kBadRequest:
+      return "bad_request";
+    case ChatErrorKind::kNotFound:
+      return "not_found";
+    case ChatErrorKind::kRateLimited:
+      return "rate_limited";
+    case ChatErrorKind::kServer:
+      return "server";
+    case ChatErrorKind::kTimeout:
+      return "timeout";
+    case ChatErrorKind::kConnection:
+      return "connection";
+    case ChatErrorKind::kDeadline:
+      return "deadline";
+    case ChatErrorKind::kMalformedResponse:
+      return "malformed_response";
+    case ChatErrorKind::kReplayMiss:
+      return "replay_miss";
   }
   return "unknown";
 }
@@ -94,7 +110,8 @@ std::vector<ChatOutcome> CompleteAll(ChatModel& model, const std::vector<ChatReq
       }
     }
   };
-  size_t threads = std::min<size_t>(requests.size(), static_cast<size_t>(std::max(1, max_in_flight)));
+  size_t threads =
+      std::min<size_t>(requests.size(), static_cast<size_t>(std::max(1, max_in_flight)));
   std::vector<std::thread> pool;
   for (size_t t = 0; t < threads; ++t) pool.emplace_back(worker);
   for (auto& t : pool) t.join();

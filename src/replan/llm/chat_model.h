@@ -1,10 +1,9 @@
 // The seam between the roles (planner, perceiver, verifier) and the language models they call.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <cstdint>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -51,15 +50,15 @@ struct JsonSchema {
 // Everything one call sends. Sampling parameters are always sent explicitly, because local
 // servers otherwise apply their own defaults (Ollama temperature 1.0, llama.cpp random seed).
 struct ChatRequest {
-  std::string system;                       // System prompt; empty = none.
-  std::vector<ChatMessage> messages;        // The conversation, oldest first.
-  double temperature = 0.0;                 // Sampling temperature.
-  double top_p = 1.0;                       // Nucleus sampling (OpenAI-compatible servers only).
-  int64_t seed = 1234;                      // Sampling seed (not sent to Anthropic, which has none).
-  int max_tokens = 1024;                    // Answer length limit in tokens.
-  std::optional<JsonSchema> json_schema;    // Ask for JSON following this schema.
-  double deadline_s = 0.0;                  // Wall time for the whole call incl. retries; 0 = none.
-  std::string tag;                          // Caller's label for logs and errors (e.g. "perceiver").
+  std::string system;                     // System prompt; empty = none.
+  std::vector<ChatMessage> messages;      // The conversation, oldest first.
+  double temperature = 0.0;               // Sampling temperature.
+  double top_p = 1.0;                     // Nucleus sampling (OpenAI-compatible servers only).
+  int64_t seed = 1234;                    // Sampling seed (not sent to Anthropic, which has none).
+  int max_tokens = 1024;                  // Answer length limit in tokens.
+  std::optional<JsonSchema> json_schema;  // Ask for JSON following this schema.
+  double deadline_s = 0.0;                // Wall time for the whole call incl. retries; 0 = none.
+  std::string tag;                        // Caller's label for logs and errors (e.g. "perceiver").
 };
 
 // Why the model stopped.
@@ -87,10 +86,10 @@ struct ChatResponse {
   std::optional<nlohmann::json> json;  // The parsed answer when a schema was asked and it parsed.
   std::string json_error;              // Why `json` is empty although a schema was asked.
   FinishReason finish_reason = FinishReason::kStop;
-  std::string refusal;                 // The model's refusal message, if it refused.
-  std::string model;                   // Model name the server reported.
-  std::string request_id;              // Server request id (x-request-id / request-id).
-  std::string structured_mode;         // How JSON was asked: json_schema, json_object, tool, ...
+  std::string refusal;          // The model's refusal message, if it refused.
+  std::string model;            // Model name the server reported.
+  std::string request_id;       // Server request id (x-request-id / request-id).
+  std::string structured_mode;  // How JSON was asked: json_schema, json_object, tool, ...
   Usage usage;
 
   // True when the model finished normally and, if a schema was asked, the JSON parsed.

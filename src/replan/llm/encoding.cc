@@ -125,7 +125,8 @@ std::array<uint8_t, 32> Sha256::Digest() {
     buffer_size_ = 0;
   }
   while (buffer_size_ < 56) buffer_[buffer_size_++] = 0;
-  for (int i = 7; i >= 0; --i) buffer_[buffer_size_++] = static_cast<uint8_t>(total_bits >> (8 * i));
+  for (int i = 7; i >= 0; --i)
+    buffer_[buffer_size_++] = static_cast<uint8_t>(total_bits >> (8 * i));
   Block(buffer_.data());
   std::array<uint8_t, 32> digest;
   for (int i = 0; i < 8; ++i) {

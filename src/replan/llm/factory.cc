@@ -15,21 +15,24 @@ double NumberOption(const ModelSpec& spec, const std::string& name, double fallb
   char* end = nullptr;
   double value = std::strtod(text.c_str(), &end);
   if (end == text.c_str() || *end != '\0' || value < 0) {
-    throw ChatError(ChatErrorKind::kConfig,
-                    fmt::format("{}: option {}={} is not a non-negative number", spec.Name(), name, text));
+    throw ChatError(
+        ChatErrorKind::kConfig,
+        fmt::format("{}: option {}={} is not a non-negative number", spec.Name(), name, text));
   }
   return value;
 }
 
 }  // namespace
 
-std::unique_ptr<ChatModel> MakeChatModel(const std::string& spec_text, const ChatModelOptions& options) {
+std::unique_ptr<ChatModel> MakeChatModel(const std::string& spec_text,
+                                         const ChatModelOptions& options) {
   BackendConfig config;
   config.spec = ParseModelSpec(spec_text);
   if (options.cache_mode != CacheMode::kReplay) {
     config.api_key = ResolveApiKey(config.spec, &config.key_env);
   }
-  config.connect_timeout_s = NumberOption(config.spec, "connect_timeout_s", options.connect_timeout_s);
+  config.connect_timeout_s =
+      NumberOption(config.spec, "connect_timeout_s", options.connect_timeout_s);
   config.timeout_s = NumberOption(config.spec, "timeout_s", options.timeout_s);
   config.retry = options.retry;
   config.retry.max_retries =
@@ -43,7 +46,8 @@ std::unique_ptr<ChatModel> MakeChatModel(const std::string& spec_text, const Cha
     model = std::make_unique<OpenAiChatModel>(std::move(config));
   }
   if (options.cache_mode != CacheMode::kOff) {
-    model = std::make_unique<CachingChatModel>(std::move(model), options.cache_mode, options.cache_dir);
+    model =
+        std::make_unique<CachingChatModel>(std::move(model), options.cache_mode, options.cache_dir);
   }
   if (options.prices || options.ledger) {
     model = std::make_unique<MeteredChatModel>(std::move(model), options.prices, options.ledger);

@@ -14,18 +14,19 @@ namespace replan {
 // How the model is wrapped. Spec options (timeout_s, connect_timeout_s, retries) override the
 // matching fields here.
 struct ChatModelOptions {
-  double connect_timeout_s = 10.0;              // Connect timeout per attempt.
-  double timeout_s = 120.0;                     // Total timeout per attempt.
-  RetryPolicy retry;                            // Retry counts and delays.
-  AttemptObserver observer;                     // Sees every HTTP attempt (e.g. the trace).
-  CacheMode cache_mode = CacheMode::kOff;       // off, read-write or replay.
-  std::string cache_dir = "llm-cache";          // Where cache files live.
-  std::shared_ptr<const PriceTable> prices;     // Optional: fills usage.cost_usd.
-  std::shared_ptr<UsageLedger> ledger;          // Optional: run totals.
+  double connect_timeout_s = 10.0;           // Connect timeout per attempt.
+  double timeout_s = 120.0;                  // Total timeout per attempt.
+  RetryPolicy retry;                         // Retry counts and delays.
+  AttemptObserver observer;                  // Sees every HTTP attempt (e.g. the trace).
+  CacheMode cache_mode = CacheMode::kOff;    // off, read-write or replay.
+  std::string cache_dir = "llm-cache";       // Where cache files live.
+  std::shared_ptr<const PriceTable> prices;  // Optional: fills usage.cost_usd.
+  std::shared_ptr<UsageLedger> ledger;       // Optional: run totals.
 };
 
 // A model for `spec` (see model_spec.h for the syntax). Reads the key from the environment;
 // in replay mode no key is needed. Throws ChatError(kConfig) on a bad spec or missing key.
-std::unique_ptr<ChatModel> MakeChatModel(const std::string& spec, const ChatModelOptions& options = {});
+std::unique_ptr<ChatModel> MakeChatModel(const std::string& spec,
+                                         const ChatModelOptions& options = {});
 
 }  // namespace replan

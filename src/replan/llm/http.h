@@ -20,11 +20,11 @@ struct HttpRequest {
 // What came back, or why nothing did.
 struct HttpResponse {
   enum class Transport { kOk, kTimeout, kConnection };
-  Transport transport = Transport::kOk;       // kOk when an HTTP status was received.
-  std::string transport_error;                // libcurl's description when not kOk.
-  int status = 0;                             // HTTP status code.
-  std::map<std::string, std::string> headers; // Lowercase names; last value wins.
-  std::string body;                           // Response body.
+  Transport transport = Transport::kOk;        // kOk when an HTTP status was received.
+  std::string transport_error;                 // libcurl's description when not kOk.
+  int status = 0;                              // HTTP status code.
+  std::map<std::string, std::string> headers;  // Lowercase names; last value wins.
+  std::string body;                            // Response body.
 
   // The value of header `lowercase_name`, or "" when absent.
   std::string Header(const std::string& lowercase_name) const;

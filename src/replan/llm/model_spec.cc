@@ -25,9 +25,8 @@ constexpr ProviderInfo kProviders[] = {
     {"llamacpp", Protocol::kOpenAi, "http://localhost:8080/v1"},
 };
 
-const std::vector<std::string> kOptionNames = {"key_env",  "timeout_s", "connect_timeout_s",
-                                               "retries",  "structured", "detail",
-                                               "tokens_field"};
+const std::vector<std::string> kOptionNames = {
+    "key_env", "timeout_s", "connect_timeout_s", "retries", "structured", "detail", "tokens_field"};
 
 std::string Host(const std::string& url) {
   size_t scheme = url.find("://");
@@ -39,10 +38,11 @@ std::string Host(const std::string& url) {
 }
 
 [[noreturn]] void Fail(const std::string& spec, const std::string& why) {
-  throw ChatError(ChatErrorKind::kConfig,
-                  fmt::format("model spec '{}': {}; the form is PROVIDER:MODEL[@BASE_URL][?key_env=VAR"
-                              "&timeout_s=S&retries=N&structured=MODE]",
-                              spec, why));
+  throw ChatError(
+      ChatErrorKind::kConfig,
+      fmt::format("model spec '{}': {}; the form is PROVIDER:MODEL[@BASE_URL][?key_env=VAR"
+                  "&timeout_s=S&retries=N&structured=MODE]",
+                  spec, why));
 }
 
 }  // namespace
@@ -69,8 +69,9 @@ ModelSpec ParseModelSpec(const std::string& text) {
   for (const auto& p : kProviders) {
     if (spec.provider == p.name) info = &p;
   }
-  if (info == nullptr) Fail(text, "unknown provider '" + spec.provider +
-                                      "' (known: openai, anthropic, ollama, vllm, llamacpp)");
+  if (info == nullptr)
+    Fail(text, "unknown provider '" + spec.provider +
+                   "' (known: openai, anthropic, ollama, vllm, llamacpp)");
   spec.protocol = info->protocol;
 
   std::string rest = text.substr(colon + 1);
@@ -80,10 +81,12 @@ ModelSpec ParseModelSpec(const std::string& text) {
     size_t begin = 0;
     while (begin <= query.size()) {
       size_t end = query.find('&', begin);
-      std::string pair = query.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+      std::string pair =
+          query.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
       if (!pair.empty()) {
         size_t eq = pair.find('=');
-        if (eq == std::string::npos || eq == 0) Fail(text, "option '" + pair + "' is not NAME=VALUE");
+        if (eq == std::string::npos || eq == 0)
+          Fail(text, "option '" + pair + "' is not NAME=VALUE");
         std::string name = pair.substr(0, eq);
         bool known = false;
         for (const auto& n : kOptionNames) known = known || n == name;
@@ -124,7 +127,8 @@ std::string ResolveApiKey(const ModelSpec& spec, std::string* key_env) {
     *key_env = named;
     return value;
   }
-  const char* default_env = spec.protocol == Protocol::kAnthropic ? "ANTHROPIC_API_KEY" : "OPENAI_API_KEY";
+  const char* default_env =
+      spec.protocol == Protocol::kAnthropic ? "ANTHROPIC_API_KEY" : "OPENAI_API_KEY";
   if (!spec.IsPublicApi()) {
     key_env->clear();
     return "";  // Local servers usually need no key; never send the public key elsewhere.

@@ -15,10 +15,10 @@ enum class Protocol { kOpenAi, kAnthropic };
 //   anthropic:claude-sonnet-4-5
 //   ollama:qwen2.5vl:7b            (openai protocol, http://localhost:11434/v1)
 struct ModelSpec {
-  std::string provider;                        // As written: openai, anthropic, ollama, vllm, llamacpp.
-  Protocol protocol = Protocol::kOpenAi;       // Wire protocol of the provider.
-  std::string model;                           // Model name sent to the server.
-  std::string base_url;                        // Resolved base URL, e.g. https://api.openai.com/v1.
+  std::string provider;                   // As written: openai, anthropic, ollama, vllm, llamacpp.
+  Protocol protocol = Protocol::kOpenAi;  // Wire protocol of the provider.
+  std::string model;                      // Model name sent to the server.
+  std::string base_url;                   // Resolved base URL, e.g. https://api.openai.com/v1.
   std::map<std::string, std::string> options;  // key_env, timeout_s, retries, structured, ...
 
   // "provider:model": the name used in logs, cache files and price tables.

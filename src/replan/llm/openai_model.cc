@@ -34,15 +34,19 @@ int64_t IntField(const nlohmann::json& j, const char* name) {
 OpenAiChatModel::OpenAiChatModel(BackendConfig config)
     : HttpChatModel(std::move(config), {"json_schema", "json_object", "text"}) {}
 
-std::string OpenAiChatModel::Endpoint() const { return config_.spec.base_url + "/chat/completions"; }
+std::string OpenAiChatModel::Endpoint() const {
+  return config_.spec.base_url + "/chat/completions";
+}
 
-std::vector<std::pair<std::string, std::string>> OpenAiChatModel::Headers(const std::string&) const {
+std::vector<std::pair<std::string, std::string>> OpenAiChatModel::Headers(
+    const std::string&) const {
   std::vector<std::pair<std::string, std::string>> headers = {{"Content-Type", "application/json"}};
   if (!config_.api_key.empty()) headers.emplace_back("Authorization", "Bearer " + config_.api_key);
   return headers;
 }
 
-nlohmann::json OpenAiChatModel::BuildBody(const ChatRequest& request, const std::string& mode) const {
+nlohmann::json OpenAiChatModel::BuildBody(const ChatRequest& request,
+                                          const std::string& mode) const {
   nlohmann::json messages = nlohmann::json::array();
   std::string system = SystemFor(request, mode);
   if (!system.empty()) messages.push_back({{"role", "system"}, {"content", system}});
@@ -51,12 +55,9 @@ nlohmann::json OpenAiChatModel::BuildBody(const ChatRequest& request, const std:
     messages.push_back({{"role", message.role == ChatMessage::Role::kUser ? "user" : "assistant"},
                         {"content", MessageContent(message, detail)}});
   }
-  nlohmann::json body = {{"model", config_.spec.model},
-                         {"messages", messages},
-                         {"temperature", request.temperature},
-                         {"top_p", request.top_p},
-                         {"seed", request.seed},
-                         {"stream", false}};
+  nlohmann::json body = {
+      {"model", config_.spec.model}, {"messages", messages}, {"temperature", request.temperature},
+      {"top_p", request.top_p},      {"seed", request.seed}, {"stream", false}};
   body[config_.spec.Option("tokens_field", "max_tokens")] = request.max_tokens;
   if (request.json_schema && mode == "json_schema") {
     body["response_format"] = {{"type", "json_schema"},

@@ -1,12 +1,12 @@
 #include "replan/llm/retry.h"
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <cmath>
 #include <ctime>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <thread>
 
@@ -147,7 +147,8 @@ std::optional<double> ServerRetryDelaySeconds(const HttpResponse& response, doub
     if (std::string s = response.Header("retry-after"); !s.empty()) {
       char* end = nullptr;
       double v = std::strtod(s.c_str(), &end);
-      delay_s = (end != s.c_str() && *end == '\0') ? std::optional<double>(v) : SecondsUntilHttpDate(s);
+      delay_s =
+          (end != s.c_str() && *end == '\0') ? std::optional<double>(v) : SecondsUntilHttpDate(s);
     }
   }
   if (delay_s && *delay_s >= 0.0 && *delay_s <= max_s) return delay_s;
@@ -157,7 +158,8 @@ std::optional<double> ServerRetryDelaySeconds(const HttpResponse& response, doub
 double RetryDelaySeconds(const HttpResponse& response, int retry_index, const RetryPolicy& policy,
                          double jitter01) {
   if (auto server = ServerRetryDelaySeconds(response, policy.max_retry_after_s)) return *server;
-  double backoff = std::min(policy.initial_backoff_s * std::pow(2.0, retry_index), policy.max_backoff_s);
+  double backoff =
+      std::min(policy.initial_backoff_s * std::pow(2.0, retry_index), policy.max_backoff_s);
   return backoff * (1.0 - 0.25 * jitter01);
 }
 
@@ -165,16 +167,18 @@ SendResult SendWithRetries(HttpRequest request, const SendContext& context) {
   static const Redactor kNoSecret;
   const Redactor& redactor = context.redactor != nullptr ? *context.redactor : kNoSecret;
   const double base_timeout_s = request.timeout_s;
-  std::string label = context.tag.empty() ? context.model : context.model + " [" + context.tag + "]";
+  std::string label =
+      context.tag.empty() ? context.model : context.model + " [" + context.tag + "]";
   for (int attempt = 1;; ++attempt) {
     bool cut_by_deadline = false;
     request.timeout_s = base_timeout_s;
     if (context.deadline) {
       double remaining_s = std::chrono::duration<double>(*context.deadline - Clock::now()).count();
       if (remaining_s <= 0.0) {
-        throw ChatError(ChatErrorKind::kDeadline,
-                        fmt::format("{}: the call's deadline passed before attempt {}", label, attempt),
-                        0, attempt - 1);
+        throw ChatError(
+            ChatErrorKind::kDeadline,
+            fmt::format("{}: the call's deadline passed before attempt {}", label, attempt), 0,
+            attempt - 1);
       }
       if (remaining_s < request.timeout_s) {
         request.timeout_s = remaining_s;
@@ -183,8 +187,9 @@ SendResult SendWithRetries(HttpRequest request, const SendContext& context) {
     }
     Clock::time_point start = Clock::now();
     HttpResponse response = HttpPost(request);
-    AttemptRecord record{context.model, context.tag, attempt, response.status, "ok",
-                         RequestId(response), SecondsSince(start), 0.0, ""};
+    AttemptRecord record{context.model,       context.tag, attempt,
+                         response.status,     "ok",        RequestId(response),
+                         SecondsSince(start), 0.0,         ""};
 
     ChatErrorKind kind;
     bool retryable;
@@ -192,17 +197,18 @@ SendResult SendWithRetries(HttpRequest request, const SendContext& context) {
     if (response.transport == HttpResponse::Transport::kTimeout) {
       kind = cut_by_deadline ? ChatErrorKind::kDeadline : ChatErrorKind::kTimeout;
       retryable = !cut_by_deadline;
-      what = cut_by_deadline ? fmt::format("no answer before the call's deadline ({:.1f} s)",
-                                           request.timeout_s)
-                             : fmt::format("no answer within {:.1f} s ({})", request.timeout_s,
-                                           response.transport_error);
+      what = cut_by_deadline
+                 ? fmt::format("no answer before the call's deadline ({:.1f} s)", request.timeout_s)
+                 : fmt::format("no answer within {:.1f} s ({})", request.timeout_s,
+                               response.transport_error);
     } else if (response.transport == HttpResponse::Transport::kConnection) {
       kind = ChatErrorKind::kConnection;
       retryable = true;
       what = fmt::format("could not reach {}: {}", request.url, response.transport_error);
     } else if (response.status >= 200 && response.status < 300) {
       spdlog::debug("{}: attempt {} HTTP {} in {:.2f} s{}", label, attempt, response.status,
-                    record.latency_s, record.request_id.empty() ? "" : ", request-id " + record.request_id);
+                    record.latency_s,
+                    record.request_id.empty() ? "" : ", request-id " + record.request_id);
       if (context.observer) context.observer(record);
       return SendResult{std::move(response), attempt};
     } else {
@@ -215,20 +221,22 @@ SendResult SendWithRetries(HttpRequest request, const SendContext& context) {
     what = redactor.Redact(what);
     record.outcome = response.transport == HttpResponse::Transport::kOk ? ChatErrorKindName(kind)
                      : response.transport == HttpResponse::Transport::kTimeout ? "timeout"
-                                                                                : "connection";
+                                                                               : "connection";
     record.error = what;
 
     bool may_retry = retryable && attempt <= context.policy.max_retries;
-    double wait_s = may_retry ? RetryDelaySeconds(response, attempt - 1, context.policy, Jitter01()) : 0;
+    double wait_s =
+        may_retry ? RetryDelaySeconds(response, attempt - 1, context.policy, Jitter01()) : 0;
     if (may_retry && context.deadline &&
         Clock::now() + std::chrono::duration<double>(wait_s) >= *context.deadline) {
       record.wait_s = 0;
       if (context.observer) context.observer(record);
-      throw ChatError(ChatErrorKind::kDeadline,
-                      fmt::format("{}: the call's deadline would pass while waiting {:.2f} s to retry "
-                                  "after attempt {} ({})",
-                                  label, wait_s, attempt, what),
-                      response.status, attempt);
+      throw ChatError(
+          ChatErrorKind::kDeadline,
+          fmt::format("{}: the call's deadline would pass while waiting {:.2f} s to retry "
+                      "after attempt {} ({})",
+                      label, wait_s, attempt, what),
+          response.status, attempt);
     }
     record.wait_s = may_retry ? wait_s : 0.0;
     if (context.observer) context.observer(record);

@@ -14,10 +14,10 @@ namespace replan {
 
 // How often and how long to retry.
 struct RetryPolicy {
-  int max_retries = 2;             // Retries after the first attempt (the SDKs' default).
-  double initial_backoff_s = 0.5;  // First backoff when the server names no delay.
-  double max_backoff_s = 8.0;      // Backoff cap.
-  double max_retry_after_s = 60.0; // Server delays above this are not trusted (backoff instead).
+  int max_retries = 2;              // Retries after the first attempt (the SDKs' default).
+  double initial_backoff_s = 0.5;   // First backoff when the server names no delay.
+  double max_backoff_s = 8.0;       // Backoff cap.
+  double max_retry_after_s = 60.0;  // Server delays above this are not trusted (backoff instead).
 };
 
 // One HTTP attempt, as logged and handed to an observer (e.g. the run trace).
@@ -39,9 +39,9 @@ using AttemptObserver = std::function<void(const AttemptRecord&)>;
 // What an error answer means.
 struct ErrorVerdict {
   ChatErrorKind kind = ChatErrorKind::kBadRequest;
-  bool retryable = false;   // True when another attempt may succeed.
-  std::string code;         // Provider error code or type (e.g. "insufficient_quota").
-  std::string message;      // Server's message (not yet redacted).
+  bool retryable = false;  // True when another attempt may succeed.
+  std::string code;        // Provider error code or type (e.g. "insufficient_quota").
+  std::string message;     // Server's message (not yet redacted).
 };
 
 // Classifies an HTTP answer with status >= 400 (OpenAI and Anthropic error bodies).
@@ -58,13 +58,13 @@ double RetryDelaySeconds(const HttpResponse& response, int retry_index, const Re
 
 // What SendWithRetries needs to know about the call.
 struct SendContext {
-  std::string model;                                        // For messages and records.
-  std::string tag;                                          // The request's tag.
-  std::string key_hint;                                     // "$OPENAI_API_KEY", or "" if no key.
-  RetryPolicy policy;                                       // Retry counts and delays.
+  std::string model;     // For messages and records.
+  std::string tag;       // The request's tag.
+  std::string key_hint;  // "$OPENAI_API_KEY", or "" if no key.
+  RetryPolicy policy;    // Retry counts and delays.
   std::optional<std::chrono::steady_clock::time_point> deadline;  // Total deadline of the call.
-  const Redactor* redactor = nullptr;                       // Cleans every message.
-  AttemptObserver observer;                                 // Optional.
+  const Redactor* redactor = nullptr;                             // Cleans every message.
+  AttemptObserver observer;                                       // Optional.
 };
 
 // The final 2xx answer and the number of attempts it took.

@@ -67,10 +67,12 @@ bool TypeMatches(const std::string& type, const nlohmann::json& v) {
   if (type == actual) return true;
   if (type == "number" && actual == "integer") return true;
   // 2.0 is an integer in JSON Schema.
-  return type == "integer" && v.is_number_float() && v.get<double>() == static_cast<int64_t>(v.get<double>());
+  return type == "integer" && v.is_number_float() &&
+         v.get<double>() == static_cast<int64_t>(v.get<double>());
 }
 
-std::string Validate(const nlohmann::json& schema, const nlohmann::json& v, const std::string& path) {
+std::string Validate(const nlohmann::json& schema, const nlohmann::json& v,
+                     const std::string& path) {
   if (!schema.is_object()) return "";
   if (schema.contains("type")) {
     const auto& type = schema["type"];
@@ -87,14 +89,17 @@ std::string Validate(const nlohmann::json& schema, const nlohmann::json& v, cons
   if (schema.contains("enum") && schema["enum"].is_array()) {
     bool found = false;
     for (const auto& option : schema["enum"]) found = found || option == v;
-    if (!found) return fmt::format("{}: {} is not one of {}", path, v.dump(), schema["enum"].dump());
+    if (!found)
+      return fmt::format("{}: {} is not one of {}", path, v.dump(), schema["enum"].dump());
   }
   if (v.is_number()) {
     if (schema.contains("minimum") && v.get<double>() < schema["minimum"].get<double>()) {
-      return fmt::format("{}: {} is below the minimum {}", path, v.dump(), schema["minimum"].dump());
+      return fmt::format("{}: {} is below the minimum {}", path, v.dump(),
+                         schema["minimum"].dump());
     }
     if (schema.contains("maximum") && v.get<double>() > schema["maximum"].get<double>()) {
-      return fmt::format("{}: {} is above the maximum {}", path, v.dump(), schema["maximum"].dump());
+      return fmt::format("{}: {} is above the maximum {}", path, v.dump(),
+                         schema["maximum"].dump());
     }
   }
   if (v.is_object()) {
@@ -106,8 +111,10 @@ std::string Validate(const nlohmann::json& schema, const nlohmann::json& v, cons
       }
     }
     const nlohmann::json* properties =
-        schema.contains("properties") && schema["properties"].is_object() ? &schema["properties"] : nullptr;
-    bool closed = schema.contains("additionalProperties") && schema["additionalProperties"] == false;
+        schema.contains("properties") && schema["properties"].is_object() ? &schema["properties"]
+                                                                          : nullptr;
+    bool closed =
+        schema.contains("additionalProperties") && schema["additionalProperties"] == false;
     for (const auto& [name, child] : v.items()) {
       if (properties != nullptr && properties->contains(name)) {
         std::string error = Validate((*properties)[name], child, path + "." + name);
@@ -119,10 +126,12 @@ std::string Validate(const nlohmann::json& schema, const nlohmann::json& v, cons
   }
   if (v.is_array()) {
     if (schema.contains("minItems") && v.size() < schema["minItems"].get<size_t>()) {
-      return fmt::format("{}: {} items, at least {} expected", path, v.size(), schema["minItems"].dump());
+      return fmt::format("{}: {} items, at least {} expected", path, v.size(),
+                         schema["minItems"].dump());
     }
     if (schema.contains("maxItems") && v.size() > schema["maxItems"].get<size_t>()) {
-      return fmt::format("{}: {} items, at most {} expected", path, v.size(), schema["maxItems"].dump());
+      return fmt::format("{}: {} items, at most {} expected", path, v.size(),
+                         schema["maxItems"].dump());
     }
     if (schema.contains("items")) {
       for (size_t i = 0; i < v.size(); ++i) {
@@ -139,7 +148,8 @@ std::string Validate(const nlohmann::json& schema, const nlohmann::json& v, cons
 std::optional<nlohmann::json> ExtractJson(const std::string& raw) {
   std::string text = StripThinking(raw);
   // 1. Fenced blocks, ```json first, then any ``` block.
-  for (size_t open = text.find("```"); open != std::string::npos; open = text.find("```", open + 3)) {
+  for (size_t open = text.find("```"); open != std::string::npos;
+       open = text.find("```", open + 3)) {
     size_t body = text.find('\n', open);
     if (body == std::string::npos) break;
     size_t close = text.find("```", body);
