@@ -19,6 +19,25 @@ bool RejectsMode(const ChatError& e) {
          (e.http_status() == 400 || e.http_status() == 422);
 }
 
+// Fills response->json, or json_error saying why the answer cannot be used as JSON.
+void CheckStructured(const nlohmann::json& schema, ChatResponse* response) {
+  switch (response->finish_reason) {
+    case FinishReason::kLength:
+      response->json_error =
+          "the answer was cut off at max_tokens (finish_reason length), so its JSON is incomplete";
+      return;
+    case FinishReason::kRefusal:
+      response->json_error = "the model refused: " +
+                             (response->refusal.empty() ? "(no reason given)" : response->refusal);
+      return;
+    case FinishReason::kContentFilter:
+      response->json_error = "the answer was stopped by the content filter";
+      return;
+    default:
+      response->json_error = ParseStructuredAnswer(response->text, schema, &response->json);
+  }
+}
+
 }  // namespace
 
 std::string TagPrefix(const ChatRequest& request) {
@@ -112,20 +131,7 @@ ChatResponse HttpChatModel::Complete(const ChatRequest& request) {
     response.structured_mode = request.json_schema ? mode : "";
     ParseBody(body, mode, &response);
 
-    if (request.json_schema) {
-      if (response.finish_reason == FinishReason::kLength) {
-        response.json_error =
-            "the answer was cut off at max_tokens (finish_reason length), so its "
-            "JSON is incomplete";
-      } else if (response.finish_reason == FinishReason::kRefusal) {
-        response.json_error = "the model refused: " + response.refusal;
-      } else if (response.finish_reason == FinishReason::kContentFilter) {
-        response.json_error = "the answer was stopped by the content filter";
-      } else {
-        response.json_error =
-            ParseStructuredAnswer(response.text, request.json_schema->schema, &response.json);
-      }
-    }
+    if (request.json_schema) CheckStructured(request.json_schema->schema, &response);
     response.usage.retries = attempts - 1;
     response.usage.latency_s = std::chrono::duration<double>(Clock::now() - start).count();
     return response;

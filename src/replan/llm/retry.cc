@@ -91,6 +91,58 @@ std::string Fix(ChatErrorKind kind, const std::string& key_hint) {
   }
 }
 
+// Why an attempt failed, as the retry loop needs it.
+struct Failure {
+  ChatErrorKind kind = ChatErrorKind::kConnection;
+  bool retryable = false;
+  std::string what;     // Not yet redacted.
+  std::string outcome;  // For the attempt record.
+};
+
+Failure JudgeFailure(const HttpResponse& response, const HttpRequest& request,
+                     bool cut_by_deadline) {
+  Failure f;
+  if (response.transport == HttpResponse::Transport::kTimeout) {
+    f.kind = cut_by_deadline ? ChatErrorKind::kDeadline : ChatErrorKind::kTimeout;
+    f.retryable = !cut_by_deadline;
+    f.outcome = "timeout";
+    f.what = cut_by_deadline
+                 ? fmt::format("no answer before the call's deadline ({:.1f} s)", request.timeout_s)
+                 : fmt::format("no answer within {:.1f} s ({})", request.timeout_s,
+                               response.transport_error);
+  } else if (response.transport == HttpResponse::Transport::kConnection) {
+    f.kind = ChatErrorKind::kConnection;
+    f.retryable = true;
+    f.outcome = "connection";
+    f.what = fmt::format("could not reach {}: {}", request.url, response.transport_error);
+  } else {
+    ErrorVerdict verdict = ClassifyHttpError(response);
+    f.kind = verdict.kind;
+    f.retryable = verdict.retryable;
+    f.outcome = ChatErrorKindName(verdict.kind);
+    f.what = fmt::format("HTTP {}{}: {}", response.status,
+                         verdict.code.empty() ? "" : " " + verdict.code, verdict.message);
+  }
+  return f;
+}
+
+// The timeout of the next attempt: `timeout_s`, cut to what remains of the deadline (then
+// `*cut` is set). Throws ChatError(kDeadline) when nothing remains.
+double AttemptTimeout(double timeout_s, const SendContext& context, const std::string& label,
+                      int attempt, bool* cut) {
+  *cut = false;
+  if (!context.deadline) return timeout_s;
+  double remaining_s = std::chrono::duration<double>(*context.deadline - Clock::now()).count();
+  if (remaining_s <= 0.0) {
+    throw ChatError(ChatErrorKind::kDeadline,
+                    fmt::format("{}: the call's deadline passed before attempt {}", label, attempt),
+                    0, attempt - 1);
+  }
+  if (remaining_s >= timeout_s) return timeout_s;
+  *cut = true;
+  return remaining_s;
+}
+
 }  // namespace
 
 ErrorVerdict ClassifyHttpError(const HttpResponse& response) {
@@ -171,58 +223,27 @@ SendResult SendWithRetries(HttpRequest request, const SendContext& context) {
       context.tag.empty() ? context.model : context.model + " [" + context.tag + "]";
   for (int attempt = 1;; ++attempt) {
     bool cut_by_deadline = false;
-    request.timeout_s = base_timeout_s;
-    if (context.deadline) {
-      double remaining_s = std::chrono::duration<double>(*context.deadline - Clock::now()).count();
-      if (remaining_s <= 0.0) {
-        throw ChatError(
-            ChatErrorKind::kDeadline,
-            fmt::format("{}: the call's deadline passed before attempt {}", label, attempt), 0,
-            attempt - 1);
-      }
-      if (remaining_s < request.timeout_s) {
-        request.timeout_s = remaining_s;
-        cut_by_deadline = true;
-      }
-    }
+    request.timeout_s = AttemptTimeout(base_timeout_s, context, label, attempt, &cut_by_deadline);
     Clock::time_point start = Clock::now();
     HttpResponse response = HttpPost(request);
     AttemptRecord record{context.model,       context.tag, attempt,
                          response.status,     "ok",        RequestId(response),
                          SecondsSince(start), 0.0,         ""};
 
-    ChatErrorKind kind;
-    bool retryable;
-    std::string what;
-    if (response.transport == HttpResponse::Transport::kTimeout) {
-      kind = cut_by_deadline ? ChatErrorKind::kDeadline : ChatErrorKind::kTimeout;
-      retryable = !cut_by_deadline;
-      what = cut_by_deadline
-                 ? fmt::format("no answer before the call's deadline ({:.1f} s)", request.timeout_s)
-                 : fmt::format("no answer within {:.1f} s ({})", request.timeout_s,
-                               response.transport_error);
-    } else if (response.transport == HttpResponse::Transport::kConnection) {
-      kind = ChatErrorKind::kConnection;
-      retryable = true;
-      what = fmt::format("could not reach {}: {}", request.url, response.transport_error);
-    } else if (response.status >= 200 && response.status < 300) {
+    if (response.transport == HttpResponse::Transport::kOk && response.status >= 200 &&
+        response.status < 300) {
       spdlog::debug("{}: attempt {} HTTP {} in {:.2f} s{}", label, attempt, response.status,
                     record.latency_s,
                     record.request_id.empty() ? "" : ", request-id " + record.request_id);
       if (context.observer) context.observer(record);
       return SendResult{std::move(response), attempt};
-    } else {
-      ErrorVerdict verdict = ClassifyHttpError(response);
-      kind = verdict.kind;
-      retryable = verdict.retryable;
-      what = fmt::format("HTTP {}{}: {}", response.status,
-                         verdict.code.empty() ? "" : " " + verdict.code, verdict.message);
     }
-    what = redactor.Redact(what);
-    record.outcome = response.transport == HttpResponse::Transport::kOk ? ChatErrorKindName(kind)
-                     : response.transport == HttpResponse::Transport::kTimeout ? "timeout"
-                                                                               : "connection";
+    Failure failure = JudgeFailure(response, request, cut_by_deadline);
+    ChatErrorKind kind = failure.kind;
+    std::string what = redactor.Redact(failure.what);
+    record.outcome = failure.outcome;
     record.error = what;
+    bool retryable = failure.retryable;
 
     bool may_retry = retryable && attempt <= context.policy.max_retries;
     double wait_s =
