@@ -46,6 +46,7 @@ struct Received {
 
 class FakeServer {
  public:
+  // Listens on a free port of 127.0.0.1 until destroyed.
   FakeServer() : start_(std::chrono::steady_clock::now()) {
     server_.new_task_queue = [] { return new httplib::ThreadPool(16); };
     server_.Post(".*",
@@ -56,6 +57,7 @@ class FakeServer {
     while (!server_.is_running()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
 
+  // Wakes delayed replies and stops the server.
   ~FakeServer() {
     {
       std::lock_guard<std::mutex> lock(mutex_);

@@ -27,6 +27,7 @@ class Sha256 {
   std::string HexDigest();
 
  private:
+  // Compresses one 64-byte block into the state.
   void Block(const uint8_t* block);
 
   std::array<uint32_t, 8> state_;
