@@ -138,7 +138,9 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
   // The last primary term keeps its weight (a door held open stays open).
   Cost retract;
   if (program_cost.primary_index() >= 0) {
-    retract.AddTerm(program_cost.terms()[program_cost.primary_index()]);
+    CostTerm hold = program_cost.terms()[program_cost.primary_index()];
+    hold.weight *= s.retract_hold_weight;
+    retract.AddTerm(hold);
   }
   CostTerm pose;
   pose.kind = TermKind::kMinimizeDistance;

@@ -27,7 +27,9 @@ struct MotionSettings {
   bool retract = true;                 // retract to a camera-clear pose afterwards
   int retract_steps = 120;             // control steps of the retract motion
   std::array<double, 3> retract_position = {0.25, 0.0, 0.72};  // m: palm target when retracting
-  double retract_weight = 4.0;         // weight of the retract pose term
+  double retract_weight = 1.0;         // weight of the retract pose term
+  double retract_hold_weight = 5.0;    // the last primary term's weight is scaled by this while
+                                       // retracting, so what was achieved is kept
 };
 
 enum class MotionReason { kConverged, kTimeout, kDiverged, kInvalidProgram };
