@@ -4,11 +4,14 @@
 #include <memory>
 #include <string>
 
+#include "replan/bench/task.h"
+#include "replan/bench/task_instance.h"
 #include "replan/cli/commands.h"
 #include "replan/common/error.h"
 #include "replan/sim/image.h"
 #include "replan/sim/renderer.h"
 #include "replan/sim/scene.h"
+#include "replan/sim/world.h"
 
 namespace {
 
@@ -20,6 +23,8 @@ struct RenderOptions {
   bool depth = false;
   bool segmentation = false;
   std::string output;
+  std::string task;   // a task id or file: render its initial state (its scene, its colours)
+  uint64_t seed = 0;  // the task's seed
 };
 
 // The scene's initial state: the arm at its home pose, positions computed.
@@ -32,10 +37,26 @@ mjData* InitialState(const replan::Scene& scene) {
 }
 
 int Run(const RenderOptions& opts) {
-  auto scene = replan::Scene::Load(opts.scene);
+  std::shared_ptr<const replan::Scene> scene;
+  std::unique_ptr<replan::World> world;  // with --task: the task's World at its initial state
+  std::unique_ptr<mjData, decltype(&mj_deleteData)> data(nullptr, &mj_deleteData);
+  const mjModel* model = nullptr;
+  if (!opts.task.empty()) {
+    const replan::Task task = replan::LoadTask(opts.task);
+    scene = task.scene;
+    world = std::make_unique<replan::World>(*scene);
+    replan::TaskInstance instance(task, *world);
+    instance.Reset(opts.seed);
+    model = world->model();  // the task's colours live in the World's model
+    data.reset(mj_copyData(nullptr, model, world->data()));
+    mj_forward(model, data.get());
+  } else {
+    scene = replan::Scene::Load(opts.scene);
+    data.reset(InitialState(*scene));
+    model = scene->model();
+  }
   const std::string camera = opts.camera.empty() ? scene->scene_camera() : opts.camera;
-  std::unique_ptr<mjData, decltype(&mj_deleteData)> data(InitialState(*scene), &mj_deleteData);
-  replan::Renderer renderer(scene->model(), opts.width, opts.height);
+  replan::Renderer renderer(model, opts.width, opts.height);
   std::string kind = "colour";
   if (opts.depth) {
     kind = "depth";
@@ -73,6 +94,8 @@ REPLAN_COMMAND(Render) {
                             "write object segmentation as colours and list the visible objects");
   depth->excludes(seg);
   sub->add_option("-o,--output", opts->output, "PNG file to write")->required();
-  // A --task option will set the task's initial state here before rendering.
+  auto* task = sub->add_option("--task", opts->task,
+                               "task id (t1 ... t8) or task file: render its initial state");
+  sub->add_option("--seed", opts->seed, "the task's seed")->capture_default_str()->needs(task);
   return [opts]() -> int { return Run(*opts); };
 }

@@ -1,0 +1,291 @@
+// Evaluation of parsed predicates, and the object boxes that on() and inside() measure.
+#include "replan/bench/predicate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "replan/bench/predicate_node.h"
+#include "replan/sim/image.h"
+#include "replan/sim/renderer.h"
+#include "replan/sim/world.h"
+
+namespace replan {
+namespace {
+
+using Node = Predicate::Node;
+
+// Half size along root-frame axis `i` of geom `g`, whose rotation in the root frame is `rel`.
+double GeomHalfAlong(const mjModel* m, int g, const double rel[9], int i, const double local_half[3]) {
+  const mjtNum* s = m->geom_size + 3 * g;
+  const double* row = rel + 3 * i;
+  switch (m->geom_type[g]) {
+    case mjGEOM_SPHERE:
+      return s[0];
+    case mjGEOM_CAPSULE:
+      return std::abs(row[2]) * s[1] + s[0];
+    case mjGEOM_CYLINDER:
+      return std::abs(row[2]) * s[1] + s[0] * std::sqrt(std::max(0.0, 1.0 - row[2] * row[2]));
+    default: {
+      double h = 0;
+      for (int j = 0; j < 3; ++j) h += std::abs(row[j]) * local_half[j];
+      return h;
+    }
+  }
+}
+
+// The local box of a geom (centre offset, half sizes); false for planes and empty meshes.
+bool GeomLocalBox(const mjModel* m, int g, double centre[3], double half[3]) {
+  const mjtNum* s = m->geom_size + 3 * g;
+  std::fill_n(centre, 3, 0.0);
+  switch (m->geom_type[g]) {
+    case mjGEOM_PLANE:
+    case mjGEOM_HFIELD:
+      return false;
+    case mjGEOM_MESH: {
+      const int mesh = m->geom_dataid[g];
+      if (mesh < 0 || m->mesh_vertnum[mesh] == 0) return false;
+      double lo[3], hi[3];
+      std::fill_n(lo, 3, std::numeric_limits<double>::infinity());
+      std::fill_n(hi, 3, -std::numeric_limits<double>::infinity());
+      const float* v = m->mesh_vert + 3 * m->mesh_vertadr[mesh];
+      for (int i = 0; i < m->mesh_vertnum[mesh]; ++i) {
+        for (int k = 0; k < 3; ++k) {
+          lo[k] = std::min<double>(lo[k], v[3 * i + k]);
+          hi[k] = std::max<double>(hi[k], v[3 * i + k]);
+        }
+      }
+      for (int k = 0; k < 3; ++k) {
+        centre[k] = 0.5 * (lo[k] + hi[k]);
+        half[k] = 0.5 * (hi[k] - lo[k]);
+      }
+      return true;
+    }
+    default:
+      std::copy_n(s, 3, half);
+      return true;
+  }
+}
+
+// `v` (world) expressed in the frame of body `body`.
+std::array<double, 3> ToBodyFrame(const mjData* d, int body, const double v[3]) {
+  const mjtNum* r = d->xmat + 9 * body;
+  const mjtNum* p = d->xpos + 3 * body;
+  std::array<double, 3> out{};
+  for (int i = 0; i < 3; ++i) {
+    for (int k = 0; k < 3; ++k) out[i] += r[3 * k + i] * (v[k] - p[k]);
+  }
+  return out;
+}
+
+bool Compare(double x, Node::Op op, double v) {
+  switch (op) {
+    case Node::Op::kLess:
+      return x < v;
+    case Node::Op::kLessEqual:
+      return x <= v;
+    case Node::Op::kGreater:
+      return x > v;
+    default:
+      return x >= v;
+  }
+}
+
+class Evaluator {
+ public:
+  Evaluator(const Scene* scene, const PredicateContext& ctx) : scene_(scene), ctx_(ctx) {}
+
+  bool Eval(const Node& n) {
+    switch (n.kind) {
+      case Node::Kind::kTrue:
+        return true;
+      case Node::Kind::kFalse:
+        return false;
+      case Node::Kind::kAnd:
+        return Eval(*n.left) && Eval(*n.right);
+      case Node::Kind::kOr:
+        return Eval(*n.left) || Eval(*n.right);
+      case Node::Kind::kNot:
+        return !Eval(*n.left);
+      case Node::Kind::kCompare:
+        return Compare(Quantity(n), n.op, n.value);
+      case Node::Kind::kOn:
+        return On(n);
+      case Node::Kind::kInside:
+        return Inside(n);
+      case Node::Kind::kVisible:
+        return Visible(n);
+      case Node::Kind::kSameColour:
+        return Colour(n.object_a) == Colour(n.object_b);
+    }
+    return false;
+  }
+
+ private:
+  double Quantity(const Node& n) const {
+    if (n.quantity == Node::Quantity::kDistance) {
+      auto a = scene_->PointPosition(ctx_.d, n.point_a);
+      auto b = scene_->PointPosition(ctx_.d, n.point_b);
+      return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+    }
+    const double q = ctx_.d->qpos[n.articulation->qpos_adr];
+    if (n.quantity == Node::Quantity::kJoint) return q;
+    return (q - n.articulation->closed) / (n.articulation->open - n.articulation->closed);
+  }
+
+  const SceneObject& Object(int i) const { return scene_->objects()[i]; }
+
+  bool On(const Node& n) const {
+    const SceneObject& a = Object(n.object_a);
+    const SceneObject& b = Object(n.object_b);
+    const auto ca = ObjectCentre(ctx_.d, a, n.box_a);
+    const auto cb = ObjectCentre(ctx_.d, b, n.box_b);
+    const double bottom_a = ca[2] - ObjectHalfHeight(ctx_.d, a, n.box_a);
+    const double top_b = cb[2] + ObjectHalfHeight(ctx_.d, b, n.box_b);
+    if (std::abs(bottom_a - top_b) > n.settings.on_gap_m) return false;
+    // a's centre over b's footprint, in b's frame.
+    const auto local = ToBodyFrame(ctx_.d, b.body_id, ca.data());
+    for (int i = 0; i < 2; ++i) {
+      if (std::abs(local[i] - n.box_b.centre[i]) > n.box_b.half[i]) return false;
+    }
+    return true;
+  }
+
+  bool Inside(const Node& n) const {
+    const SceneObject& a = Object(n.object_a);
+    const SceneObject& b = Object(n.object_b);
+    const auto ca = ObjectCentre(ctx_.d, a, n.box_a);
+    if (n.inside_site >= 0) {
+      const mjtNum* s = ctx_.d->site_xpos + 3 * n.inside_site;
+      return std::hypot(ca[0] - s[0], ca[1] - s[1], ca[2] - s[2]) <= n.settings.inside_part_m;
+    }
+    const auto local = ToBodyFrame(ctx_.d, b.body_id, ca.data());
+    for (int i = 0; i < 3; ++i) {
+      if (std::abs(local[i] - n.box_b.centre[i]) > n.box_b.half[i]) return false;
+    }
+    return true;
+  }
+
+  bool Visible(const Node& n) {
+    if (!ctx_.renderer) {
+      throw std::logic_error("visible(" + Object(n.object_a).name +
+                             ") needs a renderer, and none was given to Predicate::Evaluate");
+    }
+    if (!segmentation_) {
+      segmentation_ = std::make_unique<SegmentationImage>(ctx_.renderer->RenderSegmentation(
+          ctx_.d, scene_->scene_camera(), scene_->BodyObjectNames()));
+    }
+    for (const auto& obj : segmentation_->objects) {
+      if (obj.name == Object(n.object_a).name) return obj.pixels >= n.min_pixels;
+    }
+    return false;
+  }
+
+  const std::string& Colour(int object) const {
+    if (ctx_.colours && object < static_cast<int>(ctx_.colours->size())) {
+      return (*ctx_.colours)[object];
+    }
+    return Object(object).colour;
+  }
+
+  const Scene* scene_;  // null only for the constant predicates
+  const PredicateContext& ctx_;
+  std::unique_ptr<SegmentationImage> segmentation_;  // rendered once per evaluation
+};
+
+bool UsesKind(const Node* n, bool (*test)(const Node&)) {
+  if (!n) return false;
+  return test(*n) || UsesKind(n->left.get(), test) || UsesKind(n->right.get(), test);
+}
+
+}  // namespace
+
+ObjectBox ObjectBoxOf(const Scene& scene, int object) {
+  const mjModel* m = scene.model();
+  const SceneObject& obj = scene.objects()[object];
+  mjData* d = mj_makeData(m);
+  mj_kinematics(m, d);
+  std::vector<bool> in_object(m->nbody, false);
+  for (int b : obj.body_ids) in_object[b] = true;
+  const mjtNum* rr = d->xmat + 9 * obj.body_id;
+  const mjtNum* rp = d->xpos + 3 * obj.body_id;
+  double lo[3], hi[3];
+  std::fill_n(lo, 3, std::numeric_limits<double>::infinity());
+  std::fill_n(hi, 3, -std::numeric_limits<double>::infinity());
+  bool any = false;
+  for (int g = 0; g < m->ngeom; ++g) {
+    double c[3], h[3];
+    if (!in_object[m->geom_bodyid[g]] || !GeomLocalBox(m, g, c, h)) continue;
+    const mjtNum* gr = d->geom_xmat + 9 * g;
+    const mjtNum* gp = d->geom_xpos + 3 * g;
+    double rel[9], pos[3];
+    for (int i = 0; i < 3; ++i) {
+      pos[i] = 0;
+      for (int k = 0; k < 3; ++k) pos[i] += rr[3 * k + i] * (gp[k] - rp[k]);
+      for (int j = 0; j < 3; ++j) {
+        rel[3 * i + j] = 0;
+        for (int k = 0; k < 3; ++k) rel[3 * i + j] += rr[3 * k + i] * gr[3 * k + j];
+      }
+    }
+    for (int i = 0; i < 3; ++i) {
+      double centre = pos[i];
+      for (int j = 0; j < 3; ++j) centre += rel[3 * i + j] * c[j];
+      const double half = GeomHalfAlong(m, g, rel, i, h);
+      lo[i] = std::min(lo[i], centre - half);
+      hi[i] = std::max(hi[i], centre + half);
+    }
+    any = true;
+  }
+  mj_deleteData(d);
+  ObjectBox box;
+  if (any) {
+    for (int i = 0; i < 3; ++i) box.centre[i] = 0.5 * (lo[i] + hi[i]);
+  }
+  box.half = obj.half_extents;
+  return box;
+}
+
+std::array<double, 3> ObjectCentre(const mjData* d, const SceneObject& obj, const ObjectBox& box) {
+  const mjtNum* r = d->xmat + 9 * obj.body_id;
+  const mjtNum* p = d->xpos + 3 * obj.body_id;
+  std::array<double, 3> out{};
+  for (int i = 0; i < 3; ++i) {
+    out[i] = p[i];
+    for (int j = 0; j < 3; ++j) out[i] += r[3 * i + j] * box.centre[j];
+  }
+  return out;
+}
+
+double ObjectHalfHeight(const mjData* d, const SceneObject& obj, const ObjectBox& box) {
+  const mjtNum* r = d->xmat + 9 * obj.body_id;
+  return std::abs(r[6]) * box.half[0] + std::abs(r[7]) * box.half[1] + std::abs(r[8]) * box.half[2];
+}
+
+bool Predicate::Evaluate(const PredicateContext& ctx) const {
+  return Evaluator(scene_, ctx).Eval(*root_);
+}
+
+bool Predicate::Evaluate(const World& world, Renderer* renderer,
+                         const std::vector<std::string>* colours) const {
+  PredicateContext ctx;
+  ctx.m = world.model();
+  ctx.d = world.data();
+  ctx.renderer = renderer;
+  ctx.colours = colours;
+  return Evaluate(ctx);
+}
+
+bool Predicate::needs_renderer() const {
+  return UsesKind(root_.get(), [](const Node& n) { return n.kind == Node::Kind::kVisible; });
+}
+
+bool Predicate::needs_positions() const {
+  return UsesKind(root_.get(), [](const Node& n) {
+    return n.kind == Node::Kind::kOn || n.kind == Node::Kind::kInside ||
+           n.kind == Node::Kind::kVisible ||
+           (n.kind == Node::Kind::kCompare && n.quantity == Node::Quantity::kDistance);
+  });
+}
+
+}  // namespace replan

@@ -1,0 +1,480 @@
+// Reads task files. Every check throws an InputError "<file>:<line>: <field>: <what>", naming
+// the valid choices (closest scene names for unknown objects, the valid keys for unknown keys).
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "replan/bench/task.h"
+#include "replan/common/error.h"
+#include "replan/common/strings.h"
+
+namespace replan {
+namespace fs = std::filesystem;
+
+namespace {
+
+// The path shown in messages: relative to the source tree when inside it.
+std::string DisplayPath(const fs::path& path) {
+  std::error_code ec;
+  fs::path abs = fs::weakly_canonical(path, ec);
+  if (ec) return path.string();
+  fs::path root = fs::weakly_canonical(fs::path(REPLAN_SOURCE_DIR), ec);
+  if (!ec) {
+    fs::path rel = abs.lexically_relative(root);
+    if (!rel.empty() && *rel.begin() != "..") return rel.string();
+  }
+  return abs.string();
+}
+
+std::string Join(const std::string& field, const std::string& key) {
+  return field.empty() ? key : field + "." + key;
+}
+
+class TaskLoader {
+ public:
+  TaskLoader(const fs::path& file, std::shared_ptr<const Scene> scene)
+      : path_(file), file_(DisplayPath(file)), scene_(std::move(scene)) {}
+
+  Task Load() {
+    YAML::Node root = ParseYaml();
+    if (!root.IsMap()) {
+      Fail(root, "", "expected a map with keys id, scene, instruction, success, time_budget_s");
+    }
+    CheckKeys(root, "",
+              {"id", "scene", "instruction", "randomisation", "initial", "mechanisms", "success",
+               "time_budget_s", "settle_s"});
+    task_.file = file_;
+    task_.id = RequireString(root, "id", "").first;
+    task_.instruction = RequireString(root, "instruction", "").first;
+    LoadScene(root);
+    task_.time_budget_s = RequirePositive(root, "time_budget_s", "");
+    if (root["settle_s"].IsDefined()) {
+      task_.settle_s = Number(root["settle_s"], "settle_s");
+      if (task_.settle_s < 0) Fail(root["settle_s"], "settle_s", "must be >= 0");
+    }
+    LoadRandomisation(root["randomisation"]);
+    LoadInitial(root["initial"]);
+    LoadMechanisms(root["mechanisms"]);
+    auto [success, node] = RequireString(root, "success", "");
+    task_.success = ParsePredicate(success, node, "success");
+    return std::move(task_);
+  }
+
+ private:
+  [[noreturn]] void Fail(const YAML::Node& at, const std::string& field,
+                         const std::string& what) const {
+    throw InputError(fmt::format("{}:{}: {}{}", file_, at.Mark().line + 1,
+                                 field.empty() ? "" : field + ": ", what));
+  }
+
+  YAML::Node ParseYaml() const {
+    try {
+      return YAML::LoadFile(path_.string());
+    } catch (const YAML::ParserException& e) {
+      throw InputError(fmt::format("{}:{}: {}", file_, e.mark.line + 1, e.msg));
+    } catch (const YAML::Exception& e) {
+      throw InputError(fmt::format("{}: {}", file_, e.what()));
+    }
+  }
+
+  void CheckKeys(const YAML::Node& map, const std::string& field,
+                 const std::vector<std::string>& valid) const {
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      const std::string key = it->first.IsScalar() ? it->first.Scalar() : "?";
+      if (std::find(valid.begin(), valid.end(), key) != valid.end()) continue;
+      std::vector<std::string> close = ClosestNames(key, valid, 1);
+      std::string hint = !close.empty() && EditDistance(key, close[0]) <= 2
+                             ? fmt::format(" (did you mean '{}'?)", close[0])
+                             : "";
+      Fail(it->first, field,
+           fmt::format("unknown key '{}'{}; valid keys: {}", key, hint, JoinNames(valid)));
+    }
+  }
+
+  YAML::Node Require(const YAML::Node& map, const std::string& key, const std::string& field) const {
+    YAML::Node value = map[key];
+    if (!value.IsDefined() || value.IsNull()) {
+      Fail(map, field, fmt::format("missing required key '{}'", key));
+    }
+    return value;
+  }
+
+  std::pair<std::string, YAML::Node> RequireString(const YAML::Node& map, const std::string& key,
+                                                   const std::string& field) const {
+    YAML::Node value = Require(map, key, field);
+    if (!value.IsScalar() || value.Scalar().empty()) {
+      Fail(value, Join(field, key), "must be a non-empty string");
+    }
+    return {value.Scalar(), value};
+  }
+
+  double Number(const YAML::Node& value, const std::string& field) const {
+    double out = 0;
+    if (!value.IsScalar() || !YAML::convert<double>::decode(value, out) || !std::isfinite(out)) {
+      Fail(value, field,
+           fmt::format("must be a number, not '{}'", value.IsScalar() ? value.Scalar() : YAML::Dump(value)));
+    }
+    return out;
+  }
+
+  double RequirePositive(const YAML::Node& map, const std::string& key,
+                         const std::string& field) const {
+    YAML::Node value = Require(map, key, field);
+    const double v = Number(value, Join(field, key));
+    if (v <= 0) Fail(value, Join(field, key), fmt::format("must be > 0, not {}", v));
+    return v;
+  }
+
+  // A list of exactly `n` numbers.
+  std::vector<double> Numbers(const YAML::Node& value, const std::string& field, size_t n,
+                              const char* what) const {
+    if (!value.IsSequence() || value.size() != n) {
+      Fail(value, field, fmt::format("must be {}", what));
+    }
+    std::vector<double> out;
+    for (const YAML::Node& item : value) out.push_back(Number(item, field));
+    return out;
+  }
+
+  UniformRange Range(const YAML::Node& value, const std::string& field) const {
+    std::vector<double> v = Numbers(value, field, 2, "a range [lo, hi]");
+    if (v[0] > v[1]) Fail(value, field, fmt::format("range [{}, {}] has lo > hi", v[0], v[1]));
+    return {v[0], v[1]};
+  }
+
+  // A map that may be absent or empty.
+  YAML::Node OptionalMap(const YAML::Node& value, const std::string& field) const {
+    if (!value.IsDefined() || value.IsNull()) return YAML::Node(YAML::NodeType::Map);
+    if (!value.IsMap()) Fail(value, field, "must be a map");
+    return value;
+  }
+
+  void LoadScene(const YAML::Node& root) {
+    auto [name, node] = RequireString(root, "scene", "");
+    task_.scene = scene_;
+    if (scene_) {
+      if (scene_->name() != name) {
+        Fail(node, "scene", fmt::format("task is for scene '{}', but scene '{}' was given", name,
+                                        scene_->name()));
+      }
+      return;
+    }
+    try {
+      scene_ = Scene::Load(name);
+    } catch (const InputError& e) {
+      Fail(node, "scene", e.what());
+    }
+    task_.scene = scene_;
+  }
+
+  int ResolveObject(const YAML::Node& at, const std::string& name, const std::string& field,
+                    bool movable) const {
+    const auto& objects = scene_->objects();
+    std::vector<std::string> candidates;
+    for (size_t i = 0; i < objects.size(); ++i) {
+      if (objects[i].name == name) {
+        if (movable && !objects[i].movable) {
+          Fail(at, field,
+               fmt::format("object '{}' is fixed in scene '{}' (no free joint); movable objects: {}",
+                           name, scene_->name(), JoinNames(MovableNames())));
+        }
+        return static_cast<int>(i);
+      }
+    }
+    std::vector<std::string> close = ClosestNames(name, movable ? MovableNames() : scene_->ObjectNames());
+    Fail(at, field,
+         fmt::format("unknown object '{}' in scene '{}'; closest objects: {}", name, scene_->name(),
+                     close.empty() ? "(none)" : JoinNames(close)));
+  }
+
+  std::vector<std::string> MovableNames() const {
+    std::vector<std::string> names;
+    for (const auto& obj : scene_->objects()) {
+      if (obj.movable) names.push_back(obj.name);
+    }
+    return names;
+  }
+
+  const Articulation* ResolveArticulation(const YAML::Node& at, const std::string& name,
+                                          const std::string& field) const {
+    const Articulation* art = scene_->FindArticulation(name);
+    if (!art) {
+      std::vector<std::string> close = ClosestNames(name, scene_->ArticulationNames());
+      Fail(at, field,
+           fmt::format("unknown articulation '{}' in scene '{}'; closest articulations: {}", name,
+                       scene_->name(), close.empty() ? "(none)" : JoinNames(close)));
+    }
+    return art;
+  }
+
+  // Parses a predicate; errors name the field, the column and show the text with a caret.
+  Predicate ParsePredicate(const std::string& text, const YAML::Node& at, const std::string& field,
+                           bool may_render = true) const {
+    try {
+      Predicate p = Predicate::Parse(text, *scene_);
+      if (!may_render && p.needs_renderer()) {
+        Fail(at, field,
+             "visible() is only allowed in 'success': this predicate is checked without a camera");
+      }
+      return p;
+    } catch (const PredicateError& e) {
+      Fail(at, field,
+           fmt::format("column {}: {}\n    {}\n    {}^", e.column(), e.message(), text,
+                       std::string(static_cast<size_t>(e.column() - 1), ' ')));
+    }
+  }
+
+  void LoadRandomisation(const YAML::Node& value) {
+    const std::string field = "randomisation";
+    YAML::Node node = OptionalMap(value, field);
+    CheckKeys(node, field, {"objects", "colours"});
+    const std::string objects_field = Join(field, "objects");
+    YAML::Node objects = OptionalMap(node["objects"], objects_field);
+    for (auto it = objects.begin(); it != objects.end(); ++it) {
+      const std::string name = it->first.Scalar();
+      const std::string f = Join(objects_field, name);
+      ObjectRandomisation r;
+      r.object = ResolveObject(it->first, name, objects_field, true);
+      YAML::Node ranges = it->second;
+      if (!ranges.IsMap()) Fail(ranges, f, "must be a map with keys dx, dy, yaw");
+      CheckKeys(ranges, f, {"dx", "dy", "yaw"});
+      if (ranges["dx"].IsDefined()) r.dx_m = Range(ranges["dx"], Join(f, "dx"));
+      if (ranges["dy"].IsDefined()) r.dy_m = Range(ranges["dy"], Join(f, "dy"));
+      if (ranges["yaw"].IsDefined()) r.yaw_rad = Range(ranges["yaw"], Join(f, "yaw"));
+      task_.randomised.push_back(r);
+    }
+    const std::string colours_field = Join(field, "colours");
+    YAML::Node colours = OptionalMap(node["colours"], colours_field);
+    for (auto it = colours.begin(); it != colours.end(); ++it) {
+      const std::string name = it->first.Scalar();
+      const std::string f = Join(colours_field, name);
+      ColourChoice c;
+      c.object = ResolveObject(it->first, name, colours_field, false);
+      YAML::Node list = it->second;
+      if (!list.IsSequence() || list.size() == 0) Fail(list, f, "must be a non-empty list of colours");
+      for (const YAML::Node& item : list) {
+        const std::string colour = item.IsScalar() ? item.Scalar() : "";
+        const auto& valid = TaskColourNames();
+        if (std::find(valid.begin(), valid.end(), colour) == valid.end()) {
+          Fail(item, f, fmt::format("unknown colour '{}'; valid colours: {}", colour, JoinNames(valid)));
+        }
+        c.colours.push_back(colour);
+      }
+      CheckRecolourable(c, it->first, f);
+      task_.colours.push_back(c);
+    }
+  }
+
+  // The colour lives in the material `<object>_colour` or in the rgba of geoms without material.
+  void CheckRecolourable(ColourChoice& c, const YAML::Node& at, const std::string& field) const {
+    const mjModel* m = scene_->model();
+    const SceneObject& obj = scene_->objects()[c.object];
+    c.material = mj_name2id(m, mjOBJ_MATERIAL, (obj.name + "_colour").c_str());
+    if (c.material >= 0) return;
+    std::vector<bool> in_object(m->nbody, false);
+    for (int b : obj.body_ids) in_object[b] = true;
+    for (int g = 0; g < m->ngeom; ++g) {
+      if (in_object[m->geom_bodyid[g]] && m->geom_matid[g] >= 0) {
+        Fail(at, field,
+             fmt::format("object '{}' has geoms with materials; name its colour material '{}_colour' "
+                         "in the scene's MJCF so the task can recolour it",
+                         obj.name, obj.name));
+      }
+    }
+  }
+
+  void LoadInitial(const YAML::Node& value) {
+    const std::string field = "initial";
+    YAML::Node node = OptionalMap(value, field);
+    CheckKeys(node, field, {"objects", "joints"});
+    const std::string objects_field = Join(field, "objects");
+    YAML::Node objects = OptionalMap(node["objects"], objects_field);
+    for (auto it = objects.begin(); it != objects.end(); ++it) {
+      const std::string name = it->first.Scalar();
+      const std::string f = Join(objects_field, name);
+      Placement p;
+      p.object = ResolveObject(it->first, name, objects_field, true);
+      YAML::Node spec = it->second;
+      if (!spec.IsMap()) Fail(spec, f, "must be a map with keys pos, yaw, on, offset, when");
+      CheckKeys(spec, f, {"pos", "yaw", "on", "offset", "when"});
+      if (spec["pos"].IsDefined()) {
+        auto v = Numbers(spec["pos"], Join(f, "pos"), 3, "a position [x, y, z] in metres");
+        p.pos_m = std::array<double, 3>{v[0], v[1], v[2]};
+      }
+      if (spec["yaw"].IsDefined()) p.yaw_rad = Number(spec["yaw"], Join(f, "yaw"));
+      if (spec["on"].IsDefined()) {
+        YAML::Node on = spec["on"];
+        if (!on.IsScalar()) Fail(on, Join(f, "on"), "must be an object name");
+        p.on = ResolveObject(on, on.Scalar(), Join(f, "on"), false);
+        if (p.on == p.object) Fail(on, Join(f, "on"), fmt::format("'{}' cannot rest on itself", name));
+        if (p.pos_m) Fail(on, f, "give either 'pos' or 'on', not both");
+      }
+      if (spec["offset"].IsDefined()) {
+        if (p.on < 0) Fail(spec["offset"], Join(f, "offset"), "needs 'on'");
+        auto v = Numbers(spec["offset"], Join(f, "offset"), 2, "an offset [dx, dy] in metres");
+        p.offset_m = {v[0], v[1]};
+      }
+      if (spec["when"].IsDefined()) {
+        YAML::Node when = spec["when"];
+        if (!when.IsScalar()) Fail(when, Join(f, "when"), "must be a predicate");
+        p.when = ParsePredicate(when.Scalar(), when, Join(f, "when"), false);
+      }
+      task_.placements.push_back(std::move(p));
+    }
+    const std::string joints_field = Join(field, "joints");
+    YAML::Node joints = OptionalMap(node["joints"], joints_field);
+    for (auto it = joints.begin(); it != joints.end(); ++it) {
+      const std::string name = it->first.Scalar();
+      JointSetting s;
+      s.articulation = ResolveArticulation(it->first, name, joints_field);
+      s.value = Number(it->second, Join(joints_field, name));
+      const mjModel* m = scene_->model();
+      const int j = s.articulation->joint_id;
+      if (m->jnt_limited[j] &&
+          (s.value < m->jnt_range[2 * j] - 1e-9 || s.value > m->jnt_range[2 * j + 1] + 1e-9)) {
+        Fail(it->second, Join(joints_field, name),
+             fmt::format("value {} is outside the joint's range [{}, {}]", s.value,
+                         m->jnt_range[2 * j], m->jnt_range[2 * j + 1]));
+      }
+      task_.joints.push_back(s);
+    }
+  }
+
+  void LoadMechanisms(const YAML::Node& value) {
+    const std::string field = "mechanisms";
+    if (!value.IsDefined() || value.IsNull()) return;
+    if (!value.IsSequence()) Fail(value, field, "must be a list of mechanisms such as {lock: ..., unlocked_while: ...}");
+    for (size_t i = 0; i < value.size(); ++i) {
+      const YAML::Node item = value[i];
+      const std::string f = fmt::format("{}[{}]", field, i);
+      if (!item.IsMap()) Fail(item, f, "must be a map with keys lock, unlocked_while");
+      CheckKeys(item, f, {"lock", "unlocked_while"});
+      Lock lock;
+      YAML::Node joints = Require(item, "lock", f);
+      const std::string lf = Join(f, "lock");
+      if (joints.IsScalar()) {
+        lock.joints.push_back(ResolveArticulation(joints, joints.Scalar(), lf));
+      } else if (joints.IsSequence() && joints.size() > 0) {
+        for (const YAML::Node& j : joints) {
+          if (!j.IsScalar()) Fail(j, lf, "must be an articulation name");
+          lock.joints.push_back(ResolveArticulation(j, j.Scalar(), lf));
+        }
+      } else {
+        Fail(joints, lf, "must be an articulation name or a list of them");
+      }
+      auto [text, node] = RequireString(item, "unlocked_while", f);
+      lock.unlocked_while = ParsePredicate(text, node, Join(f, "unlocked_while"), false);
+      task_.locks.push_back(std::move(lock));
+    }
+  }
+
+  fs::path path_;
+  std::string file_;
+  std::shared_ptr<const Scene> scene_;
+  Task task_;
+};
+
+constexpr const char* kTaskExtensions[] = {".yaml", ".yml", ".json"};
+
+bool IsTaskFile(const fs::path& p) {
+  for (const char* ext : kTaskExtensions) {
+    if (p.extension() == ext) return true;
+  }
+  return false;
+}
+
+// "t10" sorts after "t9": compare the text before the number, then the number.
+bool IdLess(const fs::path& a, const fs::path& b) {
+  auto split = [](const std::string& s) {
+    size_t i = s.size();
+    while (i > 0 && std::isdigit(static_cast<unsigned char>(s[i - 1]))) --i;
+    long n = i < s.size() ? std::strtol(s.c_str() + i, nullptr, 10) : -1;
+    return std::pair{s.substr(0, i), n};
+  };
+  return split(a.stem().string()) < split(b.stem().string());
+}
+
+}  // namespace
+
+std::vector<fs::path> TaskDirs() {
+  std::vector<fs::path> dirs;
+  if (const char* env = std::getenv("REPLAN_TASKS"); env && *env) {
+    std::string list = env;
+    size_t start = 0;
+    while (start <= list.size()) {
+      size_t end = list.find(':', start);
+      if (end == std::string::npos) end = list.size();
+      if (end > start) dirs.emplace_back(list.substr(start, end - start));
+      start = end + 1;
+    }
+  }
+  dirs.emplace_back(fs::path(REPLAN_SOURCE_DIR) / "tasks" / "rc");
+  return dirs;
+}
+
+std::vector<fs::path> ListTaskFiles(const std::vector<fs::path>& dirs) {
+  std::vector<fs::path> files;
+  std::error_code ec;
+  for (const fs::path& dir : dirs) {
+    for (const auto& entry : fs::directory_iterator(dir, ec)) {
+      if (entry.is_regular_file(ec) && IsTaskFile(entry.path())) files.push_back(entry.path());
+    }
+  }
+  std::stable_sort(files.begin(), files.end(), IdLess);
+  return files;
+}
+
+fs::path ResolveTaskFile(const std::string& id_or_path) {
+  const fs::path given(id_or_path);
+  const bool bare = id_or_path.find('/') == std::string::npos && !IsTaskFile(given);
+  std::error_code ec;
+  if (!bare) {
+    if (fs::is_regular_file(given, ec)) return given;
+    throw InputError(fmt::format("{}: no such task file", id_or_path));
+  }
+  const std::vector<fs::path> dirs = TaskDirs();
+  std::vector<std::string> ids, searched;
+  for (const fs::path& dir : dirs) {
+    for (const char* ext : kTaskExtensions) {
+      fs::path file = dir / (id_or_path + ext);
+      if (fs::is_regular_file(file, ec)) return file;
+    }
+    searched.push_back(DisplayPath(dir));
+  }
+  for (const fs::path& file : ListTaskFiles(dirs)) ids.push_back(file.stem().string());
+  throw InputError(fmt::format("task '{}' not found in {}; known tasks: {}", id_or_path,
+                               JoinNames(searched), ids.empty() ? "(none)" : JoinNames(ids)));
+}
+
+Task LoadTask(const std::string& id_or_path) { return LoadTask(id_or_path, nullptr); }
+
+Task LoadTask(const std::string& id_or_path, std::shared_ptr<const Scene> scene) {
+  return TaskLoader(ResolveTaskFile(id_or_path), std::move(scene)).Load();
+}
+
+const std::vector<std::string>& TaskColourNames() {
+  static const std::vector<std::string> names = {"red",  "yellow", "green", "blue",  "orange",
+                                                 "purple", "white", "black", "grey", "brown"};
+  return names;
+}
+
+std::array<float, 4> TaskColourRgba(const std::string& name) {
+  static const std::array<float, 4> rgba[] = {
+      {0.85f, 0.10f, 0.10f, 1}, {0.95f, 0.85f, 0.10f, 1}, {0.15f, 0.70f, 0.20f, 1},
+      {0.10f, 0.30f, 0.85f, 1}, {0.95f, 0.50f, 0.10f, 1}, {0.55f, 0.20f, 0.70f, 1},
+      {0.92f, 0.92f, 0.92f, 1}, {0.08f, 0.08f, 0.08f, 1}, {0.50f, 0.50f, 0.50f, 1},
+      {0.55f, 0.35f, 0.18f, 1}};
+  const auto& names = TaskColourNames();
+  for (size_t i = 0; i < names.size(); ++i) {
+    if (names[i] == name) return rgba[i];
+  }
+  throw InputError(fmt::format("unknown colour '{}'; valid colours: {}", name, JoinNames(names)));
+}
+
+}  // namespace replan
