@@ -152,5 +152,47 @@ TEST_F(CabinetLock, ReleasingTheInstanceReleasesTheWorld) {
   EXPECT_GT(PushRightDoor(*world_, kOneSecond), 1.0);
 }
 
+// Drives an articulation towards open with a constant generalised force for `steps`.
+double PushOpen(World& world, const std::string& name, double effort, int steps) {
+  const Articulation* art = world.scene().FindArticulation(name);
+  const int dof = world.model()->jnt_dofadr[art->joint_id];
+  world.data()->qfrc_applied[dof] = art->open > art->closed ? effort : -effort;
+  world.Step(world.controller().CurrentAction(world.data()), steps);
+  world.data()->qfrc_applied[dof] = 0;
+  return world.data()->qpos[art->qpos_adr];
+}
+
+TEST(LeverCabinet, DoorsStayShutUntilTheLeverIsPulled) {
+  Task task = LoadTask("t5");
+  World world(*task.scene);
+  TaskInstance instance(task, world);
+  instance.Reset(1);
+  EXPECT_LT(std::abs(PushOpen(world, "wooden_cabinet_right_door", kOpeningTorque, kOneSecond)), 0.01);
+  EXPECT_LT(std::abs(PushOpen(world, "wooden_cabinet_left_door", kOpeningTorque, kOneSecond)), 0.01);
+  PushOpen(world, "red_lever", 3.0, kOneSecond);  // pull the lever; friction keeps it there
+  EXPECT_GE(world.data()->qpos[task.scene->FindArticulation("red_lever")->qpos_adr], 0.96);
+  EXPECT_GT(PushOpen(world, "wooden_cabinet_right_door", kOpeningTorque, kOneSecond), 1.0);
+}
+
+TEST(LongHorizon, SlideDoorOpensOnlyWithTheWeightOnTheSensor) {
+  Task task = LoadTask("t8");
+  World world(*task.scene);
+  TaskInstance instance(task, world);
+  instance.Reset(1);
+  constexpr double kSlideForce = 20.0;  // N
+  EXPECT_LT(std::abs(PushOpen(world, "slide_cabinet", kSlideForce, kOneSecond)), 0.01);
+  // Put the weight on the pad by hand.
+  const SceneObject* weight = task.scene->FindObject("weight");
+  const auto pad = task.scene->PointPosition(world.data(), *task.scene->FindPoint("green_sensor_pad_top"));
+  mjtNum* q = world.data()->qpos + weight->free_qpos_adr;
+  q[0] = pad[0];
+  q[1] = pad[1];
+  q[2] = pad[2] + weight->half_extents[2] + 0.002;
+  mju_zero(world.data()->qvel + world.model()->jnt_dofadr[world.model()->body_jntadr[weight->body_id]], 6);
+  mj_forward(world.model(), world.data());
+  world.Step(world.controller().CurrentAction(world.data()), 100);  // let it settle on the pad
+  EXPECT_GT(PushOpen(world, "slide_cabinet", kSlideForce, kOneSecond), 0.3);
+}
+
 }  // namespace
 }  // namespace replan

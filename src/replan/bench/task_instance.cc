@@ -27,6 +27,9 @@ void YawQuat(double yaw, mjtNum q[4]) {
   q[3] = std::sin(0.5 * yaw);
 }
 
+// Placed relative to another object, after that object has moved.
+bool Relative(const Placement& p) { return p.on >= 0 || p.at.has_value(); }
+
 // Yaw of a body's orientation about world z (its x axis projected on the floor).
 double YawOf(const mjData* d, int body) {
   const mjtNum* r = d->xmat + 9 * body;
@@ -183,10 +186,10 @@ void TaskInstance::Reset(uint64_t seed) {
   }
   auto placed_on = [&](int object) {
     return std::any_of(active.begin(), active.end(),
-                       [&](const Placement* p) { return p->object == object && p->on >= 0; });
+                       [&](const Placement* p) { return p->object == object && Relative(*p); });
   };
   for (const Placement* p : active) {
-    if (p->on >= 0) continue;
+    if (Relative(*p)) continue;
     const int adr = scene.objects()[p->object].free_qpos_adr;
     if (p->pos_m) std::copy(p->pos_m->begin(), p->pos_m->end(), d->qpos + adr);
     if (p->yaw_rad) YawQuat(*p->yaw_rad, d->qpos + adr + 3);
@@ -205,8 +208,8 @@ void TaskInstance::Reset(uint64_t seed) {
     if (!placed_on(task_.randomised[i].object)) add_offset(i);
   }
   for (const Placement* p : active) {
-    if (p->on < 0) continue;
-    PlaceOn(*p);
+    if (!Relative(*p)) continue;
+    PlaceRelative(*p);
     for (size_t i = 0; i < task_.randomised.size(); ++i) {
       if (task_.randomised[i].object == p->object) add_offset(i);
     }
@@ -244,27 +247,33 @@ void TaskInstance::ApplyColours(const std::vector<size_t>& choice) {
   }
 }
 
-void TaskInstance::PlaceOn(const Placement& p) {
+void TaskInstance::PlaceRelative(const Placement& p) {
   const mjModel* m = world_.model();
   mjData* d = world_.data();
   const Scene& scene = *task_.scene;
   mj_kinematics(m, d);
   const SceneObject& a = scene.objects()[p.object];
-  const SceneObject& b = scene.objects()[p.on];
   const ObjectBox& box_a = boxes_[p.object];
-  const ObjectBox& box_b = boxes_[p.on];
-  const auto cb = ObjectCentre(d, b, box_b);
+  const int support = p.on >= 0 ? p.on : p.at->object;
+  const SceneObject& b = scene.objects()[support];
   const mjtNum* rb = d->xmat + 9 * b.body_id;
-  double target[3] = {cb[0] + rb[0] * p.offset_m[0] + rb[1] * p.offset_m[1],
-                      cb[1] + rb[3] * p.offset_m[0] + rb[4] * p.offset_m[1],
-                      cb[2] + ObjectHalfHeight(d, b, box_b)};
+  std::array<double, 3> target{};
+  if (p.on >= 0) {
+    target = ObjectCentre(d, b, boxes_[support]);
+    target[2] += ObjectHalfHeight(d, b, boxes_[support]);
+  } else {
+    target = scene.PointPosition(d, *p.at);
+  }
+  target[0] += rb[0] * p.offset_m[0] + rb[1] * p.offset_m[1];
+  target[1] += rb[3] * p.offset_m[0] + rb[4] * p.offset_m[1];
   const int adr = a.free_qpos_adr;
   YawQuat(p.yaw_rad ? *p.yaw_rad : YawOf(d, b.body_id), d->qpos + adr + 3);
   mjtNum ra[9];
   mju_quat2Mat(ra, d->qpos + adr + 3);
-  const double half_z =
-      std::abs(ra[6]) * box_a.half[0] + std::abs(ra[7]) * box_a.half[1] + std::abs(ra[8]) * box_a.half[2];
-  target[2] += half_z + kPlaceGap_m;
+  if (p.on >= 0) {  // resting on top: the object's bottom just above the support's top
+    target[2] += std::abs(ra[6]) * box_a.half[0] + std::abs(ra[7]) * box_a.half[1] +
+                 std::abs(ra[8]) * box_a.half[2] + kPlaceGap_m;
+  }
   for (int i = 0; i < 3; ++i) {
     double offset = 0;
     for (int j = 0; j < 3; ++j) offset += ra[3 * i + j] * box_a.centre[j];

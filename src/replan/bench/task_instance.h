@@ -59,7 +59,8 @@ class TaskInstance {
  private:
   struct Locks;
   void ApplyColours(const std::vector<size_t>& choice);
-  void PlaceOn(const Placement& p);
+  // Puts p.object on p.on's top or at p.at, in the support's current pose.
+  void PlaceRelative(const Placement& p);
 
   Task task_;
   World& world_;

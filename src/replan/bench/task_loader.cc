@@ -301,8 +301,8 @@ class TaskLoader {
       Placement p;
       p.object = ResolveObject(it->first, name, objects_field, true);
       YAML::Node spec = it->second;
-      if (!spec.IsMap()) Fail(spec, f, "must be a map with keys pos, yaw, on, offset, when");
-      CheckKeys(spec, f, {"pos", "yaw", "on", "offset", "when"});
+      if (!spec.IsMap()) Fail(spec, f, "must be a map with keys pos, yaw, on, at, offset, when");
+      CheckKeys(spec, f, {"pos", "yaw", "on", "at", "offset", "when"});
       if (spec["pos"].IsDefined()) {
         auto v = Numbers(spec["pos"], Join(f, "pos"), 3, "a position [x, y, z] in metres");
         p.pos_m = std::array<double, 3>{v[0], v[1], v[2]};
@@ -315,8 +315,22 @@ class TaskLoader {
         if (p.on == p.object) Fail(on, Join(f, "on"), fmt::format("'{}' cannot rest on itself", name));
         if (p.pos_m) Fail(on, f, "give either 'pos' or 'on', not both");
       }
+      if (spec["at"].IsDefined()) {
+        YAML::Node at = spec["at"];
+        if (!at.IsScalar()) Fail(at, Join(f, "at"), "must be a point name");
+        auto point = scene_->FindPoint(at.Scalar());
+        if (!point || point->object < 0) {
+          std::vector<std::string> close = ClosestNames(at.Scalar(), scene_->PointNames());
+          Fail(at, Join(f, "at"),
+               fmt::format("unknown point '{}' in scene '{}'; closest points: {}", at.Scalar(),
+                           scene_->name(), close.empty() ? "(none)" : JoinNames(close)));
+        }
+        if (point->object == p.object) Fail(at, Join(f, "at"), "must be a point of another object");
+        if (p.pos_m || p.on >= 0) Fail(at, f, "give one of 'pos', 'on' and 'at'");
+        p.at = point;
+      }
       if (spec["offset"].IsDefined()) {
-        if (p.on < 0) Fail(spec["offset"], Join(f, "offset"), "needs 'on'");
+        if (p.on < 0 && !p.at) Fail(spec["offset"], Join(f, "offset"), "needs 'on' or 'at'");
         auto v = Numbers(spec["offset"], Join(f, "offset"), 2, "an offset [dx, dy] in metres");
         p.offset_m = {v[0], v[1]};
       }

@@ -1,0 +1,22 @@
+# T7: as T6, but the wrong-coloured cube already sits in the crate, which has room for one: it
+# must be taken out first.
+id: t7
+scene: cubes_crate
+instruction: Place the cube with the same colour as the crate on the crate.
+randomisation:
+  colours:
+    crate: [red, yellow]
+  objects:
+    crate: {dx: [-0.04, 0.04], dy: [-0.04, 0.04], yaw: [-0.4, 0.4]}
+    red_cube: {dx: [-0.03, 0.03], dy: [-0.03, 0.03], yaw: [-0.4, 0.4]}
+    yellow_cube: {dx: [-0.03, 0.03], dy: [-0.03, 0.03], yaw: [-0.4, 0.4]}
+initial:
+  objects:
+    red_cube: {at: crate_inside, when: "not same_colour(red_cube, crate)"}
+    yellow_cube: {at: crate_inside, when: "not same_colour(yellow_cube, crate)"}
+success: >-
+  (same_colour(red_cube, crate) and (inside(red_cube, crate) or on(red_cube, crate))
+   and not (inside(yellow_cube, crate) or on(yellow_cube, crate)))
+  or (same_colour(yellow_cube, crate) and (inside(yellow_cube, crate) or on(yellow_cube, crate))
+   and not (inside(red_cube, crate) or on(red_cube, crate)))
+time_budget_s: 360
