@@ -168,10 +168,13 @@ class Parser {
     }
     const bool numeric = Contains(NumericFunctions(), name.text);
     if (!numeric && !Contains(BooleanFunctions(), name.text)) {
-      std::vector<std::string> close = ClosestNames(name.text, Predicate::FunctionNames(), 1);
-      std::string hint = !close.empty() && EditDistance(name.text, close[0]) <= 2
-                             ? fmt::format(" (did you mean '{}'?)", close[0])
-                             : "";
+      std::string best;
+      int best_distance = 3;  // suggest only near misses
+      for (const auto& f : Predicate::FunctionNames()) {
+        const int dist = EditDistance(name.text, f);
+        if (dist < best_distance) best_distance = dist, best = f;
+      }
+      std::string hint = best.empty() ? "" : fmt::format(" (did you mean '{}'?)", best);
       Fail(name, fmt::format("unknown function '{}'{}; valid functions: {}", name.text, hint,
                              JoinNames(Predicate::FunctionNames())));
     }

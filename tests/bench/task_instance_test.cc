@@ -1,0 +1,102 @@
+// Seeded initial states: the same seed gives the same state bit for bit, different seeds move
+// objects within the declared ranges and vary the crate's colour; objects start at rest.
+#include "replan/bench/task_instance.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "replan/sim/renderer.h"
+
+namespace replan {
+namespace {
+
+std::vector<mjtNum> Qpos(const World& world) {
+  return {world.data()->qpos, world.data()->qpos + world.model()->nq};
+}
+
+TEST(TaskInstance, TheSameSeedGivesTheSameStateBitForBit) {
+  const Task task = LoadTask("t6");
+  World a(*task.scene), b(*task.scene);
+  TaskInstance ia(task, a), ib(task, b);
+  ia.Reset(11);
+  ib.Reset(5);
+  ib.Reset(11);  // a used World, reset again
+  EXPECT_EQ(Qpos(a), Qpos(b));
+  EXPECT_EQ(std::vector<mjtNum>(a.data()->qvel, a.data()->qvel + a.model()->nv),
+            std::vector<mjtNum>(b.data()->qvel, b.data()->qvel + b.model()->nv));
+  EXPECT_EQ(ia.colours(), ib.colours());
+}
+
+TEST(TaskInstance, DifferentSeedsMoveObjectsWithinTheirRanges) {
+  const Task task = LoadTask("t1");
+  World world(*task.scene);
+  TaskInstance instance(task, world);
+  const SceneObject* cube = task.scene->FindObject("yellow_cube");
+  const mjtNum* home = task.scene->model()->qpos0 + cube->free_qpos_adr;  // 0.45, 0.22
+  std::set<double> xs;
+  for (uint64_t seed = 0; seed < 8; ++seed) {
+    instance.Reset(seed);
+    const mjtNum* q = world.data()->qpos + cube->free_qpos_adr;
+    xs.insert(q[0]);
+    EXPECT_LE(std::abs(q[0] - home[0]), 0.04 + 0.003);  // range plus settling
+    EXPECT_LE(std::abs(q[1] - home[1]), 0.04 + 0.003);
+    EXPECT_NEAR(q[2], 0.03, 0.003);  // on the floor
+  }
+  EXPECT_EQ(xs.size(), 8u);
+}
+
+TEST(TaskInstance, ObjectsStartAtRest) {
+  const Task task = LoadTask("t7");
+  World world(*task.scene);
+  TaskInstance instance(task, world);
+  instance.Reset(2);
+  EXPECT_EQ(world.data()->time, 0);
+  for (int i = 0; i < world.model()->nv; ++i) EXPECT_LT(std::abs(world.data()->qvel[i]), 0.05) << i;
+}
+
+TEST(TaskInstance, TheCratesColourVariesWithTheSeedAndTheWrongCubeStartsInIt) {
+  const Task task = LoadTask("t7");
+  World world(*task.scene);
+  TaskInstance instance(task, world);
+  const Predicate wrong_in_crate = Predicate::Parse(
+      "(same_colour(red_cube, crate) and inside(yellow_cube, crate) and not inside(red_cube, crate)) or "
+      "(same_colour(yellow_cube, crate) and inside(red_cube, crate) and not inside(yellow_cube, crate))",
+      *task.scene);
+  const int crate = 0;
+  ASSERT_EQ(task.scene->objects()[crate].name, "crate");
+  const int material = mj_name2id(world.model(), mjOBJ_MATERIAL, "crate_colour");
+  std::set<std::string> seen;
+  for (uint64_t seed = 0; seed < 8; ++seed) {
+    SCOPED_TRACE(seed);
+    instance.Reset(seed);
+    const std::string colour = instance.colours()[crate];
+    seen.insert(colour);
+    EXPECT_EQ(instance.Objects()[crate].colour, colour);
+    EXPECT_FLOAT_EQ(world.model()->mat_rgba[4 * material], TaskColourRgba(colour)[0]);
+    EXPECT_TRUE(wrong_in_crate.Evaluate(world, nullptr, &instance.colours()));
+    EXPECT_FALSE(instance.Succeeded());
+  }
+  EXPECT_EQ(seen, (std::set<std::string>{"red", "yellow"}));
+  // The planner's model keeps the catalogue's look.
+  EXPECT_FLOAT_EQ(task.scene->model()->mat_rgba[4 * material + 1], 0.1f);
+}
+
+TEST(TaskInstance, VisibleCountsSegmentationPixelsFromTheSceneCamera) {
+  const Task task = LoadTask("t5");
+  World world(*task.scene);
+  TaskInstance instance(task, world);
+  instance.Reset(0);
+  Renderer renderer(world.model(), 320, 240);
+  const Predicate cube = Predicate::Parse("visible(blue_cube)", *task.scene);
+  const Predicate cabinet = Predicate::Parse("visible(wooden_cabinet, 200)", *task.scene);
+  EXPECT_FALSE(cube.Evaluate(world, &renderer));  // behind the closed doors
+  EXPECT_TRUE(cabinet.Evaluate(world, &renderer));
+  EXPECT_FALSE(instance.Succeeded(&renderer));
+}
+
+}  // namespace
+}  // namespace replan
