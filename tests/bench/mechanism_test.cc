@@ -4,8 +4,8 @@
 
 #include <cmath>
 #include <memory>
-#include <vector>
 #include <string>
+#include <vector>
 
 #include "replan/bench/task.h"
 #include "replan/bench/task_instance.h"
@@ -93,7 +93,8 @@ class CabinetLock : public ::testing::Test {
     mj_forward(world_->model(), world_->data());
   }
   double RightDoor() const {
-    return world_->data()->qpos[task_.scene->FindArticulation("wooden_cabinet_right_door")->qpos_adr];
+    return world_->data()
+        ->qpos[task_.scene->FindArticulation("wooden_cabinet_right_door")->qpos_adr];
   }
   Task task_;
   std::unique_ptr<World> world_;
@@ -126,7 +127,7 @@ TEST_F(CabinetLock, HoldsByAConstraintForceNotByTeleporting) {
 TEST_F(CabinetLock, IsInvisibleToThePlannersModel) {
   const Articulation* door = task_.scene->FindArticulation("wooden_cabinet_right_door");
   const int j = door->joint_id;
-  EXPECT_LT(world_->model()->jnt_range[2 * j + 1], 0.01);        // clamped in the World
+  EXPECT_LT(world_->model()->jnt_range[2 * j + 1], 0.01);              // clamped in the World
   EXPECT_DOUBLE_EQ(task_.scene->model()->jnt_range[2 * j + 1], 1.75);  // rollouts' model: open
 }
 
@@ -167,8 +168,10 @@ TEST(LeverCabinet, DoorsStayShutUntilTheLeverIsPulled) {
   World world(*task.scene);
   TaskInstance instance(task, world);
   instance.Reset(1);
-  EXPECT_LT(std::abs(PushOpen(world, "wooden_cabinet_right_door", kOpeningTorque, kOneSecond)), 0.01);
-  EXPECT_LT(std::abs(PushOpen(world, "wooden_cabinet_left_door", kOpeningTorque, kOneSecond)), 0.01);
+  EXPECT_LT(std::abs(PushOpen(world, "wooden_cabinet_right_door", kOpeningTorque, kOneSecond)),
+            0.01);
+  EXPECT_LT(std::abs(PushOpen(world, "wooden_cabinet_left_door", kOpeningTorque, kOneSecond)),
+            0.01);
   PushOpen(world, "red_lever", 3.0, kOneSecond);  // pull the lever; friction keeps it there
   EXPECT_GE(world.data()->qpos[task.scene->FindArticulation("red_lever")->qpos_adr], 0.96);
   EXPECT_GT(PushOpen(world, "wooden_cabinet_right_door", kOpeningTorque, kOneSecond), 1.0);
@@ -183,12 +186,15 @@ TEST(LongHorizon, SlideDoorOpensOnlyWithTheWeightOnTheSensor) {
   EXPECT_LT(std::abs(PushOpen(world, "slide_cabinet", kSlideForce, kOneSecond)), 0.01);
   // Put the weight on the pad by hand.
   const SceneObject* weight = task.scene->FindObject("weight");
-  const auto pad = task.scene->PointPosition(world.data(), *task.scene->FindPoint("green_sensor_pad_top"));
+  const auto pad =
+      task.scene->PointPosition(world.data(), *task.scene->FindPoint("green_sensor_pad_top"));
   mjtNum* q = world.data()->qpos + weight->free_qpos_adr;
   q[0] = pad[0];
   q[1] = pad[1];
   q[2] = pad[2] + weight->half_extents[2] + 0.002;
-  mju_zero(world.data()->qvel + world.model()->jnt_dofadr[world.model()->body_jntadr[weight->body_id]], 6);
+  mju_zero(
+      world.data()->qvel + world.model()->jnt_dofadr[world.model()->body_jntadr[weight->body_id]],
+      6);
   mj_forward(world.model(), world.data());
   world.Step(world.controller().CurrentAction(world.data()), 100);  // let it settle on the pad
   EXPECT_GT(PushOpen(world, "slide_cabinet", kSlideForce, kOneSecond), 0.3);

@@ -70,11 +70,11 @@ TEST_F(CabinetPredicates, DistanceIsBetweenPoints) {
 }
 
 TEST_F(CabinetPredicates, OnNeedsContactFromAboveAndTheFootprint) {
-  SetBody("red_block", 0.3, -0.3, 0.022);             // top at 0.044
-  SetBody("yellow_cube", 0.3, -0.25, 0.044 + 0.03);   // resting on it
+  SetBody("red_block", 0.3, -0.3, 0.022);            // top at 0.044
+  SetBody("yellow_cube", 0.3, -0.25, 0.044 + 0.03);  // resting on it
   EXPECT_TRUE(Eval("on(yellow_cube, red_block)"));
   EXPECT_FALSE(Eval("on(red_block, yellow_cube)"));
-  SetBody("yellow_cube", 0.3, -0.25, 0.044 + 0.08);   // 5 cm above
+  SetBody("yellow_cube", 0.3, -0.25, 0.044 + 0.08);  // 5 cm above
   EXPECT_FALSE(Eval("on(yellow_cube, red_block)"));
   SetBody("yellow_cube", 0.36, -0.25, 0.044 + 0.03);  // beside the 4.4 cm wide block
   EXPECT_FALSE(Eval("on(yellow_cube, red_block)"));
@@ -82,7 +82,8 @@ TEST_F(CabinetPredicates, OnNeedsContactFromAboveAndTheFootprint) {
 
 TEST_F(CabinetPredicates, InsideUsesTheInsidePartWhenThereIsOne) {
   mj_forward(world_->model(), world_->data());
-  const auto target = scene_->PointPosition(world_->data(), *scene_->FindPoint("wooden_cabinet_inside"));
+  const auto target =
+      scene_->PointPosition(world_->data(), *scene_->FindPoint("wooden_cabinet_inside"));
   SetBody("yellow_cube", target[0], target[1], target[2] + 0.03);
   EXPECT_TRUE(Eval("inside(yellow_cube, wooden_cabinet)"));
   SetBody("yellow_cube", target[0], target[1] + 0.08, target[2]);
@@ -104,8 +105,10 @@ TEST_F(CabinetPredicates, LogicFollowsNotAndOrPrecedence) {
   EXPECT_TRUE(Eval("not (true and false)"));
   EXPECT_TRUE(Eval("not not true"));
   SetJoint("wooden_cabinet_right_door", 1.5);
-  EXPECT_TRUE(Eval("joint(wooden_cabinet_right_door) >= 1.4 or joint(wooden_cabinet_left_door) <= -1.4"));
-  EXPECT_FALSE(Eval("joint(wooden_cabinet_right_door) >= 1.4 and joint(wooden_cabinet_left_door) <= -1.4"));
+  EXPECT_TRUE(
+      Eval("joint(wooden_cabinet_right_door) >= 1.4 or joint(wooden_cabinet_left_door) <= -1.4"));
+  EXPECT_FALSE(
+      Eval("joint(wooden_cabinet_right_door) >= 1.4 and joint(wooden_cabinet_left_door) <= -1.4"));
 }
 
 TEST_F(CabinetPredicates, SameColourComparesTheTasksColours) {
@@ -122,7 +125,8 @@ TEST_F(CabinetPredicates, VisibleWithoutARendererFailsClearly) {
     p.Evaluate(*world_);
     FAIL() << "no error";
   } catch (const std::logic_error& e) {
-    EXPECT_NE(std::string(e.what()).find("visible(yellow_cube) needs a renderer"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("visible(yellow_cube) needs a renderer"),
+              std::string::npos);
   }
 }
 
@@ -138,8 +142,10 @@ TEST_F(CabinetPredicates, ParseErrorsNameTheColumnAndWhatWasExpected) {
        "unknown function 'jiont' (did you mean 'joint'?); valid functions: joint, fraction, "
        "distance, on, inside, visible, same_colour"},
       {"joint(wooden_cabnet) >= 1", 7,
-       "unknown articulation 'wooden_cabnet' in scene 'cabinet'; closest articulations: wooden_cabinet"},
-      {"on(yellow_cube, red_blok)", 17, "unknown object 'red_blok' in scene 'cabinet'; closest objects: red_block"},
+       "unknown articulation 'wooden_cabnet' in scene 'cabinet'; closest articulations: "
+       "wooden_cabinet"},
+      {"on(yellow_cube, red_blok)", 17,
+       "unknown object 'red_blok' in scene 'cabinet'; closest objects: red_block"},
       {"distance(palm, yelow_cube) < 0.1", 16, "unknown point 'yelow_cube'"},
       {"joint(wooden_cabinet)", 22, "is a number: compare it with <, <=, > or >=, not the end"},
       {"joint(wooden_cabinet) == 1", 23, "comparisons are <, <=, > and >="},

@@ -63,8 +63,10 @@ TEST(TaskInstance, TheCratesColourVariesWithTheSeedAndTheWrongCubeStartsInIt) {
   World world(*task.scene);
   TaskInstance instance(task, world);
   const Predicate wrong_in_crate = Predicate::Parse(
-      "(same_colour(red_cube, crate) and inside(yellow_cube, crate) and not inside(red_cube, crate)) or "
-      "(same_colour(yellow_cube, crate) and inside(red_cube, crate) and not inside(yellow_cube, crate))",
+      "(same_colour(red_cube, crate) and inside(yellow_cube, crate) and not inside(red_cube, "
+      "crate)) or "
+      "(same_colour(yellow_cube, crate) and inside(red_cube, crate) and not inside(yellow_cube, "
+      "crate))",
       *task.scene);
   const int crate = 0;
   ASSERT_EQ(task.scene->objects()[crate].name, "crate");

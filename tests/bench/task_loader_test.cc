@@ -1,12 +1,11 @@
 // Task files: the eight RC tasks load; every error class names the file, the line, the field and
 // the valid choices.
-#include "replan/bench/task.h"
-
 #include <gtest/gtest.h>
 
 #include <string>
 #include <vector>
 
+#include "replan/bench/task.h"
 #include "replan/common/error.h"
 
 namespace replan {
@@ -38,38 +37,50 @@ TEST_P(TaskFileErrors, NameTheFileLineFieldAndValidChoices) {
   const std::string where = "tests/bench/data/" + c.file + ":" + std::to_string(c.line) + ":";
   EXPECT_EQ(message.rfind(where, 0), 0u) << message;
   for (const std::string& fragment : c.fragments) {
-    EXPECT_NE(message.find(fragment), std::string::npos) << "'" << fragment << "' not in: " << message;
+    EXPECT_NE(message.find(fragment), std::string::npos)
+        << "'" << fragment << "' not in: " << message;
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(
     EveryClass, TaskFileErrors,
     ::testing::Values(
-        ErrorCase{"unknown_object.yaml", 7,
+        ErrorCase{"unknown_object.yaml",
+                  7,
                   {"randomisation.objects:", "unknown object 'yelow_cub' in scene 'cabinet'",
                    "closest objects: yellow_cube"}},
-        ErrorCase{"unknown_key.yaml", 4,
+        ErrorCase{"unknown_key.yaml",
+                  4,
                   {"unknown key 'sucess' (did you mean 'success'?)", "valid keys: id, scene"}},
         ErrorCase{"missing_key.yaml", 1, {"missing required key 'instruction'"}},
-        ErrorCase{"bad_predicate.yaml", 5,
+        ErrorCase{"bad_predicate.yaml",
+                  5,
                   {"success: column 33: unknown function 'opn' (did you mean 'on'?)",
                    "valid functions: joint, fraction, distance, on, inside, visible, same_colour"}},
-        ErrorCase{"bad_range.yaml", 7,
+        ErrorCase{"bad_range.yaml",
+                  7,
                   {"randomisation.objects.yellow_cube.dx:", "range [0.04, -0.04] has lo > hi"}},
-        ErrorCase{"unknown_colour.yaml", 6,
+        ErrorCase{"unknown_colour.yaml",
+                  6,
                   {"randomisation.colours.yellow_cube:", "unknown colour 'magenta'",
                    "valid colours: red, yellow"}},
-        ErrorCase{"unknown_scene.yaml", 2, {"scene:", "scene 'cabnet' not found", "closest scenes: cabinet"}},
-        ErrorCase{"unknown_articulation.yaml", 5,
+        ErrorCase{"unknown_scene.yaml",
+                  2,
+                  {"scene:", "scene 'cabnet' not found", "closest scenes: cabinet"}},
+        ErrorCase{"unknown_articulation.yaml",
+                  5,
                   {"mechanisms[0].lock:", "unknown articulation 'wooden_cabinet_rigth_door'",
                    "closest articulations: wooden_cabinet_right_door"}},
-        ErrorCase{"fixed_object.yaml", 6,
+        ErrorCase{"fixed_object.yaml",
+                  6,
                   {"initial.objects:", "object 'wooden_cabinet' is fixed",
                    "movable objects: yellow_cube, red_block"}},
-        ErrorCase{"visible_lock.yaml", 6,
+        ErrorCase{"visible_lock.yaml",
+                  6,
                   {"mechanisms[0].unlocked_while:", "visible() is only allowed in 'success'"}},
         ErrorCase{"bad_number.yaml", 5, {"time_budget_s:", "must be a number, not 'soon'"}},
-        ErrorCase{"joint_out_of_range.yaml", 6,
+        ErrorCase{"joint_out_of_range.yaml",
+                  6,
                   {"initial.joints.wooden_cabinet_right_door:",
                    "value 2.5 is outside the joint's range [0, 1.75]"}}),
     [](const ::testing::TestParamInfo<ErrorCase>& info) {

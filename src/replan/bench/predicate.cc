@@ -17,7 +17,8 @@ namespace {
 using Node = Predicate::Node;
 
 // Half size along root-frame axis `i` of geom `g`, whose rotation in the root frame is `rel`.
-double GeomHalfAlong(const mjModel* m, int g, const double rel[9], int i, const double local_half[3]) {
+double GeomHalfAlong(const mjModel* m, int g, const double rel[9], int i,
+                     const double local_half[3]) {
   const mjtNum* s = m->geom_size + 3 * g;
   const double* row = rel + 3 * i;
   switch (m->geom_type[g]) {

@@ -41,8 +41,8 @@ class PredicateError : public InputError {
 
 // What a predicate is evaluated on.
 struct PredicateContext {
-  const mjModel* m = nullptr;  // the scene's model or a copy of it (e.g. the World's)
-  const mjData* d = nullptr;   // positions as of its last kinematics
+  const mjModel* m = nullptr;    // the scene's model or a copy of it (e.g. the World's)
+  const mjData* d = nullptr;     // positions as of its last kinematics
   Renderer* renderer = nullptr;  // needed by visible(); renders the scene camera
   // Per object index, the colour as the task reports it; null: the catalogue's colours.
   const std::vector<std::string>* colours = nullptr;
@@ -50,9 +50,9 @@ struct PredicateContext {
 
 // Thresholds of the geometric functions.
 struct PredicateSettings {
-  double on_gap_m = 0.02;          // on(a, b): |a's bottom - b's top| at most this
-  double inside_part_m = 0.05;     // inside(a, b): distance to b's `inside` part at most this
-  int visible_min_pixels = 50;     // visible(a): segmentation pixels at the renderer's size
+  double on_gap_m = 0.02;       // on(a, b): |a's bottom - b's top| at most this
+  double inside_part_m = 0.05;  // inside(a, b): distance to b's `inside` part at most this
+  int visible_min_pixels = 50;  // visible(a): segmentation pixels at the renderer's size
 };
 
 class Predicate {
@@ -61,7 +61,8 @@ class Predicate {
   Predicate();
   // Parses `text` and resolves its names in `scene`, which must outlive the predicate. Throws
   // PredicateError naming the column, what was expected and the valid names.
-  static Predicate Parse(const std::string& text, const Scene& scene, PredicateSettings settings = {});
+  static Predicate Parse(const std::string& text, const Scene& scene,
+                         PredicateSettings settings = {});
 
   // Evaluates on `ctx`; throws std::logic_error when visible() is used without a renderer.
   bool Evaluate(const PredicateContext& ctx) const;

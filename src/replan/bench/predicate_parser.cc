@@ -49,7 +49,9 @@ std::vector<Token> Tokenize(const std::string& text) {
       ++i;
     } else if (std::isalpha(c) || c == '_') {
       size_t j = i;
-      while (j < text.size() && (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '_')) ++j;
+      while (j < text.size() &&
+             (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '_'))
+        ++j;
       tokens.push_back({Token::Kind::kName, text.substr(i, j - i), column});
       i = j;
     } else if (std::isdigit(c) || c == '.' || c == '-' || c == '+') {
@@ -57,10 +59,11 @@ std::vector<Token> Tokenize(const std::string& text) {
       char* end = nullptr;
       std::strtod(begin, &end);
       if (end == begin) throw PredicateError(column, fmt::format("unexpected '{}'", text[i]));
-      tokens.push_back({Token::Kind::kNumber, std::string(begin, static_cast<const char*>(end)), column});
+      tokens.push_back(
+          {Token::Kind::kNumber, std::string(begin, static_cast<const char*>(end)), column});
       i += static_cast<size_t>(end - begin);
     } else if (c == '(' || c == ')' || c == ',') {
-      tokens.push_back({c == '(' ? Token::Kind::kLParen
+      tokens.push_back({c == '('   ? Token::Kind::kLParen
                         : c == ')' ? Token::Kind::kRParen
                                    : Token::Kind::kComma,
                         std::string(1, static_cast<char>(c)), column});
@@ -106,7 +109,8 @@ class Parser {
     return t.kind == Token::Kind::kEnd ? "the end" : fmt::format("'{}'", t.text);
   }
   void Expect(Token::Kind kind, const char* what) {
-    if (Peek().kind != kind) Fail(Peek(), fmt::format("expected {}, not {}", what, Describe(Peek())));
+    if (Peek().kind != kind)
+      Fail(Peek(), fmt::format("expected {}, not {}", what, Describe(Peek())));
     Next();
   }
 
@@ -292,7 +296,8 @@ class Parser {
       node.min_pixels = settings_.visible_min_pixels;
       if (args.size() == 2) {
         const Token& n = args[1];
-        const double pixels = n.kind == Token::Kind::kNumber ? std::strtod(n.text.c_str(), nullptr) : -1;
+        const double pixels =
+            n.kind == Token::Kind::kNumber ? std::strtod(n.text.c_str(), nullptr) : -1;
         if (!(pixels >= 1) || pixels != std::floor(pixels)) {
           Fail(n, fmt::format("the pixel count of 'visible' must be a whole number >= 1, not '{}'",
                               n.text));
@@ -341,7 +346,8 @@ const std::vector<std::string>& Predicate::FunctionNames() {
 
 Predicate::Predicate() : text_("true"), root_(std::make_shared<Node>()) {}
 
-Predicate Predicate::Parse(const std::string& text, const Scene& scene, PredicateSettings settings) {
+Predicate Predicate::Parse(const std::string& text, const Scene& scene,
+                           PredicateSettings settings) {
   Predicate p;
   p.text_ = text;
   p.scene_ = &scene;

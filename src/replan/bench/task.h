@@ -23,7 +23,7 @@ struct UniformRange {
 
 // Per-seed offsets of one movable object, added after its placement.
 struct ObjectRandomisation {
-  int object = -1;       // index into Scene::objects()
+  int object = -1;          // index into Scene::objects()
   UniformRange dx_m, dy_m;  // world x/y offset (m)
   UniformRange yaw_rad;     // rotation about world z (rad)
 };
@@ -39,9 +39,9 @@ struct ColourChoice {
 struct Placement {
   int object = -1;
   std::optional<std::array<double, 3>> pos_m;  // absolute position of the root body (m)
-  std::optional<double> yaw_rad;  // absolute upright orientation about world z (rad)
-  int on = -1;  // object to rest on top of (centred, plus offset_m), or -1
-  std::optional<PointRef> at;  // point to put the object's centre at (e.g. a crate's inside)
+  std::optional<double> yaw_rad;               // absolute upright orientation about world z (rad)
+  int on = -1;                       // object to rest on top of (centred, plus offset_m), or -1
+  std::optional<PointRef> at;        // point to put the object's centre at (e.g. a crate's inside)
   std::array<double, 2> offset_m{};  // x/y offset on `on`'s top or from `at`, in its frame (m)
   std::optional<Predicate> when;     // applied only when this holds (e.g. a colour test)
 };

@@ -134,7 +134,9 @@ TaskInstance::TaskInstance(const Task& task, World& world)
       auto it = std::find_if(locks.joints.begin(), locks.joints.end(),
                              [&](const Locks::Joint& j) { return j.articulation == a; });
       if (it == locks.joints.end()) {
-        Locks::Joint j{a, {}, {m->jnt_range[2 * a->joint_id], m->jnt_range[2 * a->joint_id + 1]},
+        Locks::Joint j{a,
+                       {},
+                       {m->jnt_range[2 * a->joint_id], m->jnt_range[2 * a->joint_id + 1]},
                        m->jnt_limited[a->joint_id]};
         locks.joints.push_back(j);
         it = locks.joints.end() - 1;
@@ -182,7 +184,8 @@ void TaskInstance::Reset(uint64_t seed) {
   // Which placements apply is decided once, on the state before any object moves.
   std::vector<const Placement*> active;
   for (const Placement& p : task_.placements) {
-    if (!p.when || p.when->Evaluate(PredicateContext{m, d, nullptr, &colours_})) active.push_back(&p);
+    if (!p.when || p.when->Evaluate(PredicateContext{m, d, nullptr, &colours_}))
+      active.push_back(&p);
   }
   auto placed_on = [&](int object) {
     return std::any_of(active.begin(), active.end(),
@@ -239,8 +242,8 @@ void TaskInstance::ApplyColours(const std::vector<size_t>& choice) {
     }
     const SceneObject& obj = scene.objects()[c.object];
     for (int g = 0; g < m->ngeom; ++g) {
-      const bool mine =
-          std::find(obj.body_ids.begin(), obj.body_ids.end(), m->geom_bodyid[g]) != obj.body_ids.end();
+      const bool mine = std::find(obj.body_ids.begin(), obj.body_ids.end(), m->geom_bodyid[g]) !=
+                        obj.body_ids.end();
       // Geoms in group 3 and above are markers, not the object's look.
       if (mine && m->geom_group[g] < 3) std::copy(rgba.begin(), rgba.end(), m->geom_rgba + 4 * g);
     }

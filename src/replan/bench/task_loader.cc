@@ -97,7 +97,8 @@ class TaskLoader {
     }
   }
 
-  YAML::Node Require(const YAML::Node& map, const std::string& key, const std::string& field) const {
+  YAML::Node Require(const YAML::Node& map, const std::string& key,
+                     const std::string& field) const {
     YAML::Node value = map[key];
     if (!value.IsDefined() || value.IsNull()) {
       Fail(map, field, fmt::format("missing required key '{}'", key));
@@ -118,7 +119,8 @@ class TaskLoader {
     double out = 0;
     if (!value.IsScalar() || !YAML::convert<double>::decode(value, out) || !std::isfinite(out)) {
       Fail(value, field,
-           fmt::format("must be a number, not '{}'", value.IsScalar() ? value.Scalar() : YAML::Dump(value)));
+           fmt::format("must be a number, not '{}'",
+                       value.IsScalar() ? value.Scalar() : YAML::Dump(value)));
     }
     return out;
   }
@@ -160,8 +162,8 @@ class TaskLoader {
     task_.scene = scene_;
     if (scene_) {
       if (scene_->name() != name) {
-        Fail(node, "scene", fmt::format("task is for scene '{}', but scene '{}' was given", name,
-                                        scene_->name()));
+        Fail(node, "scene",
+             fmt::format("task is for scene '{}', but scene '{}' was given", name, scene_->name()));
       }
       return;
     }
@@ -180,14 +182,16 @@ class TaskLoader {
     for (size_t i = 0; i < objects.size(); ++i) {
       if (objects[i].name == name) {
         if (movable && !objects[i].movable) {
-          Fail(at, field,
-               fmt::format("object '{}' is fixed in scene '{}' (no free joint); movable objects: {}",
-                           name, scene_->name(), JoinNames(MovableNames())));
+          Fail(
+              at, field,
+              fmt::format("object '{}' is fixed in scene '{}' (no free joint); movable objects: {}",
+                          name, scene_->name(), JoinNames(MovableNames())));
         }
         return static_cast<int>(i);
       }
     }
-    std::vector<std::string> close = ClosestNames(name, movable ? MovableNames() : scene_->ObjectNames());
+    std::vector<std::string> close =
+        ClosestNames(name, movable ? MovableNames() : scene_->ObjectNames());
     Fail(at, field,
          fmt::format("unknown object '{}' in scene '{}'; closest objects: {}", name, scene_->name(),
                      close.empty() ? "(none)" : JoinNames(close)));
@@ -257,12 +261,14 @@ class TaskLoader {
       ColourChoice c;
       c.object = ResolveObject(it->first, name, colours_field, false);
       YAML::Node list = it->second;
-      if (!list.IsSequence() || list.size() == 0) Fail(list, f, "must be a non-empty list of colours");
+      if (!list.IsSequence() || list.size() == 0)
+        Fail(list, f, "must be a non-empty list of colours");
       for (const YAML::Node& item : list) {
         const std::string colour = item.IsScalar() ? item.Scalar() : "";
         const auto& valid = TaskColourNames();
         if (std::find(valid.begin(), valid.end(), colour) == valid.end()) {
-          Fail(item, f, fmt::format("unknown colour '{}'; valid colours: {}", colour, JoinNames(valid)));
+          Fail(item, f,
+               fmt::format("unknown colour '{}'; valid colours: {}", colour, JoinNames(valid)));
         }
         c.colours.push_back(colour);
       }
@@ -282,9 +288,10 @@ class TaskLoader {
     for (int g = 0; g < m->ngeom; ++g) {
       if (in_object[m->geom_bodyid[g]] && m->geom_matid[g] >= 0) {
         Fail(at, field,
-             fmt::format("object '{}' has geoms with materials; name its colour material '{}_colour' "
-                         "in the scene's MJCF so the task can recolour it",
-                         obj.name, obj.name));
+             fmt::format(
+                 "object '{}' has geoms with materials; name its colour material '{}_colour' "
+                 "in the scene's MJCF so the task can recolour it",
+                 obj.name, obj.name));
       }
     }
   }
@@ -312,7 +319,8 @@ class TaskLoader {
         YAML::Node on = spec["on"];
         if (!on.IsScalar()) Fail(on, Join(f, "on"), "must be an object name");
         p.on = ResolveObject(on, on.Scalar(), Join(f, "on"), false);
-        if (p.on == p.object) Fail(on, Join(f, "on"), fmt::format("'{}' cannot rest on itself", name));
+        if (p.on == p.object)
+          Fail(on, Join(f, "on"), fmt::format("'{}' cannot rest on itself", name));
         if (p.pos_m) Fail(on, f, "give either 'pos' or 'on', not both");
       }
       if (spec["at"].IsDefined()) {
@@ -363,7 +371,8 @@ class TaskLoader {
   void LoadMechanisms(const YAML::Node& value) {
     const std::string field = "mechanisms";
     if (!value.IsDefined() || value.IsNull()) return;
-    if (!value.IsSequence()) Fail(value, field, "must be a list of mechanisms such as {lock: ..., unlocked_while: ...}");
+    if (!value.IsSequence())
+      Fail(value, field, "must be a list of mechanisms such as {lock: ..., unlocked_while: ...}");
     for (size_t i = 0; i < value.size(); ++i) {
       const YAML::Node item = value[i];
       const std::string f = fmt::format("{}[{}]", field, i);
@@ -473,17 +482,17 @@ Task LoadTask(const std::string& id_or_path, std::shared_ptr<const Scene> scene)
 }
 
 const std::vector<std::string>& TaskColourNames() {
-  static const std::vector<std::string> names = {"red",  "yellow", "green", "blue",  "orange",
-                                                 "purple", "white", "black", "grey", "brown"};
+  static const std::vector<std::string> names = {"red",    "yellow", "green", "blue", "orange",
+                                                 "purple", "white",  "black", "grey", "brown"};
   return names;
 }
 
 std::array<float, 4> TaskColourRgba(const std::string& name) {
-  static const std::array<float, 4> rgba[] = {
-      {0.85f, 0.10f, 0.10f, 1}, {0.95f, 0.85f, 0.10f, 1}, {0.15f, 0.70f, 0.20f, 1},
-      {0.10f, 0.30f, 0.85f, 1}, {0.95f, 0.50f, 0.10f, 1}, {0.55f, 0.20f, 0.70f, 1},
-      {0.92f, 0.92f, 0.92f, 1}, {0.08f, 0.08f, 0.08f, 1}, {0.50f, 0.50f, 0.50f, 1},
-      {0.55f, 0.35f, 0.18f, 1}};
+  static const std::array<float, 4> rgba[] = {{0.85f, 0.10f, 0.10f, 1}, {0.95f, 0.85f, 0.10f, 1},
+                                              {0.15f, 0.70f, 0.20f, 1}, {0.10f, 0.30f, 0.85f, 1},
+                                              {0.95f, 0.50f, 0.10f, 1}, {0.55f, 0.20f, 0.70f, 1},
+                                              {0.92f, 0.92f, 0.92f, 1}, {0.08f, 0.08f, 0.08f, 1},
+                                              {0.50f, 0.50f, 0.50f, 1}, {0.55f, 0.35f, 0.18f, 1}};
   const auto& names = TaskColourNames();
   for (size_t i = 0; i < names.size(); ++i) {
     if (names[i] == name) return rgba[i];
