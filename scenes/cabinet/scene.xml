@@ -1,6 +1,6 @@
 <!-- The wooden cabinet scene (tasks T1-T3): a floor-standing cabinet about 0.6-0.9 m in front of the
-     arm with two hinged doors that open towards the robot, vertical bar handles at 0.65 m with a
-     7 cm gap behind the bar (room for the red block to pass through both), a yellow 6 cm cube on
+     arm with two hinged doors that open towards the robot, vertical bar handles at 0.65 m, 8 cm from
+     the doors' free edges, with a 5 cm gap behind the bar (room for the red block to pass through both), a yellow 6 cm cube on
      the floor and the red block (0.40 x 0.044 x 0.044 m, 0.1 kg) lying aside. Tasks move objects
      by setting their free joints before the first step. -->
 <mujoco model="cabinet">
@@ -39,20 +39,20 @@
       <body name="wooden_cabinet_right_door" pos="-0.15 -0.25 0.545">
         <joint name="wooden_cabinet_right_hinge" type="hinge" axis="0 0 1" range="0 1.75" damping="0.3" frictionloss="0.05"/>
         <geom type="box" pos="0 0.125 0" size="0.01 0.123 0.235" mass="1.0" material="wood_door"/>
-        <geom type="capsule" fromto="-0.08 0.21 0.035 -0.08 0.21 0.175" size="0.01" mass="0.05" material="metal"/>
-        <geom type="box" pos="-0.045 0.21 0.035" size="0.035 0.008 0.006" mass="0.02" material="metal"/>
-        <geom type="box" pos="-0.045 0.21 0.175" size="0.035 0.008 0.006" mass="0.02" material="metal"/>
-        <site name="wooden_cabinet_right_handle" pos="-0.08 0.21 0.105" xyaxes="0 0 -1 0 1 0" size="0.012" rgba="1 0 0 0.4" group="3"/>
+        <geom type="capsule" fromto="-0.071 0.17 0.035 -0.071 0.17 0.175" size="0.01" mass="0.05" material="metal"/>
+        <geom type="box" pos="-0.04 0.17 0.035" size="0.03 0.008 0.006" mass="0.02" material="metal"/>
+        <geom type="box" pos="-0.04 0.17 0.175" size="0.03 0.008 0.006" mass="0.02" material="metal"/>
+        <site name="wooden_cabinet_right_handle" pos="-0.071 0.17 0.105" xyaxes="0 0 -1 0 1 0" size="0.012" rgba="1 0 0 0.4" group="3"/>
       </body>
 
       <!-- Left door (+y): hinge on its outer edge, opens with negative angle. -->
       <body name="wooden_cabinet_left_door" pos="-0.15 0.25 0.545">
         <joint name="wooden_cabinet_left_hinge" type="hinge" axis="0 0 1" range="-1.75 0" damping="0.3" frictionloss="0.05"/>
         <geom type="box" pos="0 -0.125 0" size="0.01 0.123 0.235" mass="1.0" material="wood_door"/>
-        <geom type="capsule" fromto="-0.08 -0.21 0.035 -0.08 -0.21 0.175" size="0.01" mass="0.05" material="metal"/>
-        <geom type="box" pos="-0.045 -0.21 0.035" size="0.035 0.008 0.006" mass="0.02" material="metal"/>
-        <geom type="box" pos="-0.045 -0.21 0.175" size="0.035 0.008 0.006" mass="0.02" material="metal"/>
-        <site name="wooden_cabinet_left_handle" pos="-0.08 -0.21 0.105" xyaxes="0 0 -1 0 1 0" size="0.012" rgba="1 0 0 0.4" group="3"/>
+        <geom type="capsule" fromto="-0.071 -0.17 0.035 -0.071 -0.17 0.175" size="0.01" mass="0.05" material="metal"/>
+        <geom type="box" pos="-0.04 -0.17 0.035" size="0.03 0.008 0.006" mass="0.02" material="metal"/>
+        <geom type="box" pos="-0.04 -0.17 0.175" size="0.03 0.008 0.006" mass="0.02" material="metal"/>
+        <site name="wooden_cabinet_left_handle" pos="-0.071 -0.17 0.105" xyaxes="0 0 -1 0 1 0" size="0.012" rgba="1 0 0 0.4" group="3"/>
       </body>
     </body>
 

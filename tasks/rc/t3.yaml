@@ -9,6 +9,6 @@ randomisation:
     yellow_cube: {dx: [-0.04, 0.04], dy: [-0.04, 0.04], yaw: [-0.4, 0.4]}
 initial:
   objects:
-    red_block: {pos: [0.568, 0.0, 0.6085], yaw: 0}
+    red_block: {pos: [0.574, 0.0, 0.6085], yaw: 0}
 success: distance(yellow_cube, wooden_cabinet_inside) < 0.05
 time_budget_s: 360

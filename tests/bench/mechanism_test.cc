@@ -49,11 +49,9 @@ TEST(CabinetBlock, RestsStablyThroughBothHandles) {
   EXPECT_GT(after[2], 0.55);  // still up at the handles, not on the floor
 }
 
-// With the cabinet's current handles (bars 7 cm in front of the doors, 4 cm from their free
-// edges) both doors swing together until the block jams against them at about 0.38 rad: far from
-// open (1.4 rad) and too narrow a gap for the cube, but more than a few degrees. Handle bars 5.2 cm
-// in front and 8 cm from the free edges jam at 0.12 rad; tighten kBlockedDoorMax with the scene.
-constexpr double kBlockedDoorMax = 0.45;  // rad
+// The handle bars stand 5.2 cm in front of the doors and 8 cm from their free edges: with the
+// block through both, pushing a door swings both a little until the block jams at ~0.12 rad.
+constexpr double kBlockedDoorMax = 0.15;  // rad
 
 TEST(CabinetBlock, StopsTheRightDoorByPhysicsAlone) {
   Task task = LoadTask("t3");
