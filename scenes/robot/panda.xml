@@ -16,7 +16,7 @@
       </default>
       <default class="panda_finger">
         <joint type="slide" axis="0 1 0" range="0 0.04" damping="20" armature="0.05" frictionloss="0"/>
-        <geom type="box" rgba="0.2 0.2 0.22 1" condim="4" friction="1.5 0.01 0.001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+        <geom type="box" rgba="0.2 0.2 0.22 1" condim="4" friction="1.5 0.01 0.001"/>
       </default>
     </default>
   </default>

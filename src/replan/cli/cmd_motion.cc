@@ -5,6 +5,9 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "replan/cli/commands.h"
 #include "replan/common/error.h"
@@ -19,8 +22,8 @@ namespace {
 
 struct MotionOptions {
   std::string scene = "cabinet";
-  std::string program;
-  std::string program_file;
+  std::vector<std::string> programs;
+  std::vector<std::string> program_files;
   uint64_t seed = 0;
   std::string video;
   std::string camera;
@@ -29,6 +32,7 @@ struct MotionOptions {
   int threads = 2;
   int rollouts = 60;
   std::string spline = "linear";
+  double rollout_timestep_s = 0;
 };
 
 std::string ReadFile(const std::string& path) {
@@ -45,20 +49,23 @@ REPLAN_COMMAND(Motion) {
   auto opts = std::make_shared<MotionOptions>();
   auto* sub = app.add_subcommand("motion", "Run one reward program in a scene with the MPC");
   sub->add_option("--scene", opts->scene, "scene package name or path")->capture_default_str();
-  sub->add_option("--program", opts->program, "reward program text");
-  sub->add_option("--program-file", opts->program_file, "file holding the reward program");
+  sub->add_option("--program", opts->programs,
+                  "reward program text; repeat to run programs one after another");
+  sub->add_option("--program-file", opts->program_files, "file holding a reward program; repeatable");
   sub->add_option("--seed", opts->seed, "MPC noise seed")->capture_default_str();
   sub->add_option("--video", opts->video, "record the run as MP4 to this path");
   sub->add_option("--camera", opts->camera, "camera for --video (default: the scene camera)");
   sub->add_option("--threads", opts->threads, "rollout threads")->capture_default_str();
   sub->add_option("--rollouts", opts->rollouts, "rollouts per planning iteration")->capture_default_str();
   sub->add_option("--spline", opts->spline, "zero|linear|cubic")->capture_default_str();
+  sub->add_option("--rollout-timestep", opts->rollout_timestep_s,
+                  "physics step inside rollouts, s (default: the MPC's setting)");
   sub->add_flag("--json", opts->json, "print the result as JSON");
   sub->add_flag("--quiet", opts->quiet, "no progress line");
   return [opts]() -> int {
-    std::string text = opts->program;
-    if (!opts->program_file.empty()) text = ReadFile(opts->program_file);
-    if (text.empty()) throw replan::InputError("give a program with --program or --program-file");
+    std::vector<std::string> texts = opts->programs;
+    for (const auto& path : opts->program_files) texts.push_back(ReadFile(path));
+    if (texts.empty()) throw replan::InputError("give a program with --program or --program-file");
     auto scene = replan::Scene::Load(opts->scene);
     replan::World world(*scene);
     replan::MotionSettings settings;
@@ -66,6 +73,7 @@ REPLAN_COMMAND(Motion) {
     settings.sampling.num_threads = opts->threads;
     settings.sampling.num_rollouts = opts->rollouts;
     settings.sampling.spline = replan::ParseSplineKind(opts->spline);
+    if (opts->rollout_timestep_s > 0) settings.sampling.rollout_timestep_s = opts->rollout_timestep_s;
     replan::MotionController controller(settings);
     replan::ProgressFn progress;
     if (!opts->quiet) {
@@ -92,17 +100,24 @@ REPLAN_COMMAND(Motion) {
         video->AddFrame(renderer->RenderRgb(w.data(), camera));
       };
     }
-    replan::MotionResult result = controller.Run(world, text, progress, frame);
+    bool all_ok = true;
+    nlohmann::json results = nlohmann::json::array();
+    for (size_t i = 0; i < texts.size() && all_ok; ++i) {
+      replan::MotionResult result = controller.Run(world, texts[i], progress, frame);
+      if (!opts->quiet) std::cerr << "\n";
+      if (opts->json) {
+        results.push_back(replan::ToJson(result));
+      } else {
+        if (texts.size() > 1) std::cout << "program " << i + 1 << ": ";
+        std::cout << replan::Summary(result);
+      }
+      all_ok = result.success;
+    }
     if (video) {
       video->Close();
       std::cerr << "video: " << opts->video << " (" << video->frames() << " frames)\n";
     }
-    if (!opts->quiet) std::cerr << "\n";
-    if (opts->json) {
-      std::cout << replan::ToJson(result).dump(2) << "\n";
-    } else {
-      std::cout << replan::Summary(result);
-    }
-    return result.success ? 0 : 1;
+    if (opts->json) std::cout << (results.size() == 1 ? results[0] : results).dump(2) << "\n";
+    return all_ok ? 0 : 1;
   };
 }

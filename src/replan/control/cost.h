@@ -15,8 +15,16 @@
 
 namespace replan {
 
+// Terms the controller adds on its own to make a program's request physically achievable.
+enum class Shaping {
+  kNone,            // a term the program asked for
+  kCarryClearance,  // a carried object stays above its target until it is over it
+  kCloseOnObject,   // the gripper closes when the palm is at the object it carries
+};
+
 struct CostTerm {
   TermKind kind = TermKind::kMinimizeDistance;
+  Shaping shaping = Shaping::kNone;
   std::string label;       // e.g. minimize_l2_distance_reward(palm, yellow_cube)
   PointRef a, b;           // points (distance terms), objects' bodies (lift, stack)
   bool b_fixed = false;    // distance terms: b is the world point fixed_b instead of a PointRef
@@ -24,6 +32,7 @@ struct CostTerm {
   int qpos_adr = -1;       // joint address (joint fraction), first finger (gripper)
   double target = 0;       // joint value (rad or m), distance (m), height (m), or fraction
   double stack_offset_m = 0;  // a's centre above b's centre when stacked
+  double near_m = 0, far_m = 0;  // shaping: the distances over which a shaping term fades
   double weight = 1;
   double smoothing = 0.01; // q of the smooth-L2 norm
   bool primary = false;
@@ -52,6 +61,12 @@ class Cost {
   std::vector<CostTerm>& mutable_terms() { return terms_; }
   int primary_index() const { return primary_index_; }
   double total_weight() const;
+  // Adds the carry shaping for every program term that brings a movable object to a point:
+  // keep it `clearance_m` above the target until within `near_m` of it horizontally, and close
+  // the gripper when the palm is at the object (when the program also sends the palm there).
+  void AddCarryShaping(const Scene& scene, double clearance_m = 0.07, double near_m = 0.04,
+                       double far_m = 0.10);
+
   // The site whose frame the gripper should take (the palm's target part), or -1 for top-down.
   int grasp_frame_site() const { return grasp_frame_site_; }
 

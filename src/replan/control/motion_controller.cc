@@ -53,6 +53,7 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
   mj_kinematics(m, d);
 
   Cost cost = Cost::Compile(program, world.scene(), d);
+  if (s.carry_shaping) cost.AddCarryShaping(world.scene());
   std::vector<double> term_costs(cost.terms().size());
   cost.Evaluate(d, term_costs.data());
   for (size_t i = 0; i < cost.terms().size(); ++i) {

@@ -24,6 +24,7 @@ struct MotionSettings {
   double min_improvement = 0.01;       // ... the best primary cost by less than this
   int max_steps_per_attempt = 1500;    // hard cap on control steps per attempt
   int max_attempts = 2;                // attempts, each from the state the previous left
+  bool carry_shaping = true;           // add carry terms when a program moves a held object
   bool retract = true;                 // retract to a camera-clear pose afterwards
   int retract_steps = 120;             // control steps of the retract motion
   std::array<double, 3> retract_position = {0.25, 0.0, 0.72};  // m: palm target when retracting

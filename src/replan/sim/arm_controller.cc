@@ -135,7 +135,7 @@ void ArmController::Compute(const mjModel* m, mjData* d, const Action& action,
         (q > robot_.q_max[j] - s.joint_limit_margin && qd[j] > 0)) {
       qd[j] = 0;
     }
-    scale = std::max(scale, std::abs(qd[j]) / (0.95 * robot_.speed_max[j]));
+    scale = std::max(scale, std::abs(qd[j]) / (s.speed_fraction * robot_.speed_max[j]));
   }
 
   // Velocity servo with gravity and Coriolis compensation, within the torque limits.
