@@ -113,48 +113,50 @@ int Cost::AddTerm(CostTerm term) {
   return static_cast<int>(terms_.size()) - 1;
 }
 
-void Cost::AddCarryShaping(const Scene& scene, double clearance_m, double near_m, double far_m) {
-  const size_t program_terms = terms_.size();
-  for (size_t i = 0; i < program_terms; ++i) {
+bool Cost::AddCarryShaping(const Scene& scene, double clearance_m, double near_m, double far_m) {
+  auto is_palm = [&](const PointRef& r) {
+    return r.kind == PointRef::Kind::kSite && r.id == scene.robot().palm_site;
+  };
+  const int program_terms = static_cast<int>(terms_.size());
+  for (int i = 0; i < program_terms && carry_.object < 0; ++i) {
     const CostTerm& t = terms_[i];
     if (t.kind != TermKind::kMinimizeDistance || t.shaping != Shaping::kNone || t.b_fixed) continue;
     const bool a_movable = t.a.object >= 0 && scene.objects()[t.a.object].movable;
-    const bool b_is_robot = t.b.object < 0;
-    if (!a_movable || b_is_robot || t.a.object == t.b.object) continue;
-    CostTerm clearance;
-    clearance.kind = TermKind::kMinimizeDistance;
-    clearance.shaping = Shaping::kCarryClearance;
-    clearance.label = "carry clearance (" + scene.objects()[t.a.object].name + ")";
-    clearance.a = t.a;
-    clearance.b = t.b;
-    clearance.target = clearance_m;
-    clearance.near_m = near_m;
-    clearance.far_m = far_m;
-    terms_.push_back(clearance);
-    // Close the gripper on the object when the program also sends the palm to it.
-    for (size_t j = 0; j < program_terms; ++j) {
+    if (!a_movable || is_palm(t.b) || t.a.object == t.b.object) continue;
+    for (int j = 0; j < program_terms; ++j) {
       const CostTerm& p = terms_[j];
       if (p.kind != TermKind::kMinimizeDistance || p.shaping != Shaping::kNone) continue;
-      auto is_palm = [&](const PointRef& r) {
-        return r.kind == PointRef::Kind::kSite && r.id == scene.robot().palm_site;
-      };
       const PointRef* other = is_palm(p.a) ? &p.b : (is_palm(p.b) ? &p.a : nullptr);
-      if (!other || other->object != t.a.object) continue;
-      CostTerm close;
-      close.kind = TermKind::kGripper;
-      close.shaping = Shaping::kCloseOnObject;
-      close.label = "close on " + scene.objects()[t.a.object].name;
-      close.a = is_palm(p.a) ? p.a : p.b;
-      close.b = *other;
-      close.qpos_adr = scene.robot().finger_qpos_adr[0];
-      close.target = scene.robot().finger_open_m;
-      close.near_m = 0.008;  // only when the object is between the fingers
-      close.far_m = 0.02;
-      close.weight = 0.3;
-      terms_.push_back(close);
-      break;
+      if (other && other->object == t.a.object) {
+        carry_.object = t.a.object;
+        carry_.palm_term = j;
+        carry_.carry_term = i;
+        break;
+      }
     }
   }
+  if (carry_.object < 0) return false;
+  const CostTerm& t = terms_[carry_.carry_term];
+  const std::string& name = scene.objects()[carry_.object].name;
+  CostTerm clearance;
+  clearance.kind = TermKind::kMinimizeDistance;
+  clearance.shaping = Shaping::kCarryClearance;
+  clearance.label = "carry clearance (" + name + ")";
+  clearance.a = t.a;
+  clearance.b = t.b;
+  clearance.target = clearance_m;
+  clearance.near_m = near_m;
+  clearance.far_m = far_m;
+  carry_.clearance_term = AddTerm(clearance);
+  CostTerm gripper;
+  gripper.kind = TermKind::kGripper;
+  gripper.shaping = Shaping::kCarryGripper;
+  gripper.label = "carry gripper (" + name + ")";
+  gripper.qpos_adr = scene.robot().finger_qpos_adr[0];
+  gripper.target = scene.robot().finger_open_m;
+  gripper.smoothing = 0.003;
+  carry_.gripper_term = AddTerm(gripper);
+  return true;
 }
 
 // 1 within `near` of zero distance, 0 beyond `far`, linear between.
@@ -166,6 +168,11 @@ static double Fade(double distance, double near, double far) {
 
 double Cost::TermCost(const mjData* d, int index) const {
   const CostTerm& t = terms_[index];
+  return t.weight == 0 ? 0 : t.weight * UnweightedTermCost(d, index);
+}
+
+double Cost::UnweightedTermCost(const mjData* d, int index) const {
+  const CostTerm& t = terms_[index];
   double r[3] = {0, 0, 0};
   int n = 1;
   if (t.shaping == Shaping::kCarryClearance) {
@@ -173,12 +180,7 @@ double Cost::TermCost(const mjData* d, int index) const {
     const double horizontal = std::hypot(pa[0] - pb[0], pa[1] - pb[1]);
     const double away = 1 - Fade(horizontal, t.near_m, t.far_m);
     r[0] = away * std::max(0.0, pb[2] + t.target - pa[2]);
-    return t.weight * SmoothL2(r, 1, t.smoothing);
-  }
-  if (t.shaping == Shaping::kCloseOnObject) {
-    const double opening = d->qpos[t.qpos_adr] / t.target;  // 0 closed .. 1 open
-    r[0] = opening * Fade(mju_dist3(Position(d, t.a), Position(d, t.b)), t.near_m, t.far_m);
-    return t.weight * SmoothL2(r, 1, 0.003);
+    return SmoothL2(r, 1, t.smoothing);
   }
   switch (t.kind) {
     case TermKind::kMinimizeDistance: {
@@ -203,7 +205,7 @@ double Cost::TermCost(const mjData* d, int index) const {
       break;
     }
   }
-  return t.weight * SmoothL2(r, n, t.smoothing);
+  return SmoothL2(r, n, t.smoothing);
 }
 
 double Cost::Evaluate(const mjData* d, double* per_term) const {

@@ -19,7 +19,17 @@ namespace replan {
 enum class Shaping {
   kNone,            // a term the program asked for
   kCarryClearance,  // a carried object stays above its target until it is over it
-  kCloseOnObject,   // the gripper closes when the palm is at the object it carries
+  kCarryGripper,    // the gripper opening the carry stage asks for
+};
+
+// A program term that brings a movable object to a point while another sends the palm to the
+// object: the motion controller stages it (reach, grasp, carry) by re-weighting these terms.
+struct Carry {
+  int object = -1;          // index into Scene::objects()
+  int palm_term = -1;       // palm -> object
+  int carry_term = -1;      // object -> target
+  int clearance_term = -1;  // kCarryClearance
+  int gripper_term = -1;    // kCarryGripper
 };
 
 struct CostTerm {
@@ -61,11 +71,15 @@ class Cost {
   std::vector<CostTerm>& mutable_terms() { return terms_; }
   int primary_index() const { return primary_index_; }
   double total_weight() const;
-  // Adds the carry shaping for every program term that brings a movable object to a point:
-  // keep it `clearance_m` above the target until within `near_m` of it horizontally, and close
-  // the gripper when the palm is at the object (when the program also sends the palm there).
-  void AddCarryShaping(const Scene& scene, double clearance_m = 0.07, double near_m = 0.04,
+  // Finds the first program term that brings a movable object to a point while the palm is
+  // sent to that object, and adds its shaping terms: the object stays `clearance_m` above the
+  // target until within `near_m`..`far_m` of it horizontally, and a gripper term. Returns
+  // whether there is such a carry (see carry()).
+  bool AddCarryShaping(const Scene& scene, double clearance_m = 0.07, double near_m = 0.04,
                        double far_m = 0.10);
+  const Carry& carry() const { return carry_; }
+  // A term's cost without its weight.
+  double UnweightedTermCost(const mjData* d, int index) const;
 
   // The site whose frame the gripper should take (the palm's target part), or -1 for top-down.
   int grasp_frame_site() const { return grasp_frame_site_; }
@@ -75,6 +89,7 @@ class Cost {
   std::vector<CostTerm> terms_;
   int primary_index_ = -1;
   int grasp_frame_site_ = -1;
+  Carry carry_;
 };
 
 // sqrt(|r|^2 + q^2) - q.

@@ -13,6 +13,45 @@ double Seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
 }
 
+// Stages a carry by re-weighting its terms from the World's state, once per control step:
+// reach the object with the gripper open, close it once the palm is at the object, and carry
+// (the program's own terms plus clearance) while both fingers hold it.
+class CarryStager {
+ public:
+  CarryStager(Cost& cost, const MotionSettings& settings)
+      : cost_(cost), settings_(settings), active_(cost.carry().object >= 0) {
+    for (const auto& t : cost.terms()) base_weights_.push_back(t.weight);
+  }
+
+  void Update(const World& world) {
+    if (!active_) return;
+    const Carry& c = cost_.carry();
+    auto& terms = cost_.mutable_terms();
+    const mjData* d = world.data();
+    const double palm_distance = mju_dist3(d->site_xpos + 3 * world.scene().robot().palm_site,
+                                           d->xpos + 3 * world.scene().objects()[c.object].body_id);
+    const double open = world.scene().robot().finger_open_m;
+    if (world.Holding(c.object)) {
+      terms[c.carry_term].weight = base_weights_[c.carry_term];
+      terms[c.clearance_term].weight = 1.0;
+      terms[c.gripper_term].target = 0;
+      terms[c.gripper_term].weight = 0.3;
+    } else {
+      terms[c.carry_term].weight = 0;
+      terms[c.clearance_term].weight = 0;
+      const bool at_object = palm_distance < settings_.carry_grasp_distance_m;
+      terms[c.gripper_term].target = at_object ? 0 : open;
+      terms[c.gripper_term].weight = at_object ? 1.0 : 0.3;
+    }
+  }
+
+ private:
+  Cost& cost_;
+  const MotionSettings& settings_;
+  bool active_;
+  std::vector<double> base_weights_;
+};
+
 // The World's servo and the planner's copy take the same gripper frame.
 void SetGraspFrame(World& world, PredictiveSampling& planner, int site) {
   world.controller().set_frame_site(site);
@@ -54,10 +93,11 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
 
   Cost cost = Cost::Compile(program, world.scene(), d);
   if (s.carry_shaping) cost.AddCarryShaping(world.scene());
-  std::vector<double> term_costs(cost.terms().size());
-  cost.Evaluate(d, term_costs.data());
-  for (size_t i = 0; i < cost.terms().size(); ++i) {
-    result.terms.push_back({cost.terms()[i].label, cost.terms()[i].primary, term_costs[i], 0});
+  CarryStager stager(cost, s);
+  // Reported costs are without weights: stages re-weight terms while they run.
+  for (int i = 0; i < static_cast<int>(cost.terms().size()); ++i) {
+    result.terms.push_back({cost.terms()[i].label, cost.terms()[i].primary,
+                            cost.UnweightedTermCost(d, i), 0});
   }
 
   // The planner plans on the scene's model: the World's hidden mechanisms are not in it.
@@ -82,6 +122,7 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
     const auto attempt_wall = Clock::now();
     const double attempt_sim = d->time;
     for (int step = 0; step < max_steps; ++step) {
+      stager.Update(world);
       planner.Optimize(d);
       for (int k = 0; k < s.physics_steps_per_control; ++k) {
         if (!world.Step(planner.ActionAt(d->time))) break;
@@ -94,7 +135,10 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
         break;
       }
       mj_kinematics(m, d);
-      const double primary = cost.PrimaryCost(d);
+      // Success is judged on the primary term itself, whatever weight a stage gives it now.
+      const double primary = cost.primary_index() >= 0
+                                 ? cost.UnweightedTermCost(d, cost.primary_index())
+                                 : cost.Evaluate(d);
       best = std::min(best, primary);
       best_so_far.push_back(best);
       if (frame) frame(world);
@@ -120,8 +164,9 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
   }
   result.sim_time_s = d->time - sim_start;
   mj_kinematics(m, d);
-  cost.Evaluate(d, term_costs.data());
-  for (size_t i = 0; i < term_costs.size(); ++i) result.terms[i].end_cost = term_costs[i];
+  for (int i = 0; i < static_cast<int>(cost.terms().size()); ++i) {
+    result.terms[i].end_cost = cost.UnweightedTermCost(d, i);
+  }
   result.touched = world.TouchedObjects();
   result.max_speed_ratio = world.max_speed_ratio();
   if (s.retract && !world.diverged()) Retract(world, planner, cost, progress, frame);
@@ -140,7 +185,7 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
   Cost retract;
   if (program_cost.primary_index() >= 0) {
     CostTerm hold = program_cost.terms()[program_cost.primary_index()];
-    hold.weight *= s.retract_hold_weight;
+    hold.weight = s.retract_hold_weight;
     retract.AddTerm(hold);
   }
   CostTerm pose;

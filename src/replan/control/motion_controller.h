@@ -24,13 +24,14 @@ struct MotionSettings {
   double min_improvement = 0.01;       // ... the best primary cost by less than this
   int max_steps_per_attempt = 1500;    // hard cap on control steps per attempt
   int max_attempts = 2;                // attempts, each from the state the previous left
-  bool carry_shaping = true;           // add carry terms when a program moves a held object
+  bool carry_shaping = true;           // stage programs that carry an object (reach, grasp, carry)
+  double carry_grasp_distance_m = 0.012;  // m: the gripper closes once the palm is this close
   bool retract = true;                 // retract to a camera-clear pose afterwards
   int retract_steps = 120;             // control steps of the retract motion
   std::array<double, 3> retract_position = {0.25, 0.0, 0.72};  // m: palm target when retracting
   double retract_weight = 1.0;         // weight of the retract pose term
-  double retract_hold_weight = 5.0;    // the last primary term's weight is scaled by this while
-                                       // retracting, so what was achieved is kept
+  double retract_hold_weight = 5.0;    // weight of the last primary term while retracting, so
+                                       // what was achieved is kept
 };
 
 enum class MotionReason { kConverged, kTimeout, kDiverged, kInvalidProgram };

@@ -103,6 +103,23 @@ void World::RecordContacts() {
   }
 }
 
+bool World::Holding(int object) const {
+  const Robot& robot = scene_.robot();
+  bool touching[2] = {false, false};
+  for (int i = 0; i < data_->ncon; ++i) {
+    const mjContact& c = data_->contact[i];
+    const int b1 = model_->geom_bodyid[c.geom1], b2 = model_->geom_bodyid[c.geom2];
+    for (int f = 0; f < 2; ++f) {
+      const int finger = model_->jnt_bodyid[robot.finger_joint[f]];
+      if ((b1 == finger && scene_.ObjectOfBody(b2) == object) ||
+          (b2 == finger && scene_.ObjectOfBody(b1) == object)) {
+        touching[f] = true;
+      }
+    }
+  }
+  return touching[0] && touching[1];
+}
+
 std::vector<std::string> World::TouchedObjects() const {
   std::vector<std::string> out;
   std::vector<char> seen(scene_.objects().size(), 0);

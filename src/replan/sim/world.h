@@ -54,6 +54,9 @@ class World {
   bool diverged() const { return !divergence_.empty(); }
   const std::string& divergence() const { return divergence_; }  // why, or "" if fine
 
+  // True when both fingers touch the object (index into scene().objects()) right now.
+  bool Holding(int object) const;
+
   // Largest |qvel| / speed limit over the arm joints since the last ClearStatistics().
   double max_speed_ratio() const { return max_speed_ratio_; }
   // Catalogue objects the robot touched since the last ClearStatistics().
