@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "replan/bench/solution.h"
 #include "replan/bench/task.h"
 #include "replan/common/error.h"
 #include "replan/common/strings.h"
@@ -446,7 +447,9 @@ std::vector<fs::path> ListTaskFiles(const std::vector<fs::path>& dirs) {
   std::error_code ec;
   for (const fs::path& dir : dirs) {
     for (const auto& entry : fs::directory_iterator(dir, ec)) {
-      if (entry.is_regular_file(ec) && IsTaskFile(entry.path())) files.push_back(entry.path());
+      if (entry.is_regular_file(ec) && IsTaskFile(entry.path()) && !IsSolutionFile(entry.path())) {
+        files.push_back(entry.path());
+      }
     }
   }
   std::stable_sort(files.begin(), files.end(), IdLess);

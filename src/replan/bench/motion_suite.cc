@@ -1,0 +1,215 @@
+#include "replan/bench/motion_suite.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <map>
+#include <memory>
+
+#include "replan/bench/task_instance.h"
+#include "replan/common/error.h"
+#include "replan/sim/renderer.h"
+#include "replan/sim/world.h"
+
+namespace replan {
+
+bool SuiteRecord::chain_success() const {
+  if (!task_success || steps.empty()) return false;
+  return std::all_of(steps.begin(), steps.end(),
+                     [](const SuiteStepRecord& s) { return s.run && s.success; });
+}
+
+nlohmann::json ToJson(const SuiteRecord& record) {
+  nlohmann::json steps = nlohmann::json::array();
+  for (const SuiteStepRecord& s : record.steps) {
+    steps.push_back({{"name", s.name},
+                     {"run", s.run},
+                     {"success", s.success},
+                     {"reason", s.reason},
+                     {"control_steps", s.control_steps},
+                     {"wall_time_s", s.wall_time_s}});
+  }
+  return {{"task", record.task},
+          {"seed", record.seed},
+          {"steps", steps},
+          {"task_success", record.task_success},
+          {"chain_success", record.chain_success()},
+          {"wall_time_s", record.wall_time_s}};
+}
+
+SuiteRecord SuiteRecordFromJson(const nlohmann::json& json) {
+  auto field = [](const nlohmann::json& j, const char* key) -> const nlohmann::json& {
+    if (!j.is_object() || !j.contains(key)) {
+      throw InputError(fmt::format("suite record: missing field '{}'", key));
+    }
+    return j.at(key);
+  };
+  SuiteRecord r;
+  r.task = field(json, "task").get<std::string>();
+  r.seed = field(json, "seed").get<uint64_t>();
+  r.task_success = field(json, "task_success").get<bool>();
+  r.wall_time_s = field(json, "wall_time_s").get<double>();
+  for (const auto& s : field(json, "steps")) {
+    SuiteStepRecord step;
+    step.name = field(s, "name").get<std::string>();
+    step.run = field(s, "run").get<bool>();
+    step.success = field(s, "success").get<bool>();
+    step.reason = field(s, "reason").get<std::string>();
+    step.control_steps = field(s, "control_steps").get<int>();
+    step.wall_time_s = field(s, "wall_time_s").get<double>();
+    r.steps.push_back(std::move(step));
+  }
+  return r;
+}
+
+std::vector<SuiteRecord> ReadSuiteRecords(const std::filesystem::path& file) {
+  std::vector<SuiteRecord> records;
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty()) continue;
+    try {
+      records.push_back(SuiteRecordFromJson(nlohmann::json::parse(line)));
+    } catch (const std::exception&) {
+      // A line cut short by an interrupted write: that seed runs again.
+    }
+  }
+  return records;
+}
+
+void AppendSuiteRecord(const std::filesystem::path& file, const SuiteRecord& record) {
+  std::ofstream out(file, std::ios::app);
+  if (!out) throw InputError(fmt::format("cannot append to '{}'", file.string()));
+  out << ToJson(record).dump() << "\n" << std::flush;
+}
+
+bool HasSuiteRecord(const std::vector<SuiteRecord>& records, const std::string& task,
+                    uint64_t seed) {
+  return std::any_of(records.begin(), records.end(),
+                     [&](const SuiteRecord& r) { return r.task == task && r.seed == seed; });
+}
+
+std::vector<uint64_t> PendingSuiteSeeds(const std::vector<SuiteRecord>& records,
+                                        const std::string& task, int seeds) {
+  std::vector<uint64_t> pending;
+  for (int seed = 0; seed < seeds; ++seed) {
+    if (!HasSuiteRecord(records, task, seed)) pending.push_back(seed);
+  }
+  return pending;
+}
+
+double Median(std::vector<double> values) {
+  if (values.empty()) return 0;
+  std::sort(values.begin(), values.end());
+  const size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+std::string FormatSuiteTable(const std::vector<SuiteRecord>& records) {
+  struct Row {
+    std::string task, step;
+    int runs = 0, successes = 0;
+    std::vector<double> steps, wall;
+  };
+  std::vector<Row> rows;
+  std::vector<std::string> tasks;
+  std::map<std::string, std::pair<int, int>> chains;  // task -> (successes, seeds)
+  double total_s = 0;
+  for (const SuiteRecord& r : records) {
+    if (std::find(tasks.begin(), tasks.end(), r.task) == tasks.end()) tasks.push_back(r.task);
+    auto& chain = chains[r.task];
+    chain.first += r.chain_success() ? 1 : 0;
+    chain.second += 1;
+    total_s += r.wall_time_s;
+    for (size_t i = 0; i < r.steps.size(); ++i) {
+      const SuiteStepRecord& s = r.steps[i];
+      auto it = std::find_if(rows.begin(), rows.end(), [&](const Row& row) {
+        return row.task == r.task && row.step == s.name;
+      });
+      if (it == rows.end()) {
+        // Keep a task's rows together, in step order.
+        auto last = std::find_if(rows.rbegin(), rows.rend(),
+                                 [&](const Row& row) { return row.task == r.task; });
+        const auto at = last == rows.rend() ? rows.end() : last.base();
+        it = rows.insert(at, Row{r.task, s.name, 0, 0, {}, {}});
+      }
+      if (!s.run) continue;
+      it->runs += 1;
+      it->successes += s.success ? 1 : 0;
+      it->steps.push_back(s.control_steps);
+      it->wall.push_back(s.wall_time_s);
+    }
+  }
+  std::string out =
+      "| task | primitive | success | median control steps | median wall time (s) |\n"
+      "|---|---|---|---|---|\n";
+  for (const Row& row : rows) {
+    if (row.runs == 0) {
+      out += fmt::format("| {} | {} | not run | – | – |\n", row.task, row.step);
+      continue;
+    }
+    out += fmt::format("| {} | {} | {}/{} ({:.0f} %) | {:.0f} | {:.1f} |\n", row.task, row.step,
+                       row.successes, row.runs, 100.0 * row.successes / row.runs,
+                       Median(row.steps), Median(row.wall));
+  }
+  out += "\n| task | chained end to end |\n|---|---|\n";
+  for (const std::string& task : tasks) {
+    out += fmt::format("| {} | {}/{} |\n", task, chains[task].first, chains[task].second);
+  }
+  out += fmt::format("\nTotal wall time: {:.0f} s ({:.1f} min) over {} task seeds.\n", total_s,
+                     total_s / 60, records.size());
+  return out;
+}
+
+SuiteRecord RunSuiteSeed(const Task& task, const Solution& solution, uint64_t seed,
+                         MotionSettings settings, const SuiteProgressFn& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  World world(*task.scene);
+  TaskInstance instance(task, world);
+  instance.Reset(seed);
+  settings.sampling.seed = seed;
+  MotionController controller(settings);
+  SuiteRecord record;
+  record.task = task.id;
+  record.seed = seed;
+  bool failed = false;
+  for (size_t i = 0; i < solution.steps.size(); ++i) {
+    const SolutionStep& step = solution.steps[i];
+    SuiteStepRecord s;
+    s.name = step.name;
+    if (!failed) {
+      const std::string program =
+          ResolvePlaceholders(step, solution.file, instance.Objects(), task);
+      ProgressFn on_step;
+      if (progress) {
+        on_step = [&](const MotionProgress& p) {
+          progress(SuiteProgress{&task.id, seed, static_cast<int>(i),
+                                 static_cast<int>(solution.steps.size()), &step.name, p});
+        };
+      }
+      const MotionResult result = controller.Run(world, program, on_step);
+      if (result.reason == MotionReason::kInvalidProgram) {
+        throw InputError(fmt::format("{}:{}: step '{}': {}", solution.file, step.line, step.name,
+                                     result.detail));
+      }
+      s.run = true;
+      s.success = result.success;
+      s.reason = MotionReasonName(result.reason);
+      s.control_steps = result.control_steps;
+      s.wall_time_s = result.wall_time_s;
+      failed = !result.success;
+    }
+    record.steps.push_back(std::move(s));
+  }
+  std::unique_ptr<Renderer> renderer;
+  if (task.success.needs_renderer()) {
+    renderer = std::make_unique<Renderer>(world.model(), kSuiteRenderWidth, kSuiteRenderHeight);
+  }
+  record.task_success = instance.Succeeded(renderer.get());
+  record.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return record;
+}
+
+}  // namespace replan

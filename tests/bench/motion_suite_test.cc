@@ -1,0 +1,87 @@
+// The motion suite's bookkeeping: medians, the Markdown table, JSONL records and resuming.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "replan/bench/motion_suite.h"
+
+namespace replan {
+namespace {
+namespace fs = std::filesystem;
+
+SuiteStepRecord Step(const std::string& name, bool success, int steps, double wall_s) {
+  return SuiteStepRecord{name, true, success, success ? "converged" : "timeout", steps, wall_s};
+}
+
+SuiteRecord Record(const std::string& task, uint64_t seed, std::vector<SuiteStepRecord> steps,
+                   bool task_success) {
+  SuiteRecord r;
+  r.task = task;
+  r.seed = seed;
+  r.steps = std::move(steps);
+  r.task_success = task_success;
+  for (const auto& s : r.steps) r.wall_time_s += s.wall_time_s;
+  return r;
+}
+
+std::vector<SuiteRecord> Synthetic() {
+  SuiteStepRecord skipped{"open", false, false, "", 0, 0};
+  return {
+      Record("t3", 0, {Step("remove", true, 100, 10), Step("open", true, 300, 30)}, true),
+      Record("t3", 1, {Step("remove", true, 200, 20), Step("open", false, 1500, 90)}, false),
+      Record("t3", 2, {Step("remove", false, 3000, 60), skipped}, false),
+      Record("t1", 0, {Step("open", true, 250, 25)}, true),
+  };
+}
+
+TEST(MotionSuite, MedianOfOddAndEvenCounts) {
+  EXPECT_DOUBLE_EQ(Median({3, 1, 2}), 2);
+  EXPECT_DOUBLE_EQ(Median({4, 1, 3, 2}), 2.5);
+  EXPECT_DOUBLE_EQ(Median({}), 0);
+}
+
+TEST(MotionSuite, ChainSucceedsOnlyWhenEveryStepAndThePredicateDo) {
+  const auto records = Synthetic();
+  EXPECT_TRUE(records[0].chain_success());
+  EXPECT_FALSE(records[1].chain_success());
+  SuiteRecord steps_ok_task_not = records[0];
+  steps_ok_task_not.task_success = false;
+  EXPECT_FALSE(steps_ok_task_not.chain_success());
+}
+
+TEST(MotionSuite, TableCountsRatesOverRunsAndMediansPerPrimitive) {
+  const std::string table = FormatSuiteTable(Synthetic());
+  // remove: 2 of 3 seeds, median of 100/200/3000 steps and 10/20/60 s.
+  EXPECT_NE(table.find("| t3 | remove | 2/3 (67 %) | 200 | 20.0 |"), std::string::npos) << table;
+  // open ran in two seeds only (the third stopped at remove): median of 300 and 1500.
+  EXPECT_NE(table.find("| t3 | open | 1/2 (50 %) | 900 | 60.0 |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| t1 | open | 1/1 (100 %) | 250 | 25.0 |"), std::string::npos) << table;
+  // Rows keep file order: t3's steps before t1's.
+  EXPECT_LT(table.find("| t3 | open"), table.find("| t1 | open"));
+  EXPECT_NE(table.find("| t3 | 1/3 |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| t1 | 1/1 |"), std::string::npos) << table;
+  EXPECT_NE(table.find("Total wall time: 235 s"), std::string::npos) << table;
+}
+
+TEST(MotionSuite, ResumeSkipsRecordedSeedsAndSurvivesACutLine) {
+  const fs::path file = fs::temp_directory_path() / "replan_suite_test.jsonl";
+  fs::remove(file);
+  EXPECT_TRUE(ReadSuiteRecords(file).empty());
+  const auto records = Synthetic();
+  AppendSuiteRecord(file, records[0]);
+  AppendSuiteRecord(file, records[2]);
+  std::ofstream(file, std::ios::app) << "{\"task\": \"t3\", \"seed\": 1, \"ste";  // interrupted
+  const auto read = ReadSuiteRecords(file);
+  ASSERT_EQ(read.size(), 2u);
+  EXPECT_EQ(read[1].seed, 2u);
+  EXPECT_EQ(read[1].steps[0].control_steps, 3000);
+  EXPECT_FALSE(read[1].steps[1].run);
+  EXPECT_EQ(FormatSuiteTable(read), FormatSuiteTable({records[0], records[2]}));
+  EXPECT_EQ(PendingSuiteSeeds(read, "t3", 4), (std::vector<uint64_t>{1, 3}));
+  EXPECT_EQ(PendingSuiteSeeds(read, "t1", 2), (std::vector<uint64_t>{0, 1}));
+  fs::remove(file);
+}
+
+}  // namespace
+}  // namespace replan
