@@ -8,6 +8,7 @@
 
 #include "replan/bench/predicate_node.h"
 #include "replan/sim/image.h"
+#include "replan/sim/object_box.h"
 #include "replan/sim/renderer.h"
 #include "replan/sim/world.h"
 
@@ -15,59 +16,6 @@ namespace replan {
 namespace {
 
 using Node = Predicate::Node;
-
-// Half size along root-frame axis `i` of geom `g`, whose rotation in the root frame is `rel`.
-double GeomHalfAlong(const mjModel* m, int g, const double rel[9], int i,
-                     const double local_half[3]) {
-  const mjtNum* s = m->geom_size + 3 * g;
-  const double* row = rel + 3 * i;
-  switch (m->geom_type[g]) {
-    case mjGEOM_SPHERE:
-      return s[0];
-    case mjGEOM_CAPSULE:
-      return std::abs(row[2]) * s[1] + s[0];
-    case mjGEOM_CYLINDER:
-      return std::abs(row[2]) * s[1] + s[0] * std::sqrt(std::max(0.0, 1.0 - row[2] * row[2]));
-    default: {
-      double h = 0;
-      for (int j = 0; j < 3; ++j) h += std::abs(row[j]) * local_half[j];
-      return h;
-    }
-  }
-}
-
-// The local box of a geom (centre offset, half sizes); false for planes and empty meshes.
-bool GeomLocalBox(const mjModel* m, int g, double centre[3], double half[3]) {
-  const mjtNum* s = m->geom_size + 3 * g;
-  std::fill_n(centre, 3, 0.0);
-  switch (m->geom_type[g]) {
-    case mjGEOM_PLANE:
-    case mjGEOM_HFIELD:
-      return false;
-    case mjGEOM_MESH: {
-      const int mesh = m->geom_dataid[g];
-      if (mesh < 0 || m->mesh_vertnum[mesh] == 0) return false;
-      double lo[3], hi[3];
-      std::fill_n(lo, 3, std::numeric_limits<double>::infinity());
-      std::fill_n(hi, 3, -std::numeric_limits<double>::infinity());
-      const float* v = m->mesh_vert + 3 * m->mesh_vertadr[mesh];
-      for (int i = 0; i < m->mesh_vertnum[mesh]; ++i) {
-        for (int k = 0; k < 3; ++k) {
-          lo[k] = std::min<double>(lo[k], v[3 * i + k]);
-          hi[k] = std::max<double>(hi[k], v[3 * i + k]);
-        }
-      }
-      for (int k = 0; k < 3; ++k) {
-        centre[k] = 0.5 * (lo[k] + hi[k]);
-        half[k] = 0.5 * (hi[k] - lo[k]);
-      }
-      return true;
-    }
-    default:
-      std::copy_n(s, 3, half);
-      return true;
-  }
-}
 
 // `v` (world) expressed in the frame of body `body`.
 std::array<double, 3> ToBodyFrame(const mjData* d, int body, const double v[3]) {
@@ -207,42 +155,10 @@ ObjectBox ObjectBoxOf(const Scene& scene, int object) {
   const SceneObject& obj = scene.objects()[object];
   mjData* d = mj_makeData(m);
   mj_kinematics(m, d);
-  std::vector<bool> in_object(m->nbody, false);
-  for (int b : obj.body_ids) in_object[b] = true;
-  const mjtNum* rr = d->xmat + 9 * obj.body_id;
-  const mjtNum* rp = d->xpos + 3 * obj.body_id;
-  double lo[3], hi[3];
-  std::fill_n(lo, 3, std::numeric_limits<double>::infinity());
-  std::fill_n(hi, 3, -std::numeric_limits<double>::infinity());
-  bool any = false;
-  for (int g = 0; g < m->ngeom; ++g) {
-    double c[3], h[3];
-    if (!in_object[m->geom_bodyid[g]] || !GeomLocalBox(m, g, c, h)) continue;
-    const mjtNum* gr = d->geom_xmat + 9 * g;
-    const mjtNum* gp = d->geom_xpos + 3 * g;
-    double rel[9], pos[3];
-    for (int i = 0; i < 3; ++i) {
-      pos[i] = 0;
-      for (int k = 0; k < 3; ++k) pos[i] += rr[3 * k + i] * (gp[k] - rp[k]);
-      for (int j = 0; j < 3; ++j) {
-        rel[3 * i + j] = 0;
-        for (int k = 0; k < 3; ++k) rel[3 * i + j] += rr[3 * k + i] * gr[3 * k + j];
-      }
-    }
-    for (int i = 0; i < 3; ++i) {
-      double centre = pos[i];
-      for (int j = 0; j < 3; ++j) centre += rel[3 * i + j] * c[j];
-      const double half = GeomHalfAlong(m, g, rel, i, h);
-      lo[i] = std::min(lo[i], centre - half);
-      hi[i] = std::max(hi[i], centre + half);
-    }
-    any = true;
-  }
+  const LocalBox local = BoundingBox(m, d, obj.body_id, obj.body_ids);
   mj_deleteData(d);
   ObjectBox box;
-  if (any) {
-    for (int i = 0; i < 3; ++i) box.centre[i] = 0.5 * (lo[i] + hi[i]);
-  }
+  box.centre = local.centre;
   box.half = obj.half_extents;
   return box;
 }

@@ -61,8 +61,7 @@ bool GeomLocalBox(const mjModel* m, int g, double centre[3], double half[3]) {
 
 }  // namespace
 
-std::array<double, 3> BoundingHalfExtents(const mjModel* m, const mjData* d, int root,
-                                          const std::vector<int>& bodies) {
+LocalBox BoundingBox(const mjModel* m, const mjData* d, int root, const std::vector<int>& bodies) {
   std::vector<bool> in_object(m->nbody, false);
   for (int b : bodies) in_object[b] = true;
   const mjtNum* rr = d->xmat + 9 * root;  // row-major, world = R * local
@@ -116,11 +115,19 @@ std::array<double, 3> BoundingHalfExtents(const mjModel* m, const mjData* d, int
     }
     any = true;
   }
-  std::array<double, 3> out{};
+  LocalBox out;
   if (any) {
-    for (int i = 0; i < 3; ++i) out[i] = 0.5 * (hi[i] - lo[i]);
+    for (int i = 0; i < 3; ++i) {
+      out.centre[i] = 0.5 * (lo[i] + hi[i]);
+      out.half[i] = 0.5 * (hi[i] - lo[i]);
+    }
   }
   return out;
+}
+
+std::array<double, 3> BoundingHalfExtents(const mjModel* m, const mjData* d, int root,
+                                          const std::vector<int>& bodies) {
+  return BoundingBox(m, d, root, bodies).half;
 }
 
 }  // namespace replan
