@@ -12,6 +12,7 @@
 
 #include "replan/bench/solution.h"
 #include "replan/bench/task.h"
+#include "replan/common/search_path.h"
 #include "replan/common/error.h"
 #include "replan/common/strings.h"
 
@@ -426,21 +427,7 @@ bool IdLess(const fs::path& a, const fs::path& b) {
 
 }  // namespace
 
-std::vector<fs::path> TaskDirs() {
-  std::vector<fs::path> dirs;
-  if (const char* env = std::getenv("REPLAN_TASKS"); env && *env) {
-    std::string list = env;
-    size_t start = 0;
-    while (start <= list.size()) {
-      size_t end = list.find(':', start);
-      if (end == std::string::npos) end = list.size();
-      if (end > start) dirs.emplace_back(list.substr(start, end - start));
-      start = end + 1;
-    }
-  }
-  dirs.emplace_back(fs::path(REPLAN_SOURCE_DIR) / "tasks" / "rc");
-  return dirs;
-}
+std::vector<fs::path> TaskDirs() { return SearchPath("REPLAN_TASKS", "tasks/rc"); }
 
 std::vector<fs::path> ListTaskFiles(const std::vector<fs::path>& dirs) {
   std::vector<fs::path> files;

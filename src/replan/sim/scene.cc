@@ -1,4 +1,5 @@
 #include "replan/sim/scene.h"
+#include "replan/common/search_path.h"
 
 #include <fmt/format.h>
 
@@ -19,21 +20,7 @@ constexpr char kCatalogueFile[] = "catalogue.yaml";
 
 // Folders searched for bare scene names: $REPLAN_SCENES (colon-separated), then the source tree.
 // A bare name not found there may still name a package folder in the working directory.
-std::vector<fs::path> SceneDirs() {
-  std::vector<fs::path> dirs;
-  if (const char* env = std::getenv("REPLAN_SCENES"); env && *env) {
-    std::string list = env;
-    size_t start = 0;
-    while (start <= list.size()) {
-      size_t end = list.find(':', start);
-      if (end == std::string::npos) end = list.size();
-      if (end > start) dirs.emplace_back(list.substr(start, end - start));
-      start = end + 1;
-    }
-  }
-  dirs.emplace_back(fs::path(REPLAN_SOURCE_DIR) / "scenes");
-  return dirs;
-}
+std::vector<fs::path> SceneDirs() { return SearchPath("REPLAN_SCENES", "scenes"); }
 
 // The catalogue file a name or path stands for.
 fs::path ResolveCatalogue(const std::string& name_or_path) {
