@@ -42,7 +42,7 @@ replan_layer(sim replan_common mujoco::mujoco OpenGL::EGL OpenGL::OpenGL PkgConf
 replan_layer(control replan_sim)
 replan_layer(llm replan_common CURL::libcurl PkgConfig::HTTPLIB)
 replan_layer(bench replan_control)
-replan_layer(agent replan_control replan_llm)
+replan_layer(agent replan_bench replan_llm)
 replan_layer(reasoner replan_control)
 
 # Everything the CLI and the agent-level tests link.

@@ -1,0 +1,315 @@
+#include "replan/agent/replan_loop.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cstring>
+
+#include "replan/common/error.h"
+#include "replan/control/motion_json.h"
+
+namespace replan {
+
+using nlohmann::json;
+
+namespace {
+
+struct MethodEntry {
+  Method method;
+  const char* name;
+};
+constexpr MethodEntry kMethods[] = {{Method::kReplan, "replan"},
+                                    {Method::kNoVerifier, "no-verifier"},
+                                    {Method::kNoPerceiver, "no-perceiver"},
+                                    {Method::kNoReplan, "no-replan"},
+                                    {Method::kL2r, "l2r"}};
+
+}  // namespace
+
+const char* MethodName(Method method) {
+  for (const auto& m : kMethods) {
+    if (m.method == method) return m.name;
+  }
+  return "?";
+}
+
+Method ParseMethod(const std::string& name) {
+  std::vector<std::string> names;
+  for (const auto& m : kMethods) {
+    if (name == m.name) return m.method;
+    names.push_back(m.name);
+  }
+  throw InputError(fmt::format("unknown method '{}'; valid methods: {}", name,
+                               fmt::join(names, ", ")));
+}
+
+std::string SummarizeMotion(const MotionResult& result) {
+  std::string out = fmt::format("{} after {} attempt{}, {} steps", MotionReasonName(result.reason),
+                                result.attempts, result.attempts == 1 ? "" : "s",
+                                result.control_steps);
+  for (const auto& t : result.terms) {
+    if (t.primary) out += fmt::format("; primary {} cost {:.3f} -> {:.3f}", t.label, t.start_cost,
+                                      t.end_cost);
+  }
+  if (!result.touched.empty()) out += fmt::format("; touched {}", fmt::join(result.touched, ", "));
+  if (!result.detail.empty()) out += "; " + result.detail;
+  return out;
+}
+
+json ToJson(const RunSummary& s) {
+  json roles = json::object();
+  for (const auto& [name, r] : s.roles) {
+    roles[name] = {{"calls", r.calls},
+                   {"failures", r.failures},
+                   {"input_tokens", r.input_tokens},
+                   {"output_tokens", r.output_tokens},
+                   {"cost_usd", r.cost_usd},
+                   {"latency_s", r.latency_s}};
+  }
+  return {{"task_success", s.task_success}, {"agent_success", s.agent_success},
+          {"stop_reason", s.stop_reason},   {"subtasks", s.subtasks},
+          {"replans", s.replans},           {"motion_calls", s.motion_calls},
+          {"model_calls", s.model_calls},   {"input_tokens", s.input_tokens},
+          {"output_tokens", s.output_tokens}, {"cost_usd", s.cost_usd},
+          {"wall_time_s", s.wall_time_s},   {"roles", roles}};
+}
+
+ReplanLoop::ReplanLoop(LoopSettings settings, Roles roles, Executor& executor,
+                       RoleContext& context)
+    : settings_(settings), roles_(roles), executor_(executor), context_(context) {
+  auto need = [&](bool present, const char* role) {
+    if (!present) {
+      throw std::invalid_argument(fmt::format("method {} needs a {}", MethodName(settings_.method),
+                                              role));
+    }
+  };
+  need(roles_.translator != nullptr, "translator");
+  if (settings_.method != Method::kL2r) need(roles_.planner != nullptr, "planner");
+  if (Enabled("perceiver")) need(roles_.perceiver != nullptr, "perceiver");
+  if (Enabled("verifier")) need(roles_.verifier != nullptr, "verifier");
+}
+
+bool ReplanLoop::Enabled(const char* role) const {
+  const Method m = settings_.method;
+  if (m == Method::kL2r) return std::strcmp(role, "translator") == 0;
+  if (std::strcmp(role, "verifier") == 0) return m != Method::kNoVerifier;
+  // The perceiver answers the planner's questions, which only replanning asks.
+  if (std::strcmp(role, "perceiver") == 0) return m == Method::kReplan || m == Method::kNoVerifier;
+  return true;
+}
+
+void ReplanLoop::Event(json event) {
+  context_.trace().Write(std::move(event));
+  context_.CheckStop();  // a stop takes effect at the next event boundary
+}
+
+RunSummary ReplanLoop::Run(const std::string& goal) {
+  const auto start = std::chrono::steady_clock::now();
+  knowledge_ = Knowledge{};
+  knowledge_.goal = goal;
+  knowledge_.objects = executor_.Objects();
+  names_ = executor_.Names();
+  subtasks_ = replans_ = motion_calls_ = 0;
+  RunSummary summary;
+  bool solved = false;
+  try {
+    Event({{"event", "run_start"},
+           {"goal", goal},
+           {"method", MethodName(settings_.method)},
+           {"max_depth", settings_.max_depth},
+           {"max_replans", settings_.max_replans},
+           {"max_motion_calls", settings_.max_motion_calls},
+           {"max_model_calls", context_.max_model_calls()}});
+    if (settings_.method == Method::kL2r) {
+      solved = SolveL2r(goal);
+      summary.agent_success = solved;
+    } else {
+      if (Enabled("perceiver")) {
+        const std::string png = executor_.RenderPng();
+        Event({{"event", "image"}, {"file", context_.trace().WriteImage(png, "scene")},
+               {"why", "start"}});
+        knowledge_.seen_objects = roles_.perceiver->ListObjects(png);
+        Event({{"event", "objects_seen"}, {"objects", knowledge_.seen_objects}});
+      }
+      solved = Solve(goal, 0);
+      summary.agent_success = solved;
+      if (solved && Enabled("verifier")) {
+        const std::string png = executor_.RenderPng();
+        Event({{"event", "image"}, {"file", context_.trace().WriteImage(png, "scene")},
+               {"why", "confirm goal"}});
+        Verdict v = roles_.verifier->ConfirmGoal(goal, png);
+        summary.agent_success = v.accept;
+        Event({{"event", "goal_confirmation"}, {"accept", v.accept}, {"reason", v.reason}});
+      }
+    }
+  } catch (const LoopStopped& e) {
+    summary.stop_reason = e.what();
+    summary.agent_success = false;
+    context_.trace().Write({{"event", summary.stop_reason == "interrupted" ? "interrupted"
+                                                                          : "limit_reached"},
+                            {"reason", summary.stop_reason}});
+  }
+  summary.task_success = executor_.TaskSucceeded();
+  summary.subtasks = subtasks_;
+  summary.replans = replans_;
+  summary.motion_calls = motion_calls_;
+  summary.model_calls = context_.model_calls();
+  summary.roles = context_.stats();
+  for (const auto& [name, r] : summary.roles) {
+    summary.input_tokens += r.input_tokens;
+    summary.output_tokens += r.output_tokens;
+    summary.cost_usd += r.cost_usd;
+  }
+  summary.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  summary.knowledge = knowledge_;
+  json end = ToJson(summary);
+  end["event"] = "run_end";
+  context_.trace().Write(std::move(end));
+  return summary;
+}
+
+bool ReplanLoop::SolveL2r(const std::string& goal) {
+  TranslatorInput input{goal, goal, knowledge_.objects, "", ""};
+  std::string text = roles_.translator->Program(input);
+  ParseResult parsed = ParseRewardProgram(text, names_);
+  Event({{"event", "program"}, {"subtask", goal}, {"valid", parsed.ok()},
+         {"errors", parsed.ok() ? "" : FormatProgramErrors(parsed.errors())}});
+  ++subtasks_;
+  if (!parsed.ok()) return false;
+  if (settings_.max_motion_calls > 0 && motion_calls_ >= settings_.max_motion_calls) {
+    throw LoopStopped("motion call limit");
+  }
+  ++motion_calls_;
+  MotionResult result = executor_.Execute(parsed.program());
+  knowledge_.attempts.push_back({goal, 0, result.success, SummarizeMotion(result)});
+  Event({{"event", "motion"}, {"subtask", goal}, {"depth", 0}, {"result", ToJson(result)},
+         {"summary", knowledge_.attempts.back().summary}});
+  return result.success;
+}
+
+std::vector<std::string> ReplanLoop::MakePlan(const std::string& task, int depth) {
+  std::vector<std::string> plan;
+  for (int attempt = 0; attempt < std::max(1, settings_.plan_attempts); ++attempt) {
+    plan = roles_.planner->Plan(task, knowledge_);
+    Event({{"event", "plan"}, {"task", task}, {"depth", depth}, {"subtasks", plan}});
+    if (plan.empty() || !Enabled("verifier")) return plan;
+    Verdict v = roles_.verifier->CheckPlan(task, plan, knowledge_);
+    Event({{"event", "plan_verdict"}, {"task", task}, {"accept", v.accept}, {"reason", v.reason}});
+    if (v.accept) return plan;
+    knowledge_.notes.push_back(
+        fmt::format("a plan for \"{}\" was rejected by the verifier: {}", task, v.reason));
+  }
+  return {};
+}
+
+bool ReplanLoop::Solve(const std::string& task, int depth) {
+  std::vector<std::string> plan = MakePlan(task, depth);
+  if (plan.empty()) {
+    Event({{"event", "no_plan"}, {"task", task}, {"depth", depth}});
+    return false;
+  }
+  for (const std::string& subtask : plan) {
+    if (Execute(subtask, depth)) continue;
+    if (settings_.method == Method::kNoReplan) return false;
+    bool solved = false;
+    for (int stage = 1; stage <= settings_.max_replans && depth < settings_.max_depth; ++stage) {
+      ++replans_;
+      Event({{"event", "replan"}, {"subtask", subtask}, {"depth", depth}, {"stage", stage}});
+      if (Enabled("perceiver")) Diagnose(subtask, depth);
+      if (Solve(subtask, depth + 1)) {
+        solved = true;
+        break;
+      }
+    }
+    if (!solved) {
+      Event({{"event", "subtask_failed"}, {"subtask", subtask}, {"depth", depth}});
+      return false;
+    }
+  }
+  return true;
+}
+
+void ReplanLoop::Diagnose(const std::string& subtask, int depth) {
+  std::vector<std::string> questions = roles_.planner->WhyFailed(subtask, knowledge_);
+  Event({{"event", "questions"}, {"subtask", subtask}, {"depth", depth}, {"questions", questions}});
+  if (questions.empty()) return;
+  const std::string png = executor_.RenderPng();
+  Event({{"event", "image"}, {"file", context_.trace().WriteImage(png, "scene")},
+         {"why", "diagnose " + subtask}});
+  Diagnosis diagnosis;
+  diagnosis.subtask = subtask;
+  for (const std::string& q : questions) {
+    PerceiverAnswer a = roles_.perceiver->Answer(q, png, knowledge_.objects);
+    Event({{"event", "consensus"}, {"question", q}, {"answer", a.answer},
+           {"agreeing_variants", a.agreeing_variants}, {"variants", a.variants},
+           {"variant_answers", a.variant_answers}, {"objects", a.objects}});
+    diagnosis.answers.push_back(std::move(a));
+  }
+  if (Enabled("verifier")) {
+    Verdict v = roles_.verifier->CheckDiagnosis(diagnosis, knowledge_.objects);
+    diagnosis.accepted = v.accept;
+    diagnosis.reason = v.reason;
+    Event({{"event", "diagnosis_verdict"}, {"subtask", subtask}, {"accept", v.accept},
+           {"reason", v.reason}});
+  }
+  if (diagnosis.accepted) {
+    knowledge_.diagnoses.push_back(std::move(diagnosis));
+  } else {
+    knowledge_.notes.push_back(fmt::format(
+        "a diagnosis of why \"{}\" failed was rejected by the verifier: {}", subtask,
+        diagnosis.reason));
+  }
+}
+
+std::optional<RewardProgram> ReplanLoop::Translate(const std::string& subtask, int depth) {
+  TranslatorInput input{subtask, knowledge_.goal, knowledge_.objects, "", ""};
+  for (int attempt = 0; attempt <= settings_.program_repairs; ++attempt) {
+    std::string text = roles_.translator->Program(input);
+    if (text.empty()) {
+      Event({{"event", "program"}, {"subtask", subtask}, {"depth", depth}, {"valid", false},
+             {"errors", "the translator gave no program"}});
+      return std::nullopt;
+    }
+    ParseResult parsed = ParseRewardProgram(text, names_);
+    if (!parsed.ok()) {
+      input.previous_program = text;
+      input.previous_error = FormatProgramErrors(parsed.errors());
+      Event({{"event", "program"}, {"subtask", subtask}, {"depth", depth}, {"valid", false},
+             {"attempt", attempt}, {"errors", input.previous_error}});
+      continue;
+    }
+    Event({{"event", "program"}, {"subtask", subtask}, {"depth", depth}, {"valid", true},
+           {"attempt", attempt}, {"program", text}});
+    if (!Enabled("verifier")) return std::move(parsed).TakeProgram();
+    Verdict v = roles_.verifier->CheckProgram(subtask, text);
+    Event({{"event", "program_verdict"}, {"subtask", subtask}, {"accept", v.accept},
+           {"reason", v.reason}});
+    if (v.accept) return std::move(parsed).TakeProgram();
+    input.previous_program = text;
+    input.previous_error = "the verifier rejected the program: " + v.reason;
+  }
+  return std::nullopt;
+}
+
+bool ReplanLoop::Execute(const std::string& subtask, int depth) {
+  ++subtasks_;
+  Event({{"event", "subtask"}, {"subtask", subtask}, {"depth", depth}});
+  std::optional<RewardProgram> program = Translate(subtask, depth);
+  if (!program) {
+    knowledge_.attempts.push_back(
+        {subtask, depth, false, "no valid reward program could be written for it"});
+    return false;
+  }
+  if (settings_.max_motion_calls > 0 && motion_calls_ >= settings_.max_motion_calls) {
+    throw LoopStopped("motion call limit");
+  }
+  ++motion_calls_;
+  MotionResult result = executor_.Execute(*program);
+  knowledge_.attempts.push_back({subtask, depth, result.success, SummarizeMotion(result)});
+  Event({{"event", "motion"}, {"subtask", subtask}, {"depth", depth}, {"result", ToJson(result)},
+         {"summary", knowledge_.attempts.back().summary}});
+  return result.success;
+}
+
+}  // namespace replan

@@ -1,0 +1,119 @@
+// The RePLan loop (spec §1, Algorithm 1): plan -> verify -> for each subtask translate -> verify
+// -> execute; on failure ask why (questions -> perceiver consensus -> verifier), record the
+// diagnosis and solve the failed subtask recursively with a new plan, bounded by the recursion
+// depth r and the replans p, and by global limits on motion and model calls. The ablations and
+// the Language-to-Rewards baseline are switches of the same loop (docs/agent.md).
+#pragma once
+
+#include <atomic>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "replan/agent/role_call.h"
+#include "replan/agent/roles.h"
+#include "replan/agent/trace.h"
+#include "replan/control/motion_controller.h"
+#include "replan/control/reward_program.h"
+
+namespace replan {
+
+// How the agent meets the world: run a program, show the scene. Tests give a fake one.
+class Executor {
+ public:
+  virtual ~Executor() = default;
+  // The scene's catalogue objects with this run's colours.
+  virtual std::vector<ObjectEntry> Objects() const = 0;
+  // The names a reward program may use.
+  virtual ProgramNames Names() const = 0;
+  // Runs a validated program from the current state.
+  virtual MotionResult Execute(const RewardProgram& program) = 0;
+  // The scene camera's image as PNG bytes (arm retracted).
+  virtual std::string RenderPng() = 0;
+  // The task's own success predicate on the current state (ground truth, never shown the agent).
+  virtual bool TaskSucceeded() = 0;
+};
+
+enum class Method {
+  kReplan,       // the full loop
+  kNoVerifier,   // no verifier calls (nothing screened, the goal is not confirmed)
+  kNoPerceiver,  // no perceiver calls: the object list is all the planner gets
+  kNoReplan,     // the first plan only; a failed subtask fails the run
+  kL2r,          // Language to Rewards: one translator call from the goal, no planner/perceiver
+};
+// "replan", "no-verifier", ...
+const char* MethodName(Method method);
+// The inverse; throws InputError listing the valid names.
+Method ParseMethod(const std::string& name);
+
+struct LoopSettings {
+  Method method = Method::kReplan;
+  int max_depth = 2;          // r: recursion depth of replanning
+  int max_replans = 2;        // p: replanning stages per failed subtask
+  int max_motion_calls = 40;  // programs executed per run; <= 0: unlimited
+  int program_repairs = 2;    // translator retries with the parser's/verifier's error
+  int plan_attempts = 2;      // plans asked when the verifier rejects one
+};
+
+// The roles the loop calls. The verifier and perceiver may be null only for the methods that
+// skip them.
+struct Roles {
+  HighLevelPlanner* planner = nullptr;
+  Perceiver* perceiver = nullptr;
+  Translator* translator = nullptr;
+  Verifier* verifier = nullptr;
+};
+
+struct RunSummary {
+  bool task_success = false;    // by the task's predicate
+  bool agent_success = false;   // as the agent believes (plan done and, with a verifier, confirmed)
+  std::string stop_reason;      // "" when the loop ran to its end, else e.g. "interrupted"
+  int subtasks = 0;             // subtasks executed (or attempted)
+  int replans = 0;              // recursive replanning stages started
+  int motion_calls = 0;
+  int64_t model_calls = 0;
+  int64_t input_tokens = 0, output_tokens = 0;
+  double cost_usd = 0;
+  double wall_time_s = 0;
+  std::map<std::string, RoleStats> roles;  // by role name
+  Knowledge knowledge;                     // everything learnt
+};
+nlohmann::json ToJson(const RunSummary& summary);
+
+class ReplanLoop {
+ public:
+  // `context` counts the model calls and holds their limit; its stop flag also stops the loop
+  // between events.
+  ReplanLoop(LoopSettings settings, Roles roles, Executor& executor, RoleContext& context);
+  // Runs `goal` to the end, a limit or a stop; writes run_start ... run_end events.
+  RunSummary Run(const std::string& goal);
+
+ private:
+  bool Solve(const std::string& task, int depth);
+  bool SolveL2r(const std::string& goal);
+  // Plans `task`, with the verifier's reasons fed back when it rejects a plan.
+  std::vector<std::string> MakePlan(const std::string& task, int depth);
+  // Translates (with repairs), verifies and executes one subtask.
+  bool Execute(const std::string& subtask, int depth);
+  // Asks the planner's questions to the perceiver and has the verifier check the answers.
+  void Diagnose(const std::string& subtask, int depth);
+  // The program for `subtask` or nullopt when it could not be had within the repairs.
+  std::optional<RewardProgram> Translate(const std::string& subtask, int depth);
+  bool Enabled(const char* role) const;
+  void Event(nlohmann::json event);
+
+  LoopSettings settings_;
+  Roles roles_;
+  Executor& executor_;
+  RoleContext& context_;
+  Knowledge knowledge_;
+  ProgramNames names_;
+  int subtasks_ = 0;
+  int replans_ = 0;
+  int motion_calls_ = 0;
+};
+
+// "timeout after 2 attempts, 1000 steps; primary cost 0.80 -> 0.79; touched red_block".
+std::string SummarizeMotion(const MotionResult& result);
+
+}  // namespace replan

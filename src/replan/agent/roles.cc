@@ -1,0 +1,98 @@
+#include "replan/agent/roles.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <set>
+#include <sstream>
+
+namespace replan {
+
+std::string FormatObjectList(const std::vector<ObjectEntry>& objects) {
+  std::ostringstream out;
+  for (const auto& o : objects) {
+    out << "- " << o.name;
+    std::string kind = o.colour.empty() ? o.category : o.colour + " " + o.category;
+    if (!kind.empty()) out << " (" << kind << ")";
+    if (!o.description.empty()) out << ": " << o.description;
+    if (!o.parts.empty()) out << "; parts: " << fmt::format("{}", fmt::join(o.parts, ", "));
+    if (!o.joints.empty()) out << "; joints: " << fmt::format("{}", fmt::join(o.joints, ", "));
+    out << "\n";
+  }
+  return out.str();
+}
+
+std::string Knowledge::HistoryText() const {
+  std::ostringstream out;
+  for (const auto& a : attempts) {
+    out << fmt::format("- attempt (depth {}): \"{}\" {}: {}\n", a.depth, a.subtask,
+                       a.success ? "succeeded" : "FAILED", a.summary);
+  }
+  for (const auto& d : diagnoses) {
+    for (const auto& answer : d.answers) {
+      out << fmt::format("- why \"{}\" failed: Q: {} A: {} ({} of {} views agree)\n", d.subtask,
+                         answer.question, answer.answer, answer.agreeing_variants,
+                         answer.variants);
+    }
+  }
+  for (const auto& n : notes) out << "- note: " << n << "\n";
+  std::string text = out.str();
+  return text.empty() ? "none yet\n" : text;
+}
+
+namespace {
+
+// "The Red  block" -> "red_block".
+std::string NormaliseName(const std::string& text) {
+  std::vector<std::string> words;
+  std::string word;
+  auto flush = [&] {
+    if (!word.empty() && word != "the" && word != "a" && word != "an") words.push_back(word);
+    word.clear();
+  };
+  for (char c : text) {
+    unsigned char u = static_cast<unsigned char>(c);
+    if (std::isalnum(u)) {
+      word += static_cast<char>(std::tolower(u));
+    } else {
+      flush();
+    }
+  }
+  flush();
+  std::string out;
+  for (const auto& w : words) out += (out.empty() ? "" : "_") + w;
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> UnknownObjects(const std::vector<std::string>& mentioned,
+                                        const std::vector<ObjectEntry>& objects) {
+  std::set<std::string> known = {"palm", "robot", "gripper", "arm", "table", "floor"};
+  for (const auto& o : objects) {
+    known.insert(o.name);
+    for (const auto& p : o.parts) known.insert(p);
+    for (const auto& j : o.joints) known.insert(j);
+    if (!o.category.empty()) {
+      known.insert(NormaliseName(o.category));
+      if (!o.colour.empty()) known.insert(NormaliseName(o.colour + " " + o.category));
+    }
+  }
+  std::vector<std::string> unknown;
+  for (const auto& m : mentioned) {
+    std::string name = NormaliseName(m);
+    if (name.empty() || known.count(name)) continue;
+    // Plural ("handles") and "<object> door"-style parts of a known object are fine.
+    if (name.size() > 1 && name.back() == 's' && known.count(name.substr(0, name.size() - 1))) {
+      continue;
+    }
+    bool part_of_known = std::any_of(objects.begin(), objects.end(), [&](const ObjectEntry& o) {
+      return name.rfind(o.name + "_", 0) == 0;
+    });
+    if (!part_of_known) unknown.push_back(m);
+  }
+  return unknown;
+}
+
+}  // namespace replan

@@ -1,0 +1,130 @@
+// The roles of the RePLan loop (spec §1) as interfaces with structured results: the high-level
+// planner, the perceiver, the reward translator and the verifier. The loop depends only on these;
+// llm_roles.h implements them over a ChatModel.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace replan {
+
+// One catalogue object as the roles see it (no MuJoCo ids).
+struct ObjectEntry {
+  std::string name;                 // snake_case, e.g. "red_block"
+  std::string category;             // e.g. "block"
+  std::string colour;               // e.g. "red"; this seed's colour when randomised
+  std::string description;          // optional free text
+  std::vector<std::string> parts;   // full part names, e.g. "red_block_right_side"
+  std::vector<std::string> joints;  // full articulation names, e.g. "wooden_cabinet_left_door"
+};
+
+// "- red_block (red block): parts red_block_left_side, ...", one object a line.
+std::string FormatObjectList(const std::vector<ObjectEntry>& objects);
+
+// One executed subtask and what the motion controller reported.
+struct Attempt {
+  std::string subtask;
+  int depth = 0;          // recursion depth it ran at (0: the goal's own plan)
+  bool success = false;
+  std::string summary;    // e.g. "timeout after 2 attempts; primary cost 0.80 -> 0.79; touched red_block"
+};
+
+// A consensus answer of the perceiver to one question.
+struct PerceiverAnswer {
+  std::string question;
+  std::string answer;                   // the most likely answer
+  int agreeing_variants = 0;            // how many of the worded variants said it
+  int variants = 0;                     // how many variants were asked
+  std::vector<std::string> objects;     // objects the answer names, as the model wrote them
+  std::vector<std::string> variant_answers;  // the raw answer of each variant, in order
+};
+
+// Why a subtask failed: the perceiver's answers to the planner's questions.
+struct Diagnosis {
+  std::string subtask;
+  std::vector<PerceiverAnswer> answers;
+  bool accepted = true;     // false when the verifier rejected it
+  std::string reason;       // the verifier's reason when rejected
+};
+
+// What the planner knows: the goal, the objects, every attempt and every accepted diagnosis.
+struct Knowledge {
+  std::string goal;                        // the user's goal (the top-level task)
+  std::vector<ObjectEntry> objects;        // the scene's catalogue objects
+  std::vector<std::string> seen_objects;   // what the perceiver listed in the first image
+  std::vector<Attempt> attempts;
+  std::vector<Diagnosis> diagnoses;        // accepted ones only
+  std::vector<std::string> notes;          // e.g. why the verifier rejected a plan
+  // The attempts, diagnoses and notes as text for a prompt ("none yet" when empty).
+  std::string HistoryText() const;
+};
+
+// A verifier's answer.
+struct Verdict {
+  bool accept = true;
+  std::string reason;
+};
+
+// Splits a task into subtasks and asks targeted questions when one fails.
+class HighLevelPlanner {
+ public:
+  virtual ~HighLevelPlanner() = default;
+  // Ordered subtasks for `task` (the goal, or a failed subtask when replanning: the diagnosis is
+  // then in `knowledge`). Empty when the model gave no usable plan.
+  virtual std::vector<std::string> Plan(const std::string& task, const Knowledge& knowledge) = 0;
+  // Questions for the perceiver about why `subtask` failed. Empty when none could be had.
+  virtual std::vector<std::string> WhyFailed(const std::string& subtask,
+                                             const Knowledge& knowledge) = 0;
+};
+
+// Grounds the planner in the scene image.
+class Perceiver {
+ public:
+  virtual ~Perceiver() = default;
+  // The objects seen in `png` (names as the model writes them).
+  virtual std::vector<std::string> ListObjects(const std::string& png) = 0;
+  // The consensus answer to `question` about `png`; `objects` is the scene's object list.
+  virtual PerceiverAnswer Answer(const std::string& question, const std::string& png,
+                                 const std::vector<ObjectEntry>& objects) = 0;
+};
+
+// What the translator is given for one subtask.
+struct TranslatorInput {
+  std::string subtask;
+  std::string goal;                       // the top-level goal, for context
+  std::vector<ObjectEntry> objects;       // the scene's valid names
+  std::string previous_program;           // the rejected program when repairing, else empty
+  std::string previous_error;             // the parser's or verifier's error text, else empty
+};
+
+// Turns a subtask into a reward program (docs/reward-api.md).
+class Translator {
+ public:
+  virtual ~Translator() = default;
+  // The program text; empty when the model gave no usable answer.
+  virtual std::string Program(const TranslatorInput& input) = 0;
+};
+
+// Screens the other roles' outputs.
+class Verifier {
+ public:
+  virtual ~Verifier() = default;
+  // Is `subtasks` a relevant, feasible plan for `task`?
+  virtual Verdict CheckPlan(const std::string& task, const std::vector<std::string>& subtasks,
+                            const Knowledge& knowledge) = 0;
+  // Does `program` implement `subtask`?
+  virtual Verdict CheckProgram(const std::string& subtask, const std::string& program) = 0;
+  // Is `diagnosis` consistent with the scene's objects? Rejects names the scene does not have.
+  virtual Verdict CheckDiagnosis(const Diagnosis& diagnosis,
+                                 const std::vector<ObjectEntry>& objects) = 0;
+  // Does `png` show `goal` achieved?
+  virtual Verdict ConfirmGoal(const std::string& goal, const std::string& png) = 0;
+};
+
+// Names in `mentioned` that are not catalogue objects, parts, "<colour> <category>" or
+// categories of the scene (after lower-casing, dropping articles and joining words with '_').
+// Deterministic; the verifier calls it before asking its model.
+std::vector<std::string> UnknownObjects(const std::vector<std::string>& mentioned,
+                                        const std::vector<ObjectEntry>& objects);
+
+}  // namespace replan
