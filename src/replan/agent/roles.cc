@@ -72,7 +72,12 @@ std::vector<std::string> UnknownObjects(const std::vector<std::string>& mentione
   std::set<std::string> known = {"palm", "robot", "gripper", "arm", "table", "floor"};
   for (const auto& o : objects) {
     known.insert(o.name);
-    for (const auto& p : o.parts) known.insert(p);
+    for (const auto& p : o.parts) {
+      known.insert(p);
+      // "right_handle" and "handle" for "wooden_cabinet_right_handle".
+      if (p.rfind(o.name + "_", 0) == 0) known.insert(p.substr(o.name.size() + 1));
+      known.insert(p.substr(p.rfind('_') + 1));
+    }
     for (const auto& j : o.joints) known.insert(j);
     if (!o.category.empty()) {
       known.insert(NormaliseName(o.category));
