@@ -51,7 +51,8 @@ std::string RoleContext::Judge(const RoleCall& call, const ChatResponse& respons
 }
 
 void RoleContext::Record(const RoleCall& call, int attempt, const ChatResponse* response,
-                         const std::string& error, const std::optional<nlohmann::json>& parsed) {
+                         const std::string& error, const std::optional<nlohmann::json>& parsed,
+                         bool last) {
   nlohmann::json event = {{"event", "role_call"},
                           {"role", call.role},
                           {"prompt", call.prompt->file},
@@ -59,7 +60,7 @@ void RoleContext::Record(const RoleCall& call, int attempt, const ChatResponse* 
                           {"attempt", attempt},
                           {"inputs", call.inputs.is_null() ? nlohmann::json(call.values)
                                                            : call.inputs}};
-  const bool final_failure = !parsed && (!response || attempt >= call.retries);
+  const bool final_failure = !parsed && last;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     RoleStats& s = stats_[call.role];
@@ -104,16 +105,16 @@ std::optional<nlohmann::json> RoleContext::Retry(const RoleCall& call, ChatReque
     try {
       response = model_.Complete(request);
     } catch (const ChatError& e) {
-      Record(call, call.retries, nullptr, e.what(), std::nullopt);
+      Record(call, attempt, nullptr, e.what(), std::nullopt, true);
       return std::nullopt;
     }
     error = Judge(call, response);
     if (error.empty()) {
       nlohmann::json json = response.json ? *response.json : *ExtractJson(response.text);
-      Record(call, attempt, &response, "", json);
+      Record(call, attempt, &response, "", json, true);
       return json;
     }
-    Record(call, attempt, &response, error, std::nullopt);
+    Record(call, attempt, &response, error, std::nullopt, attempt == call.retries);
     previous = response;
   }
   return std::nullopt;
@@ -143,17 +144,17 @@ std::vector<std::optional<nlohmann::json>> RoleContext::AskAll(const std::vector
     const RoleCall& call = calls[i];
     if (!outcomes[i].response) {
       std::string error = outcomes[i].error ? outcomes[i].error->what() : "no answer";
-      Record(call, call.retries, nullptr, error, std::nullopt);  // transport errors: no retry
+      Record(call, 0, nullptr, error, std::nullopt, true);  // transport errors: no retry here
       continue;
     }
     const ChatResponse& response = *outcomes[i].response;
     std::string error = Judge(call, response);
     if (error.empty()) {
       answers[i] = response.json ? *response.json : *ExtractJson(response.text);
-      Record(call, 0, &response, "", answers[i]);
+      Record(call, 0, &response, "", answers[i], true);
       continue;
     }
-    Record(call, 0, &response, error, std::nullopt);
+    Record(call, 0, &response, error, std::nullopt, call.retries == 0);
     answers[i] = Retry(call, requests[i], response, error);
   }
   return answers;

@@ -81,9 +81,9 @@ class RoleContext {
   void Reserve(int n);
   // Checks one answer; "" when usable.
   std::string Judge(const RoleCall& call, const ChatResponse& response) const;
-  // Records one attempt in the counters and the trace.
+  // Records one attempt in the counters and the trace; `last`: no attempt follows it.
   void Record(const RoleCall& call, int attempt, const ChatResponse* response,
-              const std::string& error, const std::optional<nlohmann::json>& parsed);
+              const std::string& error, const std::optional<nlohmann::json>& parsed, bool last);
   // Continues `call` after a bad first answer: attempts 1..retries.
   std::optional<nlohmann::json> Retry(const RoleCall& call, ChatRequest request,
                                       const ChatResponse& last, std::string error);

@@ -3,6 +3,8 @@
 #include "replan/control/cost.h"
 #include "replan/sim/image.h"
 
+#include <stdexcept>
+
 namespace replan {
 
 WorldExecutor::WorldExecutor(const Task& task, uint64_t seed, WorldExecutorSettings settings)
@@ -45,6 +47,14 @@ std::string WorldExecutor::RenderPng() {
   return std::string(png.begin(), png.end());
 }
 
-bool WorldExecutor::TaskSucceeded() { return instance_->Succeeded(&renderer()); }
+bool WorldExecutor::TaskSucceeded() {
+  Renderer* r = nullptr;
+  try {
+    r = &renderer();
+  } catch (const std::runtime_error&) {
+    // No headless OpenGL: predicates without visible() still work.
+  }
+  return instance_->Succeeded(r);
+}
 
 }  // namespace replan
