@@ -29,6 +29,7 @@ struct SuiteOptions {
   std::string out = "docs/results/motion-suite.md";
   std::string json;
   bool resume = false;
+  bool report = false;
   bool quiet = false;
 };
 
@@ -94,7 +95,8 @@ void WriteResults(const SuiteOptions& opts, const std::vector<replan::SuiteRecor
        << "motion controller, each from the state the previous step left; a chain stops at its\n"
        << "first failed step. Seeds " << 0 << "–" << opts.seeds - 1 << " (the task's seed and "
        << "the MPC's noise seed).\n\n"
-       << "- command: `" << CommandLine() << "`" << (opts.resume ? " (resumed)" : "") << "\n"
+       << "- command: `" << CommandLine() << "`" << (opts.report ? " (table from the recorded runs)" : opts.resume ? " (resumed)" : "")
+       << "\n"
        << "- date: " << Today() << "\n"
        << "- machine: " << CpuModel() << ", nproc " << std::thread::hardware_concurrency() << "\n"
        << "- records: `" << jsonl.string() << "`\n\n"
@@ -108,7 +110,7 @@ int Run(const SuiteOptions& opts) {
   const fs::path jsonl = fs::path(opts.out).replace_extension(".jsonl");
   if (jsonl.has_parent_path()) fs::create_directories(jsonl.parent_path());
   std::vector<replan::SuiteRecord> done;
-  if (opts.resume) {
+  if (opts.resume || opts.report) {
     done = replan::ReadSuiteRecords(jsonl);
   } else {
     std::ofstream truncate(jsonl, std::ios::trunc);
@@ -130,6 +132,7 @@ int Run(const SuiteOptions& opts) {
     for (const auto& r : done) {
       if (r.task == tasks[t].id && r.seed < static_cast<uint64_t>(opts.seeds)) records.push_back(r);
     }
+    if (opts.report) continue;
     for (uint64_t seed : replan::PendingSuiteSeeds(done, tasks[t].id, opts.seeds)) {
       replan::SuiteProgressFn progress;
       if (!opts.quiet) {
@@ -186,6 +189,8 @@ REPLAN_COMMAND(MotionSuite) {
       ->capture_default_str();
   sub->add_option("--json", opts->json, "also write every record as one JSON array to this file");
   sub->add_flag("--resume", opts->resume, "keep the .jsonl records already there and skip them");
+  sub->add_flag("--report", opts->report,
+                "run nothing: write the table from the .jsonl records of these tasks and seeds");
   sub->add_flag("--quiet", opts->quiet, "no progress line");
   return [opts]() -> int { return Run(*opts); };
 }
