@@ -79,6 +79,7 @@ std::string Today() {
 std::string ExistingNotes(const fs::path& out) {
   std::ifstream in(out);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (text.rfind("## Notes", 0) == 0) return text;
   const size_t at = text.find("\n## Notes");
   return at == std::string::npos ? "" : text.substr(at + 1);
 }
