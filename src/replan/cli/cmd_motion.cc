@@ -4,11 +4,13 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "replan/bench/task_instance.h"
 #include "replan/cli/commands.h"
 #include "replan/common/error.h"
 #include "replan/control/motion_controller.h"
@@ -22,6 +24,7 @@ namespace {
 
 struct MotionOptions {
   std::string scene = "cabinet";
+  std::string task;
   std::vector<std::string> programs;
   std::vector<std::string> program_files;
   uint64_t seed = 0;
@@ -52,7 +55,10 @@ REPLAN_COMMAND(Motion) {
   sub->add_option("--program", opts->programs,
                   "reward program text; repeat to run programs one after another");
   sub->add_option("--program-file", opts->program_files, "file holding a reward program; repeatable");
-  sub->add_option("--seed", opts->seed, "MPC noise seed")->capture_default_str();
+  sub->add_option("--task", opts->task,
+                  "start from this task's initial state for --seed (id such as t3, or a path); "
+                  "its scene replaces --scene");
+  sub->add_option("--seed", opts->seed, "MPC noise seed (and the task's seed)")->capture_default_str();
   sub->add_option("--video", opts->video, "record the run as MP4 to this path");
   sub->add_option("--camera", opts->camera, "camera for --video (default: the scene camera)");
   sub->add_option("--threads", opts->threads, "rollout threads")->capture_default_str();
@@ -66,8 +72,20 @@ REPLAN_COMMAND(Motion) {
     std::vector<std::string> texts = opts->programs;
     for (const auto& path : opts->program_files) texts.push_back(ReadFile(path));
     if (texts.empty()) throw replan::InputError("give a program with --program or --program-file");
-    auto scene = replan::Scene::Load(opts->scene);
+    std::shared_ptr<const replan::Scene> scene;
+    std::optional<replan::Task> task;
+    if (!opts->task.empty()) {
+      task = replan::LoadTask(opts->task);
+      scene = task->scene;
+    } else {
+      scene = replan::Scene::Load(opts->scene);
+    }
     replan::World world(*scene);
+    std::unique_ptr<replan::TaskInstance> instance;
+    if (task) {
+      instance = std::make_unique<replan::TaskInstance>(*task, world);
+      instance->Reset(opts->seed);
+    }
     replan::MotionSettings settings;
     settings.sampling.seed = opts->seed;
     settings.sampling.num_threads = opts->threads;
@@ -118,6 +136,13 @@ REPLAN_COMMAND(Motion) {
       std::cerr << "video: " << opts->video << " (" << video->frames() << " frames)\n";
     }
     if (opts->json) std::cout << (results.size() == 1 ? results[0] : results).dump(2) << "\n";
+    if (instance) {
+      if (!renderer && task->success.needs_renderer()) {
+        renderer = std::make_unique<replan::Renderer>(world.model(), 640, 480);
+      }
+      const bool done = instance->Succeeded(renderer.get());
+      std::cout << "task " << task->id << " success predicate: " << (done ? "true" : "false") << "\n";
+    }
     return all_ok ? 0 : 1;
   };
 }
