@@ -208,22 +208,50 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
   planner.SetCost(&retract);
   SetGraspFrame(world, planner, -1);
   planner.ResetPolicy(world.controller().CurrentAction(d), d->time);
+
+  // Waypoints: back off along the gripper's approach axis, rise above everything nearby when
+  // the space over the hand is free (a swung-open door stands between many grasps and the
+  // retract pose), then go to the retract pose.
+  const int palm_site = world.scene().robot().palm_site;
+  const mjtNum* palm = d->site_xpos + 3 * palm_site;
+  const mjtNum* mat = d->site_xmat + 9 * palm_site;
+  std::array<double, 3> back = {palm[0] - s.retract_back_off_m * mat[2],
+                                palm[1] - s.retract_back_off_m * mat[5],
+                                palm[2] - s.retract_back_off_m * mat[8]};
+  std::vector<std::array<double, 3>> waypoints = {back};
+  const mjtByte scene_groups[mjNGROUP] = {1, 0, 1, 1, 1, 1};  // robot geoms are group 1
+  const mjtNum up[3] = {0, 0, 1};
+  int hit = -1;
+  const double room = s.retract_clear_height_m - back[2];
+  if (room > 0) {
+    const mjtNum distance = mj_ray(m, d, back.data(), up, scene_groups, 1, -1, &hit);
+    if (distance < 0 || distance > room + 0.05) {
+      waypoints.push_back({back[0], back[1], s.retract_clear_height_m});
+    }
+  }
+  waypoints.push_back(s.retract_position);
+
   const auto wall = Clock::now();
   const double sim = d->time;
-  for (int step = 0; step < s.retract_steps; ++step) {
-    planner.Optimize(d);
-    for (int k = 0; k < s.physics_steps_per_control; ++k) {
-      if (!world.Step(planner.ActionAt(d->time))) return;
+  int step = 0;
+  for (size_t w = 0; w < waypoints.size(); ++w) {
+    retract.mutable_terms()[retract.terms().size() - 2].fixed_b = waypoints[w];
+    const bool last = w + 1 == waypoints.size();
+    const int budget = last ? s.retract_steps : s.retract_waypoint_steps;
+    for (int i = 0; i < budget; ++i, ++step) {
+      planner.Optimize(d);
+      for (int k = 0; k < s.physics_steps_per_control; ++k) {
+        if (!world.Step(planner.ActionAt(d->time))) return;
+      }
+      mj_kinematics(m, d);
+      if (frame) frame(world);
+      if (progress) {
+        double wall_s = Seconds(wall);
+        progress({0, step, retract.TermCost(d, retract.terms().size() - 2), retract.Evaluate(d),
+                  wall_s > 0 ? (d->time - sim) / wall_s : 0, true});
+      }
+      if (i > 10 && mju_dist3(palm, waypoints[w].data()) < 0.03) break;
     }
-    mj_kinematics(m, d);
-    if (frame) frame(world);
-    if (progress) {
-      double w = Seconds(wall);
-      progress({0, step, retract.TermCost(d, retract.terms().size() - 2), retract.Evaluate(d),
-                w > 0 ? (d->time - sim) / w : 0, true});
-    }
-    const mjtNum* palm = d->site_xpos + 3 * world.scene().robot().palm_site;
-    if (step > 20 && mju_dist3(palm, s.retract_position.data()) < 0.03) break;
   }
 }
 

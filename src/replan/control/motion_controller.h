@@ -27,7 +27,11 @@ struct MotionSettings {
   bool carry_shaping = true;           // stage programs that carry an object (reach, grasp, carry)
   double carry_grasp_distance_m = 0.012;  // m: the gripper closes once the palm is this close
   bool retract = true;                 // retract to a camera-clear pose afterwards
-  int retract_steps = 120;             // control steps of the retract motion
+  int retract_steps = 120;             // control steps of the retract motion's last leg
+  int retract_waypoint_steps = 50;     // control steps at most for each earlier leg
+  double retract_back_off_m = 0.12;    // m: first leg, back along the gripper's approach axis
+  double retract_clear_height_m = 0.9; // m: second leg rises to this height when the space above
+                                       // the hand is free of scene geoms (a ray cast)
   std::array<double, 3> retract_position = {0.25, 0.0, 0.72};  // m: palm target when retracting
   double retract_weight = 1.0;         // weight of the retract pose term
   double retract_hold_weight = 5.0;    // weight of the last primary term while retracting, so

@@ -27,7 +27,7 @@ struct ArmControllerSettings {
   double damping = 0.05;                // damped-least-squares lambda
   double posture_gain = 1.5;            // 1/s: null-space pull towards the home posture
   double joint_limit_margin = 0.05;     // rad: commanded motion into a limit stops this close to it
-  double speed_fraction = 0.85;         // joint speed commands stay under this share of the limit
+  double speed_fraction = 0.8;          // joint speed commands stay under this share of the limit
                                         // (contacts can push a joint past its command)
   std::array<double, kArmDof> velocity_gain = {60, 60, 60, 60, 12, 12, 5};  // N m s/rad
 };
