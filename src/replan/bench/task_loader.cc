@@ -15,6 +15,7 @@
 #include "replan/common/search_path.h"
 #include "replan/common/error.h"
 #include "replan/common/strings.h"
+#include "replan/common/yaml_util.h"
 
 namespace replan {
 namespace fs = std::filesystem;
@@ -75,27 +76,12 @@ class TaskLoader {
                                  field.empty() ? "" : field + ": ", what));
   }
 
-  YAML::Node ParseYaml() const {
-    try {
-      return YAML::LoadFile(path_.string());
-    } catch (const YAML::ParserException& e) {
-      throw InputError(fmt::format("{}:{}: {}", file_, e.mark.line + 1, e.msg));
-    } catch (const YAML::Exception& e) {
-      throw InputError(fmt::format("{}: {}", file_, e.what()));
-    }
-  }
+  YAML::Node ParseYaml() const { return LoadYamlFile(path_, file_); }
 
   void CheckKeys(const YAML::Node& map, const std::string& field,
                  const std::vector<std::string>& valid) const {
-    for (auto it = map.begin(); it != map.end(); ++it) {
-      const std::string key = it->first.IsScalar() ? it->first.Scalar() : "?";
-      if (std::find(valid.begin(), valid.end(), key) != valid.end()) continue;
-      std::vector<std::string> close = ClosestNames(key, valid, 1);
-      std::string hint = !close.empty() && EditDistance(key, close[0]) <= 2
-                             ? fmt::format(" (did you mean '{}'?)", close[0])
-                             : "";
-      Fail(it->first, field,
-           fmt::format("unknown key '{}'{}; valid keys: {}", key, hint, JoinNames(valid)));
+    if (auto unknown = FindUnknownKey(map, valid)) {
+      Fail(unknown->second, field, UnknownKeyMessage(unknown->first, valid));
     }
   }
 

@@ -14,6 +14,7 @@
 
 #include "replan/common/error.h"
 #include "replan/common/strings.h"
+#include "replan/common/yaml_util.h"
 #include "replan/sim/object_box.h"
 
 namespace replan {
@@ -126,15 +127,7 @@ class SceneLoader {
     throw InputError(fmt::format("{}:{}: {}{}", file_, at.Mark().line + 1, context, what));
   }
 
-  YAML::Node ParseYaml() const {
-    try {
-      return YAML::LoadFile(catalogue_.string());
-    } catch (const YAML::ParserException& e) {
-      throw InputError(fmt::format("{}:{}: {}", file_, e.mark.line + 1, e.msg));
-    } catch (const YAML::Exception& e) {
-      throw InputError(fmt::format("{}: {}", file_, e.what()));
-    }
-  }
+  YAML::Node ParseYaml() const { return LoadYamlFile(catalogue_, file_); }
 
   // Rejects a name that is not snake_case, suggesting a spelling that is.
   void CheckSnakeCase(const std::string& name, const YAML::Node& at,
@@ -155,17 +148,8 @@ class SceneLoader {
   // Rejects keys outside `valid`, naming the valid ones.
   void CheckKeys(const YAML::Node& map, const std::vector<std::string>& valid,
                  const std::string& context) const {
-    for (auto it = map.begin(); it != map.end(); ++it) {
-      std::string key = it->first.IsScalar() ? it->first.Scalar() : "?";
-      if (std::find(valid.begin(), valid.end(), key) == valid.end()) {
-        std::string hint;
-        std::vector<std::string> close = ClosestNames(key, valid, 1);
-        if (!close.empty() && EditDistance(key, close[0]) <= 2) {
-          hint = fmt::format(" (did you mean '{}'?)", close[0]);
-        }
-        Fail(it->first, context,
-             fmt::format("unknown key '{}'{}; valid keys: {}", key, hint, JoinNames(valid)));
-      }
+    if (auto unknown = FindUnknownKey(map, valid)) {
+      Fail(unknown->second, context, UnknownKeyMessage(unknown->first, valid));
     }
   }
 

@@ -1,0 +1,41 @@
+#include "replan/common/yaml_util.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "replan/common/error.h"
+#include "replan/common/strings.h"
+
+namespace replan {
+
+YAML::Node LoadYamlFile(const std::filesystem::path& path, const std::string& display) {
+  try {
+    return YAML::LoadFile(path.string());
+  } catch (const YAML::ParserException& e) {
+    throw InputError(fmt::format("{}:{}: {}", display, e.mark.line + 1, e.msg));
+  } catch (const YAML::Exception& e) {
+    throw InputError(fmt::format("{}: {}", display, e.what()));
+  }
+}
+
+std::optional<std::pair<std::string, YAML::Node>> FindUnknownKey(
+    const YAML::Node& map, const std::vector<std::string>& valid) {
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    std::string key = it->first.IsScalar() ? it->first.Scalar() : "?";
+    if (std::find(valid.begin(), valid.end(), key) == valid.end()) {
+      return std::make_pair(std::move(key), it->first);
+    }
+  }
+  return std::nullopt;
+}
+
+std::string UnknownKeyMessage(const std::string& key, const std::vector<std::string>& valid) {
+  std::vector<std::string> close = ClosestNames(key, valid, 1);
+  std::string hint = !close.empty() && EditDistance(key, close[0]) <= 2
+                         ? fmt::format(" (did you mean '{}'?)", close[0])
+                         : "";
+  return fmt::format("unknown key '{}'{}; valid keys: {}", key, hint, JoinNames(valid));
+}
+
+}  // namespace replan
