@@ -166,6 +166,31 @@ TEST(ReplanLoop, InvalidProgramIsRepairedWithTheParserError) {
   EXPECT_NE(UserText(requests[1]).find(bad), std::string::npos);
 }
 
+TEST(ReplanLoop, NamesInTheModelsOwnWordsAreGroundedWithoutARepair) {
+  Harness h;
+  ScriptT3(h.model);
+  h.model.Queue("planner/plan",
+                {R"({"reasoning":"x","subtasks":["Move the red bar away from the handles"]})"});
+  h.model.Queue("translator/reward_program",
+                {testing::Program("minimize_l2_distance_reward(\"palm\", \"the red bar\")\n"
+                                  "maximize_l2_distance_reward(\"red bar\", \"cabinet's right "
+                                  "handle\", primary_reward=True)")});
+  std::vector<nlohmann::json> grounding;
+  h.trace.SetObserver([&](const nlohmann::json& e) {
+    if (e["event"] == "grounding") grounding.push_back(e);
+  });
+  LoopSettings settings;
+  settings.method = Method::kNoReplan;
+  RunSummary s = h.Run(settings, "Move the red block away from the cabinet.");
+  EXPECT_EQ(h.model.Calls("translator"), 1);
+  EXPECT_EQ(s.motion_calls, 1);
+  EXPECT_FALSE(h.executor.blocked);  // the executed program moved red_block
+  ASSERT_EQ(grounding.size(), 1u);
+  EXPECT_EQ(grounding[0]["names"]["red bar"], "red_block");
+  EXPECT_EQ(grounding[0]["names"]["the red bar"], "red_block");
+  EXPECT_EQ(grounding[0]["names"]["cabinet's right handle"], "wooden_cabinet_right_handle");
+}
+
 TEST(ReplanLoop, ProgramStillInvalidAfterTwoRepairsFailsTheSubtask) {
   Harness h;
   ScriptT3(h.model);

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstring>
 
+#include "replan/agent/grounding.h"
 #include "replan/common/error.h"
 #include "replan/control/motion_json.h"
 
@@ -23,6 +24,13 @@ constexpr MethodEntry kMethods[] = {{Method::kReplan, "replan"},
                                     {Method::kNoPerceiver, "no-perceiver"},
                                     {Method::kNoReplan, "no-replan"},
                                     {Method::kL2r, "l2r"}};
+
+std::vector<std::string> ValidNames(const ProgramNames& names) {
+  std::vector<std::string> all = names.points;
+  all.insert(all.end(), names.articulations.begin(), names.articulations.end());
+  all.insert(all.end(), names.objects.begin(), names.objects.end());
+  return all;
+}
 
 }  // namespace
 
@@ -270,6 +278,13 @@ std::optional<RewardProgram> ReplanLoop::Translate(const std::string& subtask, i
       Event({{"event", "program"}, {"subtask", subtask}, {"depth", depth}, {"valid", false},
              {"errors", "the translator gave no program"}});
       return std::nullopt;
+    }
+    // Names the model wrote in its own words ("red bar") become catalogue names first.
+    GroundedProgram grounded = GroundProgramNames(text, knowledge_.objects, ValidNames(names_));
+    if (!grounded.names.empty()) {
+      Event({{"event", "grounding"}, {"subtask", subtask}, {"depth", depth},
+             {"names", grounded.names}});
+      text = std::move(grounded.text);
     }
     ParseResult parsed = ParseRewardProgram(text, names_);
     if (!parsed.ok()) {

@@ -7,6 +7,8 @@
 #include <set>
 #include <sstream>
 
+#include "replan/agent/grounding.h"
+
 namespace replan {
 
 std::string FormatObjectList(const std::vector<ObjectEntry>& objects) {
@@ -87,7 +89,7 @@ std::vector<std::string> UnknownObjects(const std::vector<std::string>& mentione
   std::vector<std::string> unknown;
   for (const auto& m : mentioned) {
     std::string name = NormaliseName(m);
-    if (name.empty() || known.count(name)) continue;
+    if (name.empty() || known.count(name) || GroundName(m, objects)) continue;
     // Plural ("handles") and "<object> door"-style parts of a known object are fine.
     if (name.size() > 1 && name.back() == 's' && known.count(name.substr(0, name.size() - 1))) {
       continue;
