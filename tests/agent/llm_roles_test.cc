@@ -84,6 +84,24 @@ TEST(LlmPerceiver, FallsBackToTheMostFrequentAnswerWhenTheConsensusFails) {
   EXPECT_EQ(a.agreeing_variants, 4);
 }
 
+TEST(RoleContext, CallsWithAnImageGoToTheVisionModelAndShareTheBudget) {
+  ScriptedModel text_model, vision_model;
+  ScriptVariants(vision_model);
+  text_model.Queue("consensus/consensus",
+                   {R"({"answer":"The red block.","agreeing_variants":4,"objects":["red_block"]})"});
+  Trace trace;
+  RoleContext context(text_model, trace, 7);
+  context.SetVisionModel(vision_model);
+  LlmPerceiver perceiver(context);
+  PerceiverAnswer a = perceiver.Answer(kQuestion, "png", FakeExecutor().Objects());
+  EXPECT_EQ(a.agreeing_variants, 4);
+  EXPECT_EQ(vision_model.Calls("perceiver"), 6);
+  EXPECT_EQ(text_model.Calls("perceiver"), 0);
+  EXPECT_EQ(text_model.Calls("consensus"), 1);  // the consensus reads text only
+  EXPECT_EQ(context.model_calls(), 7);
+  EXPECT_THROW(perceiver.Answer(kQuestion, "png", FakeExecutor().Objects()), LoopStopped);
+}
+
 TEST(LlmVerifier, RejectsADiagnosisNamingObjectsTheSceneLacksWithoutAskingTheModel) {
   ScriptedModel model;
   model.Queue("verifier/verdict", {R"({"accept":true,"reason":"consistent"})"});

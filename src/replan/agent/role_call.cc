@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <stdexcept>
+
 #include "replan/llm/structured.h"
 
 namespace replan {
@@ -56,7 +58,7 @@ void RoleContext::Record(const RoleCall& call, int attempt, const ChatResponse* 
   nlohmann::json event = {{"event", "role_call"},
                           {"role", call.role},
                           {"prompt", call.prompt->file},
-                          {"model", model_.Name()},
+                          {"model", ModelFor(call).Name()},
                           {"attempt", attempt},
                           {"inputs", call.inputs.is_null() ? nlohmann::json(call.values)
                                                            : call.inputs}};
@@ -103,7 +105,7 @@ std::optional<nlohmann::json> RoleContext::Retry(const RoleCall& call, ChatReque
     Reserve(1);
     ChatResponse response;
     try {
-      response = model_.Complete(request);
+      response = ModelFor(call).Complete(request);
     } catch (const ChatError& e) {
       Record(call, attempt, nullptr, e.what(), std::nullopt, true);
       return std::nullopt;
@@ -125,19 +127,26 @@ std::optional<nlohmann::json> RoleContext::Ask(const RoleCall& call) {
 }
 
 std::vector<std::optional<nlohmann::json>> RoleContext::AskAll(const std::vector<RoleCall>& calls) {
+  if (calls.empty()) return {};
+  for (const auto& c : calls) {
+    if (&ModelFor(c) != &ModelFor(calls.front())) {
+      throw std::invalid_argument("RoleContext::AskAll: a batch mixes image and text calls");
+    }
+  }
   std::vector<ChatRequest> requests;
   for (const auto& c : calls) requests.push_back(BuildRequest(c));
   Reserve(static_cast<int>(calls.size()));
   std::vector<ChatOutcome> outcomes;
+  ChatModel& model = ModelFor(calls.front());
   if (calls.size() == 1) {
     outcomes.resize(1);
     try {
-      outcomes[0].response = model_.Complete(requests[0]);
+      outcomes[0].response = model.Complete(requests[0]);
     } catch (const ChatError& e) {
       outcomes[0].error = e;
     }
   } else {
-    outcomes = CompleteAll(model_, requests, static_cast<int>(calls.size()));
+    outcomes = CompleteAll(model, requests, static_cast<int>(calls.size()));
   }
   std::vector<std::optional<nlohmann::json>> answers(calls.size());
   for (size_t i = 0; i < calls.size(); ++i) {

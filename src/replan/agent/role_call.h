@@ -74,6 +74,11 @@ class RoleContext {
   int max_model_calls() const { return max_model_calls_; }
   Trace& trace() { return trace_; }
   ChatModel& model() { return model_; }
+  // Calls that carry an image go to `vision` (a VLM) instead of the text model; the budget is
+  // shared. `vision` must outlive the context.
+  void SetVisionModel(ChatModel& vision) { vision_ = &vision; }
+  // The model a call is sent to.
+  ChatModel& ModelFor(const RoleCall& call) { return !call.png.empty() && vision_ ? *vision_ : model_; }
 
  private:
   ChatRequest BuildRequest(const RoleCall& call) const;
@@ -89,6 +94,7 @@ class RoleContext {
                                       const ChatResponse& last, std::string error);
 
   ChatModel& model_;
+  ChatModel* vision_ = nullptr;
   Trace& trace_;
   int max_model_calls_;
   const std::atomic<bool>* stop_;

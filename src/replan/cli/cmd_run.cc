@@ -35,6 +35,7 @@ struct RunOptions {
   std::string task;
   std::string method = "replan";
   std::string llm;
+  std::string vlm;
   uint64_t seed = 0;
   std::string out;
   int max_depth = 2;
@@ -111,6 +112,9 @@ REPLAN_COMMAND(Run) {
   sub->add_option("--method", o->method, "replan|no-verifier|no-perceiver|no-replan|l2r")
       ->capture_default_str();
   sub->add_option("--llm", o->llm, "model spec, e.g. openai:gpt-4o (docs/models.md)")->required();
+  sub->add_option("--vlm", o->vlm,
+                  "model spec for the calls that carry an image (perceiver, goal check); "
+                  "default: --llm");
   sub->add_option("--seed", o->seed, "task seed")->capture_default_str();
   sub->add_option("--out", o->out, "run folder (default runs/<task>-<method>-s<seed>-<time>)");
   sub->add_option("--max-depth", o->max_depth, "recursion depth r")->capture_default_str();
@@ -145,12 +149,16 @@ REPLAN_COMMAND(Run) {
           std::make_shared<replan::PriceTable>(replan::PriceTable::Load(o->prices_file));
     }
     auto model = replan::MakeChatModel(o->llm, model_options);
+    std::unique_ptr<replan::ChatModel> vision;
+    if (!o->vlm.empty() && o->vlm != o->llm) vision = replan::MakeChatModel(o->vlm, model_options);
 
     const std::string run_dir = o->out.empty() ? DefaultRunDir(*o) : o->out;
     replan::Trace trace(run_dir);
     for (const char* var : {"OPENAI_API_KEY", "ANTHROPIC_API_KEY"}) trace.AddSecret(Env(var));
-    if (size_t at = o->llm.find("key_env="); at != std::string::npos) {
-      trace.AddSecret(Env(o->llm.substr(at + 8, o->llm.find('&', at) - at - 8)));
+    for (const std::string& spec : {o->llm, o->vlm}) {
+      if (size_t at = spec.find("key_env="); at != std::string::npos) {
+        trace.AddSecret(Env(spec.substr(at + 8, spec.find('&', at) - at - 8)));
+      }
     }
     if (!o->quiet) {
       trace.SetObserver([](const nlohmann::json& e) {
@@ -164,6 +172,7 @@ REPLAN_COMMAND(Run) {
                              {"instruction", task.instruction},
                              {"method", o->method},
                              {"llm", o->llm},
+                             {"vlm", o->vlm.empty() ? o->llm : o->vlm},
                              {"seed", o->seed},
                              {"run_dir", run_dir},
                              {"max_depth", o->max_depth},
@@ -183,6 +192,7 @@ REPLAN_COMMAND(Run) {
     replan::WorldExecutor executor(task, o->seed, exec_settings);
 
     replan::RoleContext context(*model, trace, o->max_model_calls, &g_stop);
+    if (vision) context.SetVisionModel(*vision);
     std::unique_ptr<replan::LlmPlanner> planner;
     std::unique_ptr<replan::LlmPerceiver> perceiver;
     std::unique_ptr<replan::LlmVerifier> verifier;
