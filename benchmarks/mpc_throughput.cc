@@ -55,7 +55,7 @@ double PlannerStepRate(const replan::Scene& scene, const replan::World& world,
   replan::SamplingSettings settings;
   settings.num_threads = threads;
   replan::PredictiveSampling planner(scene.model(), world.controller(), settings);
-  static_cast<replan::ArmController&>(planner.servo()).set_frame_site(cost.grasp_frame_site());
+  planner.servo().SetGrasp(cost.grasp());
   planner.SetCost(&cost);
   planner.ResetPolicy(world.controller().CurrentAction(world.data()), world.data()->time);
   planner.Optimize(world.data());  // warm up

@@ -99,6 +99,26 @@ TEST_F(CostOnCabinet, ThePalmTakesTheFrameOfAGraspPart) {
   EXPECT_EQ(handle.grasp_frame_site(), scene_->FindPoint("wooden_cabinet_right_handle")->id);
   Cost cube = Compile(R"(minimize_l2_distance_reward("palm", "yellow_cube", primary_reward=True))");
   EXPECT_EQ(cube.grasp_frame_site(), -1);  // top-down
+  EXPECT_EQ(handle.grasp().frame_site, handle.grasp_frame_site());
+}
+
+TEST_F(CostOnCabinet, ACarriedBoxIsGraspedAcrossTheFacesThatFitTheOpenFingers) {
+  Cost cube = Compile(R"(minimize_l2_distance_reward("palm", "yellow_cube")
+minimize_l2_distance_reward("yellow_cube", "wooden_cabinet_inside", primary_reward=True))");
+  EXPECT_EQ(cube.grasp().align_body, -1);  // no carry shaping yet: free yaw
+  ASSERT_TRUE(cube.AddCarryShaping(*scene_));
+  GraspOrientation g = cube.grasp();
+  EXPECT_EQ(g.frame_site, -1);
+  EXPECT_EQ(g.align_body, scene_->FindObject("yellow_cube")->body_id);
+  EXPECT_DOUBLE_EQ(g.yaw_period, M_PI / 2);  // a 6 cm cube fits either way
+  // The 40 cm block only fits across its 4.4 cm width (its y axis is the long one): the fingers
+  // close along the body's x axis, so the palm yaw is the body's plus a quarter turn.
+  Cost block = Compile(R"(minimize_l2_distance_reward("palm", "red_block")
+minimize_l2_distance_reward("red_block", "wooden_cabinet_inside", primary_reward=True))");
+  ASSERT_TRUE(block.AddCarryShaping(*scene_));
+  EXPECT_EQ(block.grasp().align_body, scene_->FindObject("red_block")->body_id);
+  EXPECT_DOUBLE_EQ(block.grasp().yaw_offset, M_PI / 2);
+  EXPECT_DOUBLE_EQ(block.grasp().yaw_period, M_PI);
 }
 
 }  // namespace

@@ -94,6 +94,31 @@ TEST_F(CabinetWorld, PalmReachesAServoTarget) {
   EXPECT_NEAR(std::remainder(now[3] - 0.7, M_PI), 0.0, 0.05);  // yaw, modulo the half turn
 }
 
+TEST_F(CabinetWorld, AlignedGraspTurnsThePalmSquareToTheBodyWhateverTheActionYaw) {
+  World world(*scene_);
+  // Turn the cube 0.5 rad about z.
+  const SceneObject& cube = *scene_->FindObject("yellow_cube");
+  mjtNum* q = world.data()->qpos + cube.free_qpos_adr;
+  q[3] = std::cos(0.25), q[4] = 0, q[5] = 0, q[6] = std::sin(0.25);
+  mj_forward(world.model(), world.data());
+  GraspOrientation grasp;
+  grasp.align_body = cube.body_id;
+  grasp.yaw_period = M_PI / 2;
+  world.controller().SetGrasp(grasp);
+  EXPECT_FALSE(world.controller().active(3));  // the planner no longer samples the yaw
+  Action a = world.controller().CurrentAction(world.data());
+  a[0] = 0.45, a[1] = 0.1, a[2] = 0.3, a[3] = -2.0;  // the action's yaw is ignored
+  world.Step(a, 700);
+  mj_kinematics(world.model(), world.data());
+  const double yaw = world.controller().CurrentAction(world.data())[3];
+  EXPECT_NEAR(std::remainder(yaw - 0.5, M_PI / 2), 0.0, 0.05);
+  // Saved and restored with the state.
+  PhysicsState saved = world.SaveState();
+  world.controller().SetGrasp({});
+  world.RestoreState(saved);
+  EXPECT_EQ(world.controller().grasp(), grasp);
+}
+
 TEST_F(CabinetWorld, HooksRunAfterEveryStep) {
   World world(*scene_);
   int calls = 0;

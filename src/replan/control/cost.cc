@@ -159,6 +159,25 @@ bool Cost::AddCarryShaping(const Scene& scene, double clearance_m, double near_m
   return true;
 }
 
+GraspOrientation Cost::grasp() const {
+  GraspOrientation g;
+  g.frame_site = grasp_frame_site_;
+  if (g.frame_site >= 0 || carry_.object < 0 || scene_ == nullptr) return g;
+  const SceneObject& o = scene_->objects()[carry_.object];
+  // The fingers close along the palm's y axis, which is the palm yaw minus a quarter turn.
+  // Closing across the box's x extent needs yaw = body yaw + pi/2, across its y extent yaw =
+  // body yaw (each modulo a half turn).
+  const double opening = 2 * scene_->robot().finger_open_m;
+  const double margin = 0.01;
+  const bool across_x = 2 * o.half_extents[0] + margin < opening;
+  const bool across_y = 2 * o.half_extents[1] + margin < opening;
+  if (!across_x && !across_y) return g;
+  g.align_body = o.body_id;
+  g.yaw_offset = across_y ? 0 : M_PI / 2;
+  g.yaw_period = across_x && across_y ? M_PI / 2 : M_PI;
+  return g;
+}
+
 // 1 within `near` of zero distance, 0 beyond `far`, linear between.
 static double Fade(double distance, double near, double far) {
   if (distance <= near) return 1;

@@ -52,10 +52,10 @@ class CarryStager {
   std::vector<double> base_weights_;
 };
 
-// The World's servo and the planner's copy take the same gripper frame.
-void SetGraspFrame(World& world, PredictiveSampling& planner, int site) {
-  world.controller().set_frame_site(site);
-  static_cast<ArmController&>(planner.servo()).set_frame_site(site);
+// The World's servo and the planner's copy take the same hand orientation.
+void SetGrasp(World& world, PredictiveSampling& planner, const GraspOrientation& grasp) {
+  world.controller().SetGrasp(grasp);
+  planner.servo().SetGrasp(grasp);
 }
 
 }  // namespace
@@ -102,7 +102,7 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
 
   // The planner plans on the scene's model: the World's hidden mechanisms are not in it.
   PredictiveSampling planner(world.scene().model(), world.controller(), s.sampling);
-  SetGraspFrame(world, planner, cost.grasp_frame_site());
+  SetGrasp(world, planner, cost.grasp());
   planner.SetCost(&cost);
   world.ClearStatistics();
 
@@ -206,7 +206,7 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
   retract.AddTerm(open);
 
   planner.SetCost(&retract);
-  SetGraspFrame(world, planner, -1);
+  SetGrasp(world, planner, {});
   planner.ResetPolicy(world.controller().CurrentAction(d), d->time);
 
   // Waypoints: back off along the gripper's approach axis, rise above everything nearby when

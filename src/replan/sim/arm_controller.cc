@@ -79,10 +79,18 @@ void ArmController::Compute(const mjModel* m, mjData* d, const Action& action,
   // its approach axis, so aim for whichever of the two equivalent frames is closer.
   mjtNum x[3], y[3], z[3], xd[3], yd[3], zd[3];
   Axes(d->site_xmat + 9 * palm, x, y, z);
-  if (frame_site_ >= 0) {
-    Axes(d->site_xmat + 9 * frame_site_, xd, yd, zd);
+  if (grasp_.frame_site >= 0) {
+    Axes(d->site_xmat + 9 * grasp_.frame_site, xd, yd, zd);
   } else {
-    const double c = std::cos(action[3]), sn = std::sin(action[3]);
+    double yaw = action[3];
+    if (grasp_.align_body >= 0) {
+      // The body's face direction nearest to the palm's current yaw.
+      const mjtNum* bm = d->xmat + 9 * grasp_.align_body;
+      const double face = std::atan2(bm[3], bm[0]) + grasp_.yaw_offset;
+      const double now = std::atan2(x[1], x[0]);
+      yaw = face + grasp_.yaw_period * std::round((now - face) / grasp_.yaw_period);
+    }
+    const double c = std::cos(yaw), sn = std::sin(yaw);
     xd[0] = c, xd[1] = sn, xd[2] = 0;
     yd[0] = sn, yd[1] = -c, yd[2] = 0;
     zd[0] = 0, zd[1] = 0, zd[2] = -1;

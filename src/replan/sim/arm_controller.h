@@ -48,13 +48,12 @@ class ArmController : public Servo {
   Action CurrentAction(const mjData* d) const override;
   const Action& lower() const override { return ActionLower(); }
   const Action& upper() const override { return ActionUpper(); }
-  // The yaw is fixed by the part's frame while one is set.
-  bool active(int i) const override { return i != 3 || frame_site_ < 0; }
-
-  // Orients the gripper like this site's frame (its z = approach axis) instead of top-down with
-  // the action's yaw; -1 restores top-down. Part of the per-program configuration.
-  void set_frame_site(int site_id) { frame_site_ = site_id; }
-  int frame_site() const { return frame_site_; }
+  // The yaw is fixed by the grasp while it follows a part's frame or a body's faces.
+  bool active(int i) const override {
+    return i != 3 || (grasp_.frame_site < 0 && grasp_.align_body < 0);
+  }
+  void SetGrasp(const GraspOrientation& grasp) override { grasp_ = grasp; }
+  GraspOrientation grasp() const override { return grasp_; }
 
   // Writes arm torques and the gripper command into d->ctrl. Needs mj_step1-level data.
   void Compute(const mjModel* m, mjData* d, const Action& action, ArmControllerWorkspace& ws) const;
@@ -70,7 +69,7 @@ class ArmController : public Servo {
  private:
   Robot robot_;
   ArmControllerSettings settings_;
-  int frame_site_ = -1;
+  GraspOrientation grasp_;
   std::vector<ArmControllerWorkspace> workspaces_;
 };
 

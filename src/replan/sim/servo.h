@@ -13,6 +13,20 @@ namespace replan {
 inline constexpr int kActionDim = 5;
 using Action = std::array<double, kActionDim>;
 
+// How the hand is oriented while a program runs (part of the per-program configuration).
+struct GraspOrientation {
+  // Orient like this site's frame (its z = approach axis) instead of top-down; -1: top-down.
+  int frame_site = -1;
+  // Top-down with the yaw taken from this body's horizontal x axis plus yaw_offset, to the
+  // nearest multiple of yaw_period (the fingers close across a box's faces); -1: the action's
+  // yaw.
+  int align_body = -1;
+  double yaw_offset = 0;
+  double yaw_period = 3.141592653589793;
+
+  bool operator==(const GraspOrientation&) const = default;
+};
+
 class Servo {
  public:
   virtual ~Servo() = default;
@@ -30,6 +44,9 @@ class Servo {
   virtual const Action& upper() const = 0;
   // Whether dimension i is currently meaningful (the planner does not perturb the others).
   virtual bool active(int i) const { return i >= 0 && i < kActionDim; }
+  // The hand's orientation mode; servos without one ignore it.
+  virtual void SetGrasp(const GraspOrientation&) {}
+  virtual GraspOrientation grasp() const { return {}; }
 };
 
 }  // namespace replan

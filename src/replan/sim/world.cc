@@ -46,7 +46,7 @@ void World::Reset() {
   for (int j = 0; j < kArmDof; ++j) data_->qpos[robot.qpos_adr[j]] = robot.home[j];
   for (int f = 0; f < 2; ++f) data_->qpos[robot.finger_qpos_adr[f]] = robot.finger_open_m;
   data_->ctrl[robot.gripper_actuator] = robot.finger_open_m;
-  controller_.set_frame_site(-1);
+  controller_.SetGrasp({});
   mj_forward(model_, data_);
   divergence_.clear();
   ClearStatistics();
@@ -150,7 +150,7 @@ PhysicsState World::SaveState() const {
   CopyInto(s.qfrc_applied, data_->qfrc_applied, model_->nv);
   CopyInto(s.xfrc_applied, data_->xfrc_applied, 6 * model_->nbody);
   CopyInto(s.eq_active, model_->eq_active, model_->neq);
-  s.frame_site = controller_.frame_site();
+  s.grasp = controller_.grasp();
   return s;
 }
 
@@ -168,7 +168,7 @@ void World::RestoreState(const PhysicsState& s) {
   mju_copy(data_->qfrc_applied, s.qfrc_applied.data(), model_->nv);
   mju_copy(data_->xfrc_applied, s.xfrc_applied.data(), 6 * model_->nbody);
   for (int i = 0; i < model_->neq; ++i) model_->eq_active[i] = s.eq_active[i];
-  controller_.set_frame_site(s.frame_site);
+  controller_.SetGrasp(s.grasp);
   mj_forward(model_, data_);
   // mj_forward's solver overwrites the warm start; put the saved one back so the next step
   // matches the original trajectory exactly.
