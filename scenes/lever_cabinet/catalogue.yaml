@@ -25,7 +25,7 @@ objects:
     description: a red lever on the front of the cabinet's base; it is pulled towards the robot
     body: red_lever
     parts:
-      - {name: handle, site: red_lever_handle}
+      - {name: handle, site: red_lever_handle, grasp: frame}
     articulations:
       - {name: lever, joint: red_lever_hinge, closed: 0.0, open: 1.2}
   - name: blue_cube

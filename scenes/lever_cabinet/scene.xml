@@ -67,7 +67,9 @@
       <geom type="cylinder" fromto="0 -0.025 0 0 0.025 0" size="0.022" mass="0.02" material="lever_dark"/>
       <geom type="capsule" fromto="0 0 0 0.012 0 0.145" size="0.01" mass="0.04" material="lever_red"/>
       <geom type="sphere" pos="0.013 0 0.16" size="0.018" mass="0.02" material="lever_red" friction="1.0 0.01 0.001"/>
-      <site name="red_lever_handle" pos="0.013 0 0.16" size="0.012" rgba="1 0 0 0.4" group="3"/>
+      <!-- Grasp frame: approach from above the knob (z down the lever), the fingers closing
+           along the pull (y), so one finger hooks behind the knob; it turns with the lever. -->
+      <site name="red_lever_handle" pos="0.013 0 0.16" xyaxes="0 1 0 1 0 0" size="0.012" rgba="1 0 0 0.4" group="3"/>
     </body>
 
     <!-- The blue cube rests on the cabinet's floor (z = 0.30) behind the right door. -->
