@@ -74,6 +74,13 @@ class FakeServer {
     queue_.push_back(std::move(reply));
   }
 
+  // Answers every request whose reply queue is empty from its content (a scripted model behind
+  // HTTP); replaces the default reply.
+  void SetHandler(std::function<Reply(const Received&)> handler) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    handler_ = std::move(handler);
+  }
+
   // The reply used when the queue is empty.
   void SetDefault(Reply reply) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -104,6 +111,8 @@ class FakeServer {
  private:
   void Handle(const httplib::Request& req, httplib::Response& res) {
     Reply reply;
+    std::function<Reply(const Received&)> handler;
+    Received request;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       Received r;
@@ -115,15 +124,19 @@ class FakeServer {
         r.headers[lower] = value;
       }
       r.at_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-      received_.push_back(std::move(r));
+      received_.push_back(r);
       if (!queue_.empty()) {
         reply = queue_.front();
         queue_.pop_front();
+      } else if (handler_) {
+        handler = handler_;
+        request = std::move(r);
       } else {
         reply = default_;
       }
       max_in_flight_ = std::max(max_in_flight_, ++in_flight_);
     }
+    if (handler) reply = handler(request);  // outside the lock: handlers may take time
     if (reply.delay_s > 0) {
       std::unique_lock<std::mutex> lock(mutex_);
       cv_.wait_for(lock, std::chrono::duration<double>(reply.delay_s),
@@ -146,6 +159,7 @@ class FakeServer {
   std::condition_variable cv_;
   bool stopping_ = false;
   std::deque<Reply> queue_;
+  std::function<Reply(const Received&)> handler_;
   Reply default_{500, R"({"error":{"message":"no scripted reply","type":"api_error"}})", {}, 0.0};
   std::vector<Received> received_;
   int in_flight_ = 0;
