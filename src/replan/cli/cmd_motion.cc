@@ -32,6 +32,7 @@ struct MotionOptions {
   std::string camera;
   bool json = false;
   bool quiet = false;
+  bool keep_going = false;
   int threads = 2;
   int rollouts = 60;
   std::string spline = "linear";
@@ -68,6 +69,8 @@ REPLAN_COMMAND(Motion) {
                   "physics step inside rollouts, s (default: the MPC's setting)");
   sub->add_flag("--json", opts->json, "print the result as JSON");
   sub->add_flag("--quiet", opts->quiet, "no progress line");
+  sub->add_flag("--keep-going", opts->keep_going,
+                "run every program even after one fails (each from the state the last left)");
   return [opts]() -> int {
     std::vector<std::string> texts = opts->programs;
     for (const auto& path : opts->program_files) texts.push_back(ReadFile(path));
@@ -120,7 +123,7 @@ REPLAN_COMMAND(Motion) {
     }
     bool all_ok = true;
     nlohmann::json results = nlohmann::json::array();
-    for (size_t i = 0; i < texts.size() && all_ok; ++i) {
+    for (size_t i = 0; i < texts.size() && (all_ok || opts->keep_going); ++i) {
       replan::MotionResult result = controller.Run(world, texts[i], progress, frame);
       if (!opts->quiet) std::cerr << "\n";
       if (opts->json) {
@@ -129,7 +132,7 @@ REPLAN_COMMAND(Motion) {
         if (texts.size() > 1) std::cout << "program " << i + 1 << ": ";
         std::cout << replan::Summary(result);
       }
-      all_ok = result.success;
+      all_ok = all_ok && result.success;
     }
     if (video) {
       video->Close();
