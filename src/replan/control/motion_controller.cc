@@ -226,7 +226,11 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
   if (room > 0) {
     const mjtNum distance = mj_ray(m, d, back.data(), up, scene_groups, 1, -1, &hit);
     if (distance < 0 || distance > room + 0.05) {
+      // Up, across at that height, then down onto the pose: going down and across at once
+      // swept the hand through a swung-open door's top edge and pushed the door half shut.
       waypoints.push_back({back[0], back[1], s.retract_clear_height_m});
+      waypoints.push_back(
+          {s.retract_position[0], s.retract_position[1], s.retract_clear_height_m});
     }
   }
   waypoints.push_back(s.retract_position);
