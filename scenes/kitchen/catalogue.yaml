@@ -23,7 +23,7 @@ objects:
     description: a blue kettle with a spout and an arched handle on top
     body: blue_kettle
     parts:
-      - {name: handle, site: blue_kettle_handle}
+      - {name: handle, site: blue_kettle_handle, grasp: frame}
   - name: green_apple
     category: apple
     colour: green

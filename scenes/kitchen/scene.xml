@@ -98,7 +98,8 @@
       <geom type="capsule" fromto="-0.045 0 0.064 -0.045 0 0.13" size="0.008" mass="0.015" material="kettle_dark" friction="1.0 0.01 0.001" condim="3"/>
       <geom type="capsule" fromto="0.045 0 0.064 0.045 0 0.13" size="0.008" mass="0.015" material="kettle_dark" friction="1.0 0.01 0.001" condim="3"/>
       <geom name="blue_kettle_grip" type="capsule" fromto="-0.045 0 0.13 0.045 0 0.13" size="0.011" mass="0.03" material="kettle_dark" friction="1.0 0.01 0.001" condim="3"/>
-      <site name="blue_kettle_handle" pos="0 0 0.13" size="0.012" rgba="1 0 0 0.4" group="3"/>
+      <!-- Grasp frame: from above, the fingers closing across the bar (along y). -->
+      <site name="blue_kettle_handle" pos="0 0 0.13" xyaxes="-1 0 0 0 1 0" size="0.012" rgba="1 0 0 0.4" group="3"/>
     </body>
 
     <body name="green_apple" pos="0.50 -0.20 0.44">

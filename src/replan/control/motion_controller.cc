@@ -218,7 +218,11 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
   std::array<double, 3> back = {palm[0] - s.retract_back_off_m * mat[2],
                                 palm[1] - s.retract_back_off_m * mat[5],
                                 palm[2] - s.retract_back_off_m * mat[8]};
-  std::vector<std::array<double, 3>> waypoints = {back};
+  // The first leg holds the hand where it is until the fingers are open: withdrawing with them
+  // still closed lifted a placed cube along and dropped it (T2 seed 0 ended with the cube
+  // outside the 5 cm of its target that the task asks for).
+  const std::array<double, 3> here = {palm[0], palm[1], palm[2]};
+  std::vector<std::array<double, 3>> waypoints = {here, back};
   const mjtByte scene_groups[mjNGROUP] = {1, 0, 1, 1, 1, 1};  // robot geoms are group 1
   const mjtNum up[3] = {0, 0, 1};
   int hit = -1;
@@ -254,7 +258,12 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
         progress({0, step, retract.TermCost(d, retract.terms().size() - 2), retract.Evaluate(d),
                   wall_s > 0 ? (d->time - sim) / wall_s : 0, true});
       }
-      if (i > 10 && mju_dist3(palm, waypoints[w].data()) < 0.03) break;
+      if (w == 0) {
+        const double opening = d->qpos[world.scene().robot().finger_qpos_adr[0]];
+        if (opening >= 0.9 * world.scene().robot().finger_open_m) break;
+      } else if (i > 10 && mju_dist3(palm, waypoints[w].data()) < 0.03) {
+        break;
+      }
     }
   }
 }
