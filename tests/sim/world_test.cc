@@ -119,6 +119,29 @@ TEST_F(CabinetWorld, AlignedGraspTurnsThePalmSquareToTheBodyWhateverTheActionYaw
   EXPECT_EQ(world.controller().grasp(), grasp);
 }
 
+TEST_F(CabinetWorld, AFixedGripperOpeningOverridesTheActions) {
+  World world(*scene_);
+  const int finger = scene_->robot().finger_qpos_adr[0];
+  const double open = scene_->robot().finger_open_m;
+  Action a = world.controller().CurrentAction(world.data());
+  a[4] = 0;  // the action asks for closed fingers
+  GraspOrientation grasp;
+  grasp.gripper = 1;
+  world.controller().SetGrasp(grasp);
+  EXPECT_FALSE(world.controller().active(4));  // the planner no longer samples the gripper
+  world.Step(a, 300);
+  EXPECT_GT(world.data()->qpos[finger], 0.9 * open);
+  grasp.gripper = 0;
+  world.controller().SetGrasp(grasp);
+  a[4] = 1;  // now the action asks for open fingers
+  world.Step(a, 300);
+  EXPECT_LT(world.data()->qpos[finger], 0.1 * open);
+  world.controller().SetGrasp({});
+  EXPECT_TRUE(world.controller().active(4));
+  world.Step(a, 300);
+  EXPECT_GT(world.data()->qpos[finger], 0.9 * open);
+}
+
 TEST_F(CabinetWorld, HooksRunAfterEveryStep) {
   World world(*scene_);
   int calls = 0;

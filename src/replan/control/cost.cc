@@ -29,11 +29,11 @@ PointRef MustFindPoint(const Scene& scene, const std::string& name) {
   return *p;
 }
 
-const mjtNum* Position(const mjData* d, const PointRef& p) {
+}  // namespace
+
+const mjtNum* PointPosition(const mjData* d, const PointRef& p) {
   return p.kind == PointRef::Kind::kSite ? d->site_xpos + 3 * p.id : d->xpos + 3 * p.id;
 }
-
-}  // namespace
 
 double SmoothL2(const double* residual, int n, double q) {
   double sq = 0;
@@ -65,7 +65,7 @@ Cost Cost::Compile(const RewardProgram& program, const Scene& scene, const mjDat
         if (t.has_value) {
           c.target = t.value;
         } else {
-          const mjtNum *pa = Position(d, c.a), *pb = Position(d, c.b);
+          const mjtNum *pa = PointPosition(d, c.a), *pb = PointPosition(d, c.b);
           c.target = mju_dist3(pa, pb) + kDefaultPushDistance;
         }
         break;
@@ -80,7 +80,7 @@ Cost Cost::Compile(const RewardProgram& program, const Scene& scene, const mjDat
       }
       case TermKind::kLift: {
         c.a = MustFindPoint(scene, t.a);
-        c.target = Position(d, c.a)[2] + t.value;
+        c.target = PointPosition(d, c.a)[2] + t.value;
         break;
       }
       case TermKind::kStack: {
@@ -120,7 +120,8 @@ bool Cost::AddCarryShaping(const Scene& scene, double clearance_m, double near_m
   const int program_terms = static_cast<int>(terms_.size());
   for (int i = 0; i < program_terms && carry_.object < 0; ++i) {
     const CostTerm& t = terms_[i];
-    if (t.kind != TermKind::kMinimizeDistance || t.shaping != Shaping::kNone || t.b_fixed) continue;
+    const bool moves = t.kind == TermKind::kMinimizeDistance || t.kind == TermKind::kMaximizeDistance;
+    if (!moves || t.shaping != Shaping::kNone || t.b_fixed) continue;
     const bool a_movable = t.a.object >= 0 && scene.objects()[t.a.object].movable;
     if (!a_movable || is_palm(t.b) || t.a.object == t.b.object) continue;
     for (int j = 0; j < program_terms; ++j) {
@@ -137,6 +138,7 @@ bool Cost::AddCarryShaping(const Scene& scene, double clearance_m, double near_m
   }
   if (carry_.object < 0) return false;
   const CostTerm& t = terms_[carry_.carry_term];
+  if (t.kind == TermKind::kMaximizeDistance) return true;  // taken away: no target to stay above
   const std::string& name = scene.objects()[carry_.object].name;
   CostTerm clearance;
   clearance.kind = TermKind::kMinimizeDistance;
@@ -148,14 +150,6 @@ bool Cost::AddCarryShaping(const Scene& scene, double clearance_m, double near_m
   clearance.near_m = near_m;
   clearance.far_m = far_m;
   carry_.clearance_term = AddTerm(clearance);
-  CostTerm gripper;
-  gripper.kind = TermKind::kGripper;
-  gripper.shaping = Shaping::kCarryGripper;
-  gripper.label = "carry gripper (" + name + ")";
-  gripper.qpos_adr = scene.robot().finger_qpos_adr[0];
-  gripper.target = scene.robot().finger_open_m;
-  gripper.smoothing = 0.003;
-  carry_.gripper_term = AddTerm(gripper);
   return true;
 }
 
@@ -195,7 +189,7 @@ double Cost::UnweightedTermCost(const mjData* d, int index) const {
   double r[3] = {0, 0, 0};
   int n = 1;
   if (t.shaping == Shaping::kCarryClearance) {
-    const mjtNum *pa = Position(d, t.a), *pb = Position(d, t.b);
+    const mjtNum *pa = PointPosition(d, t.a), *pb = PointPosition(d, t.b);
     const double horizontal = std::hypot(pa[0] - pb[0], pa[1] - pb[1]);
     const double away = 1 - Fade(horizontal, t.near_m, t.far_m);
     r[0] = away * std::max(0.0, pb[2] + t.target - pa[2]);
@@ -203,22 +197,22 @@ double Cost::UnweightedTermCost(const mjData* d, int index) const {
   }
   switch (t.kind) {
     case TermKind::kMinimizeDistance: {
-      mju_sub3(r, Position(d, t.a), t.b_fixed ? t.fixed_b.data() : Position(d, t.b));
+      mju_sub3(r, PointPosition(d, t.a), t.b_fixed ? t.fixed_b.data() : PointPosition(d, t.b));
       n = 3;
       break;
     }
     case TermKind::kMaximizeDistance:
-      r[0] = std::max(0.0, t.target - mju_dist3(Position(d, t.a), Position(d, t.b)));
+      r[0] = std::max(0.0, t.target - mju_dist3(PointPosition(d, t.a), PointPosition(d, t.b)));
       break;
     case TermKind::kJointFraction:
     case TermKind::kGripper:
       r[0] = d->qpos[t.qpos_adr] - t.target;
       break;
     case TermKind::kLift:
-      r[0] = std::max(0.0, t.target - Position(d, t.a)[2]);
+      r[0] = std::max(0.0, t.target - PointPosition(d, t.a)[2]);
       break;
     case TermKind::kStack: {
-      mju_sub3(r, Position(d, t.a), Position(d, t.b));
+      mju_sub3(r, PointPosition(d, t.a), PointPosition(d, t.b));
       r[2] -= t.stack_offset_m;
       n = 3;
       break;

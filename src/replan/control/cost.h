@@ -20,17 +20,16 @@ namespace replan {
 enum class Shaping {
   kNone,            // a term the program asked for
   kCarryClearance,  // a carried object stays above its target until it is over it
-  kCarryGripper,    // the gripper opening the carry stage asks for
 };
 
-// A program term that brings a movable object to a point while another sends the palm to the
-// object: the motion controller stages it (reach, grasp, carry) by re-weighting these terms.
+// A program term that brings a movable object to a point (or away from one) while another
+// sends the palm to the object or one of its parts: the motion controller stages it (reach,
+// grasp, carry) by re-weighting these terms and fixing the gripper's command.
 struct Carry {
   int object = -1;          // index into Scene::objects()
-  int palm_term = -1;       // palm -> object
-  int carry_term = -1;      // object -> target
-  int clearance_term = -1;  // kCarryClearance
-  int gripper_term = -1;    // kCarryGripper
+  int palm_term = -1;       // palm -> object (or its part)
+  int carry_term = -1;      // object -> target (minimised or maximised)
+  int clearance_term = -1;  // kCarryClearance; -1 when the object is taken away from a point
 };
 
 struct CostTerm {
@@ -72,10 +71,10 @@ class Cost {
   std::vector<CostTerm>& mutable_terms() { return terms_; }
   int primary_index() const { return primary_index_; }
   double total_weight() const;
-  // Finds the first program term that brings a movable object to a point while the palm is
-  // sent to that object, and adds its shaping terms: the object stays `clearance_m` above the
-  // target until within `near_m`..`far_m` of it horizontally, and a gripper term. Returns
-  // whether there is such a carry (see carry()).
+  // Finds the first program term that brings a movable object to a point, or away from one,
+  // while the palm is sent to that object or a part of it; for one brought to a point, adds a
+  // clearance term: the object stays `clearance_m` above the target until within
+  // `near_m`..`far_m` of it horizontally. Returns whether there is such a carry (see carry()).
   bool AddCarryShaping(const Scene& scene, double clearance_m = 0.07, double near_m = 0.04,
                        double far_m = 0.10);
   const Carry& carry() const { return carry_; }
@@ -96,6 +95,9 @@ class Cost {
   int grasp_frame_site_ = -1;
   Carry carry_;
 };
+
+// Where a point is in `d` (a site's or a body's position).
+const mjtNum* PointPosition(const mjData* d, const PointRef& p);
 
 // sqrt(|r|^2 + q^2) - q.
 double SmoothL2(const double* residual, int n, double q);

@@ -13,9 +13,12 @@ double Seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
 }
 
-// Stages a carry by re-weighting its terms from the World's state, once per control step:
-// reach the object with the gripper open, close it once the palm is at the object, and carry
-// (the program's own terms plus clearance) while both fingers hold it.
+// Stages a carry from the World's state, once per control step: reach the object with the
+// gripper open, close it once the palm is at the object, and carry (the program's own terms
+// plus clearance) while both fingers hold it. The stage fixes the gripper's command instead of
+// leaving it to the sampler: a sampled opening costs nothing until the fingers move, and the MPC
+// arrived with them two-thirds open, so a 6 cm weight wedged between the fingertips, was lifted
+// by its top edges and fell.
 class CarryStager {
  public:
   CarryStager(Cost& cost, const MotionSettings& settings)
@@ -23,32 +26,33 @@ class CarryStager {
     for (const auto& t : cost.terms()) base_weights_.push_back(t.weight);
   }
 
-  void Update(const World& world) {
-    if (!active_) return;
+  // Re-weights the terms for the current stage; returns the gripper opening it fixes (0
+  // closed .. 1 open), or -1 when there is no carry.
+  double Update(const World& world) {
+    if (!active_) return -1;
     const Carry& c = cost_.carry();
     auto& terms = cost_.mutable_terms();
     const mjData* d = world.data();
-    const double palm_distance = mju_dist3(d->site_xpos + 3 * world.scene().robot().palm_site,
-                                           d->xpos + 3 * world.scene().objects()[c.object].body_id);
-    const double open = world.scene().robot().finger_open_m;
-    if (world.Holding(c.object)) {
-      terms[c.carry_term].weight = base_weights_[c.carry_term];
-      terms[c.clearance_term].weight = 1.0;
-      terms[c.gripper_term].target = 0;
-      terms[c.gripper_term].weight = 0.3;
-    } else {
-      terms[c.carry_term].weight = 0;
-      terms[c.clearance_term].weight = 0;
-      const bool at_object = palm_distance < settings_.carry_grasp_distance_m;
-      terms[c.gripper_term].target = at_object ? 0 : open;
-      terms[c.gripper_term].weight = at_object ? 1.0 : 0.3;
+    const CostTerm& palm = terms[c.palm_term];
+    const double palm_distance = mju_dist3(PointPosition(d, palm.a), PointPosition(d, palm.b));
+    const bool holding = world.Holding(c.object);
+    terms[c.carry_term].weight = holding ? base_weights_[c.carry_term] : 0;
+    if (c.clearance_term >= 0) terms[c.clearance_term].weight = holding ? 1.0 : 0;
+    // Closing starts at the object and goes on while the palm stays near it (the closing
+    // fingers nudge the object); the hand opens again once it has clearly missed.
+    if (holding || palm_distance < settings_.carry_grasp_distance_m) {
+      closing_ = true;
+    } else if (palm_distance > 3 * settings_.carry_grasp_distance_m) {
+      closing_ = false;
     }
+    return closing_ ? 0 : 1;
   }
 
  private:
   Cost& cost_;
   const MotionSettings& settings_;
   bool active_;
+  bool closing_ = false;
   std::vector<double> base_weights_;
 };
 
@@ -102,7 +106,8 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
 
   // The planner plans on the scene's model: the World's hidden mechanisms are not in it.
   PredictiveSampling planner(world.scene().model(), world.controller(), s.sampling);
-  SetGrasp(world, planner, cost.grasp());
+  GraspOrientation hand = cost.grasp();
+  SetGrasp(world, planner, hand);
   planner.SetCost(&cost);
   world.ClearStatistics();
 
@@ -122,7 +127,11 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
     const auto attempt_wall = Clock::now();
     const double attempt_sim = d->time;
     for (int step = 0; step < max_steps; ++step) {
-      stager.Update(world);
+      const double gripper = stager.Update(world);
+      if (gripper != hand.gripper) {
+        hand.gripper = gripper;
+        SetGrasp(world, planner, hand);
+      }
       planner.Optimize(d);
       for (int k = 0; k < s.physics_steps_per_control; ++k) {
         if (!world.Step(planner.ActionAt(d->time))) break;
@@ -195,18 +204,12 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
   pose.b_fixed = true;
   pose.fixed_b = s.retract_position;
   pose.weight = s.retract_weight;
-  retract.AddTerm(pose);
-  CostTerm open;
-  open.kind = TermKind::kGripper;
-  open.label = "open gripper";
-  open.qpos_adr = world.scene().robot().finger_qpos_adr[0];
-  open.target = world.scene().robot().finger_open_m;
-  open.smoothing = 0.003;
-  open.weight = 0.5;
-  retract.AddTerm(open);
+  const int pose_term = retract.AddTerm(pose);
 
   planner.SetCost(&retract);
-  SetGrasp(world, planner, {});
+  GraspOrientation open_hand;
+  open_hand.gripper = 1;
+  SetGrasp(world, planner, open_hand);
   planner.ResetPolicy(world.controller().CurrentAction(d), d->time);
 
   // Waypoints: back off along the gripper's approach axis, rise above everything nearby when
@@ -243,7 +246,7 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
   const double sim = d->time;
   int step = 0;
   for (size_t w = 0; w < waypoints.size(); ++w) {
-    retract.mutable_terms()[retract.terms().size() - 2].fixed_b = waypoints[w];
+    retract.mutable_terms()[pose_term].fixed_b = waypoints[w];
     const bool last = w + 1 == waypoints.size();
     const int budget = last ? s.retract_steps : s.retract_waypoint_steps;
     for (int i = 0; i < budget; ++i, ++step) {
@@ -255,7 +258,7 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
       if (frame) frame(world);
       if (progress) {
         double wall_s = Seconds(wall);
-        progress({0, step, retract.TermCost(d, retract.terms().size() - 2), retract.Evaluate(d),
+        progress({0, step, retract.TermCost(d, pose_term), retract.Evaluate(d),
                   wall_s > 0 ? (d->time - sim) / wall_s : 0, true});
       }
       if (w == 0) {

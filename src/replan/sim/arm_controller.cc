@@ -152,7 +152,8 @@ void ArmController::Compute(const mjModel* m, mjData* d, const Action& action,
     double tau = d->qfrc_bias[dof] + s.velocity_gain[j] * (qd[j] / scale - d->qvel[dof]);
     d->ctrl[robot_.actuator_id[j]] = std::clamp(tau, -robot_.torque_max[j], robot_.torque_max[j]);
   }
-  d->ctrl[robot_.gripper_actuator] = std::clamp(action[4], 0.0, 1.0) * robot_.finger_open_m;
+  const double opening = grasp_.gripper >= 0 ? grasp_.gripper : action[4];
+  d->ctrl[robot_.gripper_actuator] = std::clamp(opening, 0.0, 1.0) * robot_.finger_open_m;
 }
 
 }  // namespace replan

@@ -48,9 +48,12 @@ class ArmController : public Servo {
   Action CurrentAction(const mjData* d) const override;
   const Action& lower() const override { return ActionLower(); }
   const Action& upper() const override { return ActionUpper(); }
-  // The yaw is fixed by the grasp while it follows a part's frame or a body's faces.
+  // The yaw is fixed by the grasp while it follows a part's frame or a body's faces; the
+  // gripper while the grasp fixes its opening.
   bool active(int i) const override {
-    return i != 3 || (grasp_.frame_site < 0 && grasp_.align_body < 0);
+    if (i == 3) return grasp_.frame_site < 0 && grasp_.align_body < 0;
+    if (i == 4) return grasp_.gripper < 0;
+    return true;
   }
   void SetGrasp(const GraspOrientation& grasp) override { grasp_ = grasp; }
   GraspOrientation grasp() const override { return grasp_; }

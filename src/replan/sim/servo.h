@@ -13,7 +13,8 @@ namespace replan {
 inline constexpr int kActionDim = 5;
 using Action = std::array<double, kActionDim>;
 
-// How the hand is oriented while a program runs (part of the per-program configuration).
+// How the hand is held while a program runs (part of the per-program configuration): its
+// orientation, and whether the gripper follows the action or a fixed command.
 struct GraspOrientation {
   // Orient like this site's frame (its z = approach axis) instead of top-down; -1: top-down.
   int frame_site = -1;
@@ -23,6 +24,8 @@ struct GraspOrientation {
   int align_body = -1;
   double yaw_offset = 0;
   double yaw_period = 3.141592653589793;
+  // A fixed gripper opening, 0 (closed) .. 1 (open), instead of the action's; -1: the action's.
+  double gripper = -1;
 
   bool operator==(const GraspOrientation&) const = default;
 };
