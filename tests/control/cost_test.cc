@@ -121,5 +121,35 @@ minimize_l2_distance_reward("red_block", "wooden_cabinet_inside", primary_reward
   EXPECT_DOUBLE_EQ(block.grasp().yaw_period, M_PI);
 }
 
+TEST(CostOnKitchen, ACarriedObjectsTopDownHandleKeepsTheHandPointingDown) {
+  auto scene = Scene::Load("kitchen");
+  World world(*scene);
+  auto compile = [&](const std::string& text) {
+    ParseResult parsed = ParseRewardProgram(text, NamesOf(*scene));
+    EXPECT_TRUE(parsed.ok()) << FormatProgramErrors(parsed.errors());
+    return Cost::Compile(parsed.program(), *scene, world.data());
+  };
+  const int handle = mj_name2id(scene->model(), mjOBJ_SITE, "blue_kettle_handle");
+  // Only reaching the handle: the hand takes the handle's frame.
+  Cost reach = compile(R"(minimize_l2_distance_reward("palm", "blue_kettle_handle", primary_reward=True))");
+  reach.AddCarryShaping(*scene);
+  EXPECT_EQ(reach.grasp().frame_site, handle);
+  // Carrying the kettle by it: top-down, the fingers closing along the handle frame's y axis,
+  // which is the kettle body's y axis (yaw offset 0, symmetric under a half turn).
+  Cost carry = compile(R"(minimize_l2_distance_reward("palm", "blue_kettle_handle")
+maximize_l2_distance_reward("blue_kettle", "microwave_handle", primary_reward=True))");
+  ASSERT_TRUE(carry.AddCarryShaping(*scene));
+  const GraspOrientation g = carry.grasp();
+  EXPECT_EQ(g.frame_site, -1);
+  EXPECT_EQ(g.align_body, scene->FindObject("blue_kettle")->body_id);
+  EXPECT_NEAR(std::remainder(g.yaw_offset, M_PI), 0.0, 1e-9);
+  EXPECT_DOUBLE_EQ(g.yaw_period, M_PI);
+  // A door's handle (a fixed object) keeps its frame.
+  Cost door = compile(R"(minimize_l2_distance_reward("palm", "microwave_handle")
+set_joint_fraction_reward("microwave", 1, primary_reward=True))");
+  door.AddCarryShaping(*scene);
+  EXPECT_EQ(door.grasp().frame_site, mj_name2id(scene->model(), mjOBJ_SITE, "microwave_handle"));
+}
+
 }  // namespace
 }  // namespace replan

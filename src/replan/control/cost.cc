@@ -156,8 +156,25 @@ bool Cost::AddCarryShaping(const Scene& scene, double clearance_m, double near_m
 GraspOrientation Cost::grasp() const {
   GraspOrientation g;
   g.frame_site = grasp_frame_site_;
-  if (g.frame_site >= 0 || carry_.object < 0 || scene_ == nullptr) return g;
+  if (carry_.object < 0 || scene_ == nullptr) return g;
   const SceneObject& o = scene_->objects()[carry_.object];
+  if (g.frame_site >= 0) {
+    // A carried object's top-down grasp frame (a kettle's handle): the hand stays pointing down
+    // with the frame's yaw in the body. Following the whole frame made the hand tilt with the
+    // object it held, which tilted it further (T4's kettle ended on its side).
+    const mjModel* m = scene_->model();
+    if (m->site_bodyid[g.frame_site] != o.body_id) return g;
+    mjtNum mat[9];
+    mju_quat2Mat(mat, m->site_quat + 4 * g.frame_site);
+    const double approach_z = mat[8];  // the site's z axis (its third column) along body z
+    if (approach_z > -0.9) return g;   // not a grasp from above
+    g.frame_site = -1;
+    g.align_body = o.body_id;
+    // The fingers close along the site's y axis (the second column): its angle from body y.
+    g.yaw_offset = std::atan2(mat[4], mat[1]) - M_PI / 2;
+    g.yaw_period = M_PI;
+    return g;
+  }
   // The fingers close along the palm's y axis, which is the palm yaw minus a quarter turn.
   // Closing across the box's x extent needs yaw = body yaw + pi/2, across its y extent yaw =
   // body yaw (each modulo a half turn).

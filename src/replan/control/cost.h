@@ -83,9 +83,10 @@ class Cost {
 
   // The site whose frame the gripper should take (the palm's target part), or -1 for top-down.
   int grasp_frame_site() const { return grasp_frame_site_; }
-  // How the hand is oriented for this cost: the target part's frame when it declares one; for a
-  // carry of an object whose box fits between the open fingers, top-down across its faces;
-  // otherwise top-down with a free yaw.
+  // How the hand is oriented for this cost: the target part's frame when it declares one (for a
+  // carried object's part whose frame points down: top-down with the frame's yaw in the body);
+  // for a carry of an object whose box fits between the open fingers, top-down across its
+  // faces; otherwise top-down with a free yaw.
   GraspOrientation grasp() const;
 
  private:
