@@ -121,6 +121,20 @@ minimize_l2_distance_reward("red_block", "wooden_cabinet_inside", primary_reward
   EXPECT_DOUBLE_EQ(block.grasp().yaw_period, M_PI);
 }
 
+TEST_F(CostOnCabinet, ACarriedCubeIsGraspedWithTheFingersClosingAlongTheWayItGoes) {
+  Cost cube = Compile(R"(minimize_l2_distance_reward("palm", "yellow_cube")
+minimize_l2_distance_reward("yellow_cube", "wooden_cabinet_inside", primary_reward=True))");
+  ASSERT_TRUE(cube.AddCarryShaping(*scene_));
+  EXPECT_FALSE(cube.grasp().has_preferred_yaw);  // without a state, no direction
+  const GraspOrientation g = cube.grasp(world_->data());
+  ASSERT_TRUE(g.has_preferred_yaw);
+  const mjtNum* from = Pos("yellow_cube");
+  const mjtNum* to = SitePos("wooden_cabinet_inside");
+  const double way = std::atan2(to[1] - from[1], to[0] - from[0]);
+  // The fingers close along the palm's y axis, a quarter turn from its yaw (modulo a half turn).
+  EXPECT_NEAR(std::remainder(g.preferred_yaw - M_PI / 2 - way, M_PI), 0.0, 1e-9);
+}
+
 TEST(CostOnKitchen, ACarriedObjectsTopDownHandleKeepsTheHandPointingDown) {
   auto scene = Scene::Load("kitchen");
   World world(*scene);

@@ -119,6 +119,27 @@ TEST_F(CabinetWorld, AlignedGraspTurnsThePalmSquareToTheBodyWhateverTheActionYaw
   EXPECT_EQ(world.controller().grasp(), grasp);
 }
 
+TEST_F(CabinetWorld, APreferredYawPicksWhichOfTheBodysFacesThePalmSquaresTo) {
+  World world(*scene_);
+  const SceneObject& cube = *scene_->FindObject("yellow_cube");
+  GraspOrientation grasp;
+  grasp.align_body = cube.body_id;  // the cube stands square to the world axes
+  grasp.yaw_period = M_PI / 2;
+  grasp.has_preferred_yaw = true;
+  const double start = world.controller().CurrentAction(world.data())[3];
+  grasp.preferred_yaw = start + M_PI / 2;  // a quarter turn from where the palm is now
+  world.controller().SetGrasp(grasp);
+  Action a = world.controller().CurrentAction(world.data());
+  a[0] = 0.45, a[1] = 0.1, a[2] = 0.3;
+  world.Step(a, 700);
+  mj_kinematics(world.model(), world.data());
+  const double yaw = world.controller().CurrentAction(world.data())[3];
+  // Square to the cube, and the face nearest the preference (modulo the hand's half turn).
+  EXPECT_NEAR(std::remainder(yaw, M_PI / 2), 0.0, 0.05);
+  const double nearest = M_PI / 2 * std::round(grasp.preferred_yaw / (M_PI / 2));
+  EXPECT_NEAR(std::remainder(yaw - nearest, M_PI), 0.0, 0.05);
+}
+
 TEST_F(CabinetWorld, AFixedGripperOpeningOverridesTheActions) {
   World world(*scene_);
   const int finger = scene_->robot().finger_qpos_adr[0];

@@ -153,7 +153,7 @@ bool Cost::AddCarryShaping(const Scene& scene, double clearance_m, double near_m
   return true;
 }
 
-GraspOrientation Cost::grasp() const {
+GraspOrientation Cost::grasp(const mjData* d) const {
   GraspOrientation g;
   g.frame_site = grasp_frame_site_;
   if (carry_.object < 0 || scene_ == nullptr) return g;
@@ -186,6 +186,21 @@ GraspOrientation Cost::grasp() const {
   g.align_body = o.body_id;
   g.yaw_offset = across_y ? 0 : M_PI / 2;
   g.yaw_period = across_x && across_y ? M_PI / 2 : M_PI;
+  if (d != nullptr && g.yaw_period < M_PI) {
+    // The hand is 20 cm long across the fingers' closing direction and 5 cm wide: with the
+    // fingers closing along the way the object goes, its narrow side leads through an opening
+    // (T3 seed 0: carried the other way round, the hand stuck across the half-open cabinet's
+    // opening and the cube fell).
+    const CostTerm& t = terms_[carry_.carry_term];
+    const mjtNum* a = PointPosition(d, t.a);
+    const mjtNum* b = t.b_fixed ? t.fixed_b.data() : PointPosition(d, t.b);
+    double dx = b[0] - a[0], dy = b[1] - a[1];
+    if (t.kind == TermKind::kMaximizeDistance) dx = -dx, dy = -dy;
+    if (std::hypot(dx, dy) > 0.01) {
+      g.has_preferred_yaw = true;
+      g.preferred_yaw = std::atan2(dy, dx) + M_PI / 2;  // the fingers close along palm y
+    }
+  }
   return g;
 }
 

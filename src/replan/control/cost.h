@@ -86,8 +86,10 @@ class Cost {
   // How the hand is oriented for this cost: the target part's frame when it declares one (for a
   // carried object's part whose frame points down: top-down with the frame's yaw in the body);
   // for a carry of an object whose box fits between the open fingers, top-down across its
-  // faces; otherwise top-down with a free yaw.
-  GraspOrientation grasp() const;
+  // faces; otherwise top-down with a free yaw. Given the state `d`, a carry across a box's
+  // faces prefers the face yaw whose fingers close along the carry's horizontal direction, so
+  // the hand's long side leads (see docs/motion.md).
+  GraspOrientation grasp(const mjData* d = nullptr) const;
 
  private:
   const Scene* scene_ = nullptr;

@@ -106,7 +106,7 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
 
   // The planner plans on the scene's model: the World's hidden mechanisms are not in it.
   PredictiveSampling planner(world.scene().model(), world.controller(), s.sampling);
-  GraspOrientation hand = cost.grasp();
+  GraspOrientation hand = cost.grasp(d);
   SetGrasp(world, planner, hand);
   planner.SetCost(&cost);
   world.ClearStatistics();

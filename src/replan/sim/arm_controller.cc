@@ -84,11 +84,11 @@ void ArmController::Compute(const mjModel* m, mjData* d, const Action& action,
   } else {
     double yaw = action[3];
     if (grasp_.align_body >= 0) {
-      // The body's face direction nearest to the palm's current yaw.
+      // The body's face direction nearest to the preferred yaw, or to the palm's current one.
       const mjtNum* bm = d->xmat + 9 * grasp_.align_body;
       const double face = std::atan2(bm[3], bm[0]) + grasp_.yaw_offset;
-      const double now = std::atan2(x[1], x[0]);
-      yaw = face + grasp_.yaw_period * std::round((now - face) / grasp_.yaw_period);
+      const double ref = grasp_.has_preferred_yaw ? grasp_.preferred_yaw : std::atan2(x[1], x[0]);
+      yaw = face + grasp_.yaw_period * std::round((ref - face) / grasp_.yaw_period);
     }
     const double c = std::cos(yaw), sn = std::sin(yaw);
     xd[0] = c, xd[1] = sn, xd[2] = 0;

@@ -24,6 +24,10 @@ struct GraspOrientation {
   int align_body = -1;
   double yaw_offset = 0;
   double yaw_period = 3.141592653589793;
+  // Of the body's face yaws, the one nearest to preferred_yaw (rad) when has_preferred_yaw,
+  // else the one nearest to the palm's current yaw.
+  bool has_preferred_yaw = false;
+  double preferred_yaw = 0;
   // A fixed gripper opening, 0 (closed) .. 1 (open), instead of the action's; -1: the action's.
   double gripper = -1;
 
