@@ -96,10 +96,10 @@ set_joint_fraction_reward("wooden_cabinet", 1, primary_reward=True))");
 
 TEST_F(CostOnCabinet, ThePalmTakesTheFrameOfAGraspPart) {
   Cost handle = Compile(R"(minimize_l2_distance_reward("palm", "wooden_cabinet_right_handle", primary_reward=True))");
-  EXPECT_EQ(handle.grasp_frame_site(), scene_->FindPoint("wooden_cabinet_right_handle")->id);
+  EXPECT_EQ(handle.grasp().frame_site, scene_->FindPoint("wooden_cabinet_right_handle")->id);
   Cost cube = Compile(R"(minimize_l2_distance_reward("palm", "yellow_cube", primary_reward=True))");
-  EXPECT_EQ(cube.grasp_frame_site(), -1);  // top-down
-  EXPECT_EQ(handle.grasp().frame_site, handle.grasp_frame_site());
+  EXPECT_EQ(cube.grasp().frame_site, -1);  // top-down
+  EXPECT_EQ(cube.grasp().align_body, -1);  // with the action's yaw: nothing is carried
 }
 
 TEST_F(CostOnCabinet, ACarriedBoxIsGraspedAcrossTheFacesThatFitTheOpenFingers) {

@@ -81,8 +81,6 @@ class Cost {
   // A term's cost without its weight.
   double UnweightedTermCost(const mjData* d, int index) const;
 
-  // The site whose frame the gripper should take (the palm's target part), or -1 for top-down.
-  int grasp_frame_site() const { return grasp_frame_site_; }
   // How the hand is oriented for this cost: the target part's frame when it declares one (for a
   // carried object's part whose frame points down: top-down with the frame's yaw in the body);
   // for a carry of an object whose box fits between the open fingers, top-down across its
@@ -95,7 +93,7 @@ class Cost {
   const Scene* scene_ = nullptr;
   std::vector<CostTerm> terms_;
   int primary_index_ = -1;
-  int grasp_frame_site_ = -1;
+  int grasp_frame_site_ = -1;  // the palm's target part when it declares a grasp frame
   Carry carry_;
 };
 
