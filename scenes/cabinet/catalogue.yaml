@@ -1,6 +1,8 @@
 # The wooden cabinet scene: every object an agent may name.
 # Names: objects in snake_case; parts are exposed as <object>_<part>; articulations as
 # <object>_<articulation>, and the object's own name stands for its first articulation.
+# A part may declare `grasp: frame` (its site's frame is the hand's to approach with) and
+# `enter: <axis>` (it is entered along that axis of its site: the inside, through the front).
 scene: cabinet
 model: scene.xml
 cameras:
@@ -15,7 +17,7 @@ objects:
     parts:
       - {name: right_handle, site: wooden_cabinet_right_handle, grasp: frame}
       - {name: left_handle, site: wooden_cabinet_left_handle, grasp: frame}
-      - {name: inside, site: wooden_cabinet_inside}
+      - {name: inside, site: wooden_cabinet_inside, enter: x}
     articulations:
       - {name: right_door, joint: wooden_cabinet_right_hinge, closed: 0.0, open: 1.5}
       - {name: left_door, joint: wooden_cabinet_left_hinge, closed: 0.0, open: -1.5}

@@ -15,7 +15,7 @@ objects:
     parts:
       - {name: right_handle, site: wooden_cabinet_right_handle, grasp: frame}
       - {name: left_handle, site: wooden_cabinet_left_handle, grasp: frame}
-      - {name: inside, site: wooden_cabinet_inside}
+      - {name: inside, site: wooden_cabinet_inside, enter: x}
     articulations:
       - {name: right_door, joint: wooden_cabinet_right_hinge, closed: 0.0, open: 1.5}
       - {name: left_door, joint: wooden_cabinet_left_hinge, closed: 0.0, open: -1.5}

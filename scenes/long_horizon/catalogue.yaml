@@ -14,7 +14,7 @@ objects:
     body: slide_cabinet
     parts:
       - {name: handle, site: slide_cabinet_handle, grasp: frame}
-      - {name: inside, site: slide_cabinet_inside}
+      - {name: inside, site: slide_cabinet_inside, enter: x}
     articulations:
       - {name: door, joint: slide_cabinet_slide, closed: 0.0, open: 0.4}
   - name: hinge_cabinet
@@ -24,7 +24,7 @@ objects:
     body: hinge_cabinet
     parts:
       - {name: handle, site: hinge_cabinet_handle, grasp: frame}
-      - {name: inside, site: hinge_cabinet_inside}
+      - {name: inside, site: hinge_cabinet_inside, enter: x}
     articulations:
       - {name: door, joint: hinge_cabinet_hinge, closed: 0.0, open: -1.5}
   - name: weight
@@ -46,6 +46,6 @@ objects:
     body: microwave
     parts:
       - {name: handle, site: microwave_handle, grasp: frame}
-      - {name: inside, site: microwave_inside}
+      - {name: inside, site: microwave_inside, enter: x}
     articulations:
       - {name: door, joint: microwave_hinge, closed: 0.0, open: -1.5}

@@ -122,17 +122,37 @@ minimize_l2_distance_reward("red_block", "wooden_cabinet_inside", primary_reward
 }
 
 TEST_F(CostOnCabinet, ACarriedCubeIsGraspedWithTheFingersClosingAlongTheWayItGoes) {
+  // To a point with no declared way in: along the straight line from the cube to it.
   Cost cube = Compile(R"(minimize_l2_distance_reward("palm", "yellow_cube")
-minimize_l2_distance_reward("yellow_cube", "wooden_cabinet_inside", primary_reward=True))");
+minimize_l2_distance_reward("yellow_cube", "red_block", primary_reward=True))");
   ASSERT_TRUE(cube.AddCarryShaping(*scene_));
   EXPECT_FALSE(cube.grasp().has_preferred_yaw);  // without a state, no direction
   const GraspOrientation g = cube.grasp(world_->data());
   ASSERT_TRUE(g.has_preferred_yaw);
   const mjtNum* from = Pos("yellow_cube");
-  const mjtNum* to = SitePos("wooden_cabinet_inside");
+  const mjtNum* to = Pos("red_block");
   const double way = std::atan2(to[1] - from[1], to[0] - from[0]);
   // The fingers close along the palm's y axis, a quarter turn from its yaw (modulo a half turn).
   EXPECT_NEAR(std::remainder(g.preferred_yaw - M_PI / 2 - way, M_PI), 0.0, 1e-9);
+}
+
+TEST_F(CostOnCabinet, ACubeGoesIntoTheCabinetAlongTheWayItsInsideIsEntered) {
+  // The inside declares `enter: x`: through the front, along world +x, whatever the diagonal
+  // from the cube to the inside's point.
+  Cost place = Compile(R"(minimize_l2_distance_reward("palm", "yellow_cube")
+minimize_l2_distance_reward("yellow_cube", "wooden_cabinet_inside", primary_reward=True))");
+  ASSERT_TRUE(place.AddCarryShaping(*scene_));
+  const mjtNum* from = Pos("yellow_cube");
+  const mjtNum* to = SitePos("wooden_cabinet_inside");
+  ASSERT_GT(std::abs(std::atan2(to[1] - from[1], to[0] - from[0])), 0.2);  // a real diagonal
+  const GraspOrientation g = place.grasp(world_->data());
+  ASSERT_TRUE(g.has_preferred_yaw);
+  EXPECT_NEAR(std::remainder(g.preferred_yaw - M_PI / 2, M_PI), 0.0, 1e-9);
+  // Taken out again: the same line, the other way.
+  Cost out = Compile(R"(minimize_l2_distance_reward("palm", "yellow_cube")
+maximize_l2_distance_reward("yellow_cube", "wooden_cabinet_inside", primary_reward=True))");
+  ASSERT_TRUE(out.AddCarryShaping(*scene_));
+  EXPECT_NEAR(std::remainder(out.grasp(world_->data()).preferred_yaw - M_PI / 2, M_PI), 0.0, 1e-9);
 }
 
 TEST(CostOnKitchen, ACarriedObjectsTopDownHandleKeepsTheHandPointingDown) {

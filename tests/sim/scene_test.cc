@@ -56,6 +56,10 @@ TEST(CabinetPackage, HandleIsAGraspFrameSiteOfTheCabinet) {
   auto inside = scene->FindPoint("wooden_cabinet_inside");
   ASSERT_TRUE(inside.has_value());
   EXPECT_FALSE(inside->part->grasp_frame);
+  // The inside is entered through the front, along the site's x axis (away from the robot).
+  ASSERT_TRUE(inside->part->has_enter());
+  EXPECT_EQ(inside->part->enter_axis, (std::array<double, 3>{1, 0, 0}));
+  EXPECT_FALSE(handle->part->has_enter());
 
   auto palm = scene->FindPoint("palm");
   ASSERT_TRUE(palm.has_value());
@@ -325,6 +329,13 @@ TEST(SceneErrors, EqualClosedAndOpenValuesAreRejected) {
   EXPECT_THAT(LoadError("equal_values.yaml"),
               AllOf(HasSubstr("equal_values.yaml:11:"), HasSubstr("articulation 'right_door'"),
                     HasSubstr("open value 0.5 equals the closed value")));
+}
+
+TEST(SceneErrors, AWayInThatIsNotAnAxisListsTheAxes) {
+  EXPECT_THAT(LoadError("bad_enter.yaml"),
+              AllOf(HasSubstr("bad_enter.yaml:11:"), HasSubstr("part 'inside'"),
+                    HasSubstr("enter 'front' must be an axis of site 'wooden_cabinet_inside': "
+                              "x, -x, y, -y, z or -z")));
 }
 
 TEST(SceneErrors, UnknownGraspKindListsTheValidKinds) {

@@ -191,10 +191,23 @@ GraspOrientation Cost::grasp(const mjData* d) const {
     // fingers closing along the way the object goes, its narrow side leads through an opening
     // (T3 seed 0: carried the other way round, the hand stuck across the half-open cabinet's
     // opening and the cube fell).
+    // A target part that declares the way it is entered gives the direction; otherwise it is
+    // the straight line from the object to the target. The line was 47-59 degrees off the
+    // cabinet's depth axis on T2/T3 seeds, so it picked the cube face nearly at random.
     const CostTerm& t = terms_[carry_.carry_term];
-    const mjtNum* a = PointPosition(d, t.a);
-    const mjtNum* b = t.b_fixed ? t.fixed_b.data() : PointPosition(d, t.b);
-    double dx = b[0] - a[0], dy = b[1] - a[1];
+    double dx = 0, dy = 0;
+    if (!t.b_fixed && t.b.part != nullptr && t.b.part->has_enter() &&
+        t.b.kind == PointRef::Kind::kSite) {
+      const mjtNum* r = d->site_xmat + 9 * t.b.id;
+      const auto& e = t.b.part->enter_axis;
+      dx = r[0] * e[0] + r[1] * e[1] + r[2] * e[2];
+      dy = r[3] * e[0] + r[4] * e[1] + r[5] * e[2];
+      if (std::hypot(dx, dy) < 0.5) dx = dy = 0;  // entered from above or below: no yaw to prefer
+    } else {
+      const mjtNum* a = PointPosition(d, t.a);
+      const mjtNum* b = t.b_fixed ? t.fixed_b.data() : PointPosition(d, t.b);
+      dx = b[0] - a[0], dy = b[1] - a[1];
+    }
     if (t.kind == TermKind::kMaximizeDistance) dx = -dx, dy = -dy;
     if (std::hypot(dx, dy) > 0.01) {
       g.has_preferred_yaw = true;

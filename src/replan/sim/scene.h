@@ -23,6 +23,10 @@ struct Part {
   std::string name;       // full name, e.g. "wooden_cabinet_right_handle"
   int site_id = -1;       // MJCF site that marks the point
   bool grasp_frame = false;  // true: the site's frame is the gripper frame to approach with
+  // The way into the part (a cabinet's inside is entered through its front), as a unit axis of
+  // the site's frame; all zero when the catalogue declares none (`enter: x|-x|y|-y|z|-z`).
+  std::array<double, 3> enter_axis{};
+  bool has_enter() const { return enter_axis[0] != 0 || enter_axis[1] != 0 || enter_axis[2] != 0; }
 };
 
 // A joint an agent may drive with set_joint_fraction_reward.

@@ -380,7 +380,7 @@ class SceneLoader {
     const std::string peek = PeekName(node);
     const std::string early =
         object_context + (peek.empty() ? "part: " : fmt::format("part '{}': ", peek));
-    CheckKeys(node, {"name", "site", "grasp"}, early);
+    CheckKeys(node, {"name", "site", "grasp", "enter"}, early);
     auto [name, name_node] = RequireString(node, "name", early);
     const std::string context = fmt::format("{}part '{}': ", object_context, name);
     CheckSnakeCase(name, name_node, context);
@@ -405,6 +405,21 @@ class SceneLoader {
         Fail(grasp, context, fmt::format("grasp '{}' must be one of: frame, top", g));
       }
       part.grasp_frame = g == "frame";
+    }
+    YAML::Node enter = node["enter"];
+    if (enter.IsDefined() && !enter.IsNull()) {
+      static const char* const kAxes[] = {"x", "-x", "y", "-y", "z", "-z"};
+      const std::string e = enter.IsScalar() ? enter.Scalar() : "";
+      int axis = -1;
+      for (int i = 0; i < 6; ++i) {
+        if (e == kAxes[i]) axis = i;
+      }
+      if (axis < 0) {
+        Fail(enter, context,
+             fmt::format("enter '{}' must be an axis of site '{}': x, -x, y, -y, z or -z", e,
+                         site));
+      }
+      part.enter_axis[axis / 2] = axis % 2 == 0 ? 1.0 : -1.0;
     }
     return part;
   }
