@@ -48,23 +48,12 @@ std::string Stem(const std::string& w) {
   return w;
 }
 
-// Lower-case words of a phrase or a snake_case name, without stop words.
+// Lower-case words of a phrase or a snake_case name, without stop words, stemmed.
 std::vector<std::string> Words(const std::string& text) {
   std::vector<std::string> words;
-  std::string word;
-  auto flush = [&] {
-    if (!word.empty() && !StopWords().count(word)) words.push_back(Stem(word));
-    word.clear();
-  };
-  for (char c : text) {
-    const unsigned char u = static_cast<unsigned char>(c);
-    if (std::isalnum(u)) {
-      word += static_cast<char>(std::tolower(u));
-    } else {
-      flush();
-    }
+  for (const std::string& w : LowerCaseWords(text)) {
+    if (!StopWords().count(w)) words.push_back(Stem(w));
   }
-  flush();
   return words;
 }
 
@@ -135,6 +124,22 @@ std::optional<double> Score(const std::vector<std::string>& phrase, const Candid
 }
 
 }  // namespace
+
+std::vector<std::string> LowerCaseWords(const std::string& text) {
+  std::vector<std::string> words;
+  std::string word;
+  for (char c : text) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    if (std::isalnum(u)) {
+      word += static_cast<char>(std::tolower(u));
+    } else if (!word.empty()) {
+      words.push_back(std::move(word));
+      word.clear();
+    }
+  }
+  if (!word.empty()) words.push_back(std::move(word));
+  return words;
+}
 
 std::optional<std::string> GroundName(const std::string& phrase,
                                       const std::vector<ObjectEntry>& objects) {

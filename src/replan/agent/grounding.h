@@ -13,6 +13,9 @@
 
 namespace replan {
 
+// The lower-case alphanumeric words of `text`: "The Red-block's" -> the, red, block, s.
+std::vector<std::string> LowerCaseWords(const std::string& text);
+
 // The catalogue name `phrase` most likely means: an object, one of its parts or one of its
 // joints. Every word of the phrase has to fit the candidate (its name, category, colour,
 // description or part words, or a lexicon synonym of one) and name its kind; nothing when no

@@ -47,23 +47,11 @@ namespace {
 
 // "The Red  block" -> "red_block".
 std::string NormaliseName(const std::string& text) {
-  std::vector<std::string> words;
-  std::string word;
-  auto flush = [&] {
-    if (!word.empty() && word != "the" && word != "a" && word != "an") words.push_back(word);
-    word.clear();
-  };
-  for (char c : text) {
-    unsigned char u = static_cast<unsigned char>(c);
-    if (std::isalnum(u)) {
-      word += static_cast<char>(std::tolower(u));
-    } else {
-      flush();
-    }
-  }
-  flush();
   std::string out;
-  for (const auto& w : words) out += (out.empty() ? "" : "_") + w;
+  for (const std::string& w : LowerCaseWords(text)) {
+    if (w == "the" || w == "a" || w == "an") continue;
+    out += (out.empty() ? "" : "_") + w;
+  }
   return out;
 }
 
