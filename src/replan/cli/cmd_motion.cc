@@ -30,6 +30,7 @@ struct MotionOptions {
   uint64_t seed = 0;
   std::string video;
   std::string camera;
+  std::string trace;
   bool json = false;
   bool quiet = false;
   bool keep_going = false;
@@ -38,6 +39,33 @@ struct MotionOptions {
   std::string spline = "linear";
   double rollout_timestep_s = 0;
 };
+
+// One JSON line per control step: what the servo was asked for and what the arm and the movable
+// objects did, to see why a step stalls (a joint at its limit, a grasp lost, a target unreached).
+nlohmann::json TraceLine(const replan::World& w, size_t program, int step) {
+  const mjData* d = w.data();
+  const replan::Robot& robot = w.scene().robot();
+  const replan::Action& a = w.last_action();
+  const replan::Action now = w.controller().CurrentAction(d);
+  nlohmann::json line = {{"program", program}, {"step", step}, {"time", d->time},
+                         {"target", std::vector<double>(a.begin(), a.end())},
+                         {"palm", std::vector<double>(now.begin(), now.end())}};
+  std::vector<double> joints;
+  for (int j = 0; j < replan::kArmDof; ++j) {
+    const double q = d->qpos[robot.qpos_adr[j]];
+    joints.push_back((q - robot.q_min[j]) / (robot.q_max[j] - robot.q_min[j]));
+  }
+  line["joint_fraction"] = joints;
+  nlohmann::json objects = nlohmann::json::object();
+  const auto& all = w.scene().objects();
+  for (size_t i = 0; i < all.size(); ++i) {
+    if (!all[i].movable) continue;
+    const mjtNum* p = d->xpos + 3 * all[i].body_id;
+    objects[all[i].name] = {{"pos", {p[0], p[1], p[2]}}, {"held", w.Holding(static_cast<int>(i))}};
+  }
+  line["objects"] = objects;
+  return line;
+}
 
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path);
@@ -62,6 +90,9 @@ REPLAN_COMMAND(Motion) {
   sub->add_option("--seed", opts->seed, "MPC noise seed (and the task's seed)")->capture_default_str();
   sub->add_option("--video", opts->video, "record the run as MP4 to this path");
   sub->add_option("--camera", opts->camera, "camera for --video (default: the scene camera)");
+  sub->add_option("--trace", opts->trace,
+                  "write one JSON line per control step to this path: servo target, palm, arm "
+                  "joints as fractions of their range, movable objects and whether each is held");
   sub->add_option("--threads", opts->threads, "rollout threads")->capture_default_str();
   sub->add_option("--rollouts", opts->rollouts, "rollouts per planning iteration")->capture_default_str();
   sub->add_option("--spline", opts->spline, "zero|linear|cubic")->capture_default_str();
@@ -121,10 +152,22 @@ REPLAN_COMMAND(Motion) {
         video->AddFrame(renderer->RenderRgb(w.data(), camera));
       };
     }
+    std::ofstream trace;
+    if (!opts->trace.empty()) {
+      trace.open(opts->trace, std::ios::trunc);
+      if (!trace) throw replan::InputError("--trace: cannot write '" + opts->trace + "'");
+    }
     bool all_ok = true;
     nlohmann::json results = nlohmann::json::array();
     for (size_t i = 0; i < texts.size() && (all_ok || opts->keep_going); ++i) {
-      replan::MotionResult result = controller.Run(world, texts[i], progress, frame);
+      replan::FrameFn each = frame;
+      if (trace.is_open()) {
+        each = [&, i, step = 0](const replan::World& w) mutable {
+          if (frame) frame(w);
+          trace << TraceLine(w, i, ++step).dump() << "\n";
+        };
+      }
+      replan::MotionResult result = controller.Run(world, texts[i], progress, each);
       if (!opts->quiet) std::cerr << "\n";
       if (opts->json) {
         results.push_back(replan::ToJson(result));

@@ -48,12 +48,14 @@ void World::Reset() {
   data_->ctrl[robot.gripper_actuator] = robot.finger_open_m;
   controller_.SetGrasp({});
   mj_forward(model_, data_);
+  last_action_ = controller_.CurrentAction(data_);
   divergence_.clear();
   ClearStatistics();
 }
 
 bool World::Step(const Action& action) {
   if (diverged()) return false;
+  last_action_ = action;
   mj_step1(model_, data_);
   controller_.Compute(model_, data_, action, workspace_);
   mj_step2(model_, data_);

@@ -47,6 +47,9 @@ class World {
   bool Step(const Action& action, int count);
 
   void AddStepHook(StepHook hook) { hooks_.push_back(std::move(hook)); }
+  // The action of the last Step (the servo's target), or the hold-still action after Reset;
+  // not part of the saved state.
+  const Action& last_action() const { return last_action_; }
 
   PhysicsState SaveState() const;
   void RestoreState(const PhysicsState& state);
@@ -76,6 +79,7 @@ class World {
   std::string divergence_;
   double max_speed_ratio_ = 0;
   std::vector<char> touched_;  // per body
+  Action last_action_{};
 };
 
 // Copies the fields of `src` that determine the future into `dst` (same model), for rollouts.
