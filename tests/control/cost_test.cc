@@ -136,6 +136,33 @@ minimize_l2_distance_reward("yellow_cube", "red_block", primary_reward=True))");
   EXPECT_NEAR(std::remainder(g.preferred_yaw - M_PI / 2 - way, M_PI), 0.0, 1e-9);
 }
 
+TEST_F(CostOnCabinet, ACarriedCubeLinesUpWithTheCabinetsOpeningBeforeGoingIn) {
+  Cost place = Compile(R"(minimize_l2_distance_reward("palm", "yellow_cube")
+minimize_l2_distance_reward("yellow_cube", "wooden_cabinet_inside", primary_reward=True))");
+  ASSERT_TRUE(place.AddCarryShaping(*scene_));
+  const int entry = place.carry().entry_term;
+  ASSERT_GE(entry, 0);
+  mjData* d = world_->data();
+  mjtNum* cube = d->xpos + 3 * scene_->FindObject("yellow_cube")->body_id;
+  const mjtNum* inside = SitePos("wooden_cabinet_inside");
+  auto cost_with_cube_at = [&](double x, double y) {
+    cube[0] = x, cube[1] = y;
+    return place.UnweightedTermCost(d, entry);
+  };
+  // In front of the cabinet (the way in is +x), beside the opening: the sideways offset.
+  EXPECT_NEAR(cost_with_cube_at(inside[0] - 0.25, inside[1] + 0.3), Smooth(0.3, 0.01), 1e-9);
+  // Lined up with it, nearer or farther: nothing.
+  EXPECT_NEAR(cost_with_cube_at(inside[0] - 0.25, inside[1]), 0, 1e-12);
+  EXPECT_NEAR(cost_with_cube_at(inside[0] - 0.10, inside[1]), 0, 1e-12);
+  // Through the opening: free to settle anywhere inside.
+  EXPECT_EQ(cost_with_cube_at(inside[0] - 0.02, inside[1] + 0.05), 0);
+  // A target that declares no way in (the red block) gets no such term.
+  Cost onto = Compile(R"(minimize_l2_distance_reward("palm", "yellow_cube")
+minimize_l2_distance_reward("yellow_cube", "red_block", primary_reward=True))");
+  ASSERT_TRUE(onto.AddCarryShaping(*scene_));
+  EXPECT_EQ(onto.carry().entry_term, -1);
+}
+
 TEST_F(CostOnCabinet, ACubeGoesIntoTheCabinetAlongTheWayItsInsideIsEntered) {
   // The inside declares `enter: x`: through the front, along world +x, whatever the diagonal
   // from the cube to the inside's point.

@@ -25,6 +25,31 @@ Action FarTarget(const World& world) {
   return a;
 }
 
+TEST_F(CabinetWorld, CountsTheFingersThatTouchAnObject) {
+  World world(*scene_);
+  mjData* d = world.data();
+  const SceneObject& cube = *scene_->FindObject("yellow_cube");
+  const int index = static_cast<int>(&cube - scene_->objects().data());
+  const mjtNum* palm = d->site_xpos + 3 * scene_->robot().palm_site;
+  const mjtNum* rot = d->site_xmat + 9 * scene_->robot().palm_site;
+  const mjtNum finger_axis[3] = {rot[1], rot[4], rot[7]};  // the fingers close along palm y
+  // The 6 cm cube between the open fingers (8 cm apart), square to them, then 1.5 cm along
+  // the closing axis, into one finger.
+  auto put_cube = [&](double offset) {
+    mjtNum* q = d->qpos + cube.free_qpos_adr;
+    for (int i = 0; i < 3; ++i) q[i] = palm[i] + offset * finger_axis[i];
+    const double yaw = std::atan2(finger_axis[1], finger_axis[0]) / 2;
+    q[3] = std::cos(yaw), q[4] = 0, q[5] = 0, q[6] = std::sin(yaw);
+    mj_forward(world.model(), d);
+  };
+  put_cube(0);
+  EXPECT_EQ(world.FingersTouching(index), 0);
+  EXPECT_FALSE(world.Holding(index));
+  put_cube(0.015);
+  EXPECT_EQ(world.FingersTouching(index), 1);
+  EXPECT_FALSE(world.Holding(index));
+}
+
 TEST_F(CabinetWorld, RestoringAStateReproducesTheTrajectoryExactly) {
   World world(*scene_);
   const Action target = FarTarget(world);

@@ -108,6 +108,38 @@ Cost Cost::Compile(const RewardProgram& program, const Scene& scene, const mjDat
   return cost;
 }
 
+namespace {
+
+// Which of the object's horizontal box extents fit between the open fingers with 1 cm to spare:
+// bit 0 its x extent, bit 1 its y extent; 0 when neither does.
+int FitsBetweenFingers(const Scene& scene, const SceneObject& o) {
+  const double opening = 2 * scene.robot().finger_open_m;
+  const double margin = 0.01;
+  return (2 * o.half_extents[0] + margin < opening ? 1 : 0) |
+         (2 * o.half_extents[1] + margin < opening ? 2 : 0);
+}
+
+}  // namespace
+
+namespace {
+// An object this far (m) before a target part along its way in is through the opening.
+constexpr double kEntryThrough = 0.05;
+
+// The horizontal unit direction in which the part `p` is entered, when its catalogue entry
+// declares one that is not (nearly) vertical.
+bool HorizontalEntry(const mjData* d, const PointRef& p, double* ax, double* ay) {
+  if (p.part == nullptr || !p.part->has_enter() || p.kind != PointRef::Kind::kSite) return false;
+  const mjtNum* rot = d->site_xmat + 9 * p.id;
+  const auto& e = p.part->enter_axis;
+  const double x = rot[0] * e[0] + rot[1] * e[1] + rot[2] * e[2];
+  const double y = rot[3] * e[0] + rot[4] * e[1] + rot[5] * e[2];
+  const double n = std::hypot(x, y);
+  if (n < 0.5) return false;
+  *ax = x / n, *ay = y / n;
+  return true;
+}
+}  // namespace
+
 int Cost::AddTerm(CostTerm term) {
   terms_.push_back(std::move(term));
   return static_cast<int>(terms_.size()) - 1;
@@ -137,9 +169,9 @@ bool Cost::AddCarryShaping(const Scene& scene, double clearance_m, double near_m
     }
   }
   if (carry_.object < 0) return false;
+  const std::string& name = scene.objects()[carry_.object].name;
   const CostTerm& t = terms_[carry_.carry_term];
   if (t.kind == TermKind::kMaximizeDistance) return true;  // taken away: no target to stay above
-  const std::string& name = scene.objects()[carry_.object].name;
   CostTerm clearance;
   clearance.kind = TermKind::kMinimizeDistance;
   clearance.shaping = Shaping::kCarryClearance;
@@ -149,7 +181,26 @@ bool Cost::AddCarryShaping(const Scene& scene, double clearance_m, double near_m
   clearance.target = clearance_m;
   clearance.near_m = near_m;
   clearance.far_m = far_m;
+  const bool entered = !t.b_fixed && t.b.part != nullptr && t.b.part->has_enter();
+  if (entered) {
+    // Measured to the way in behind the target (see UnweightedTermCost): through the opening.
+    clearance.near_m = kEntryThrough / 2;
+    clearance.far_m = kEntryThrough;
+  }
   carry_.clearance_term = AddTerm(clearance);
+  if (entered) {
+    // Straight at the target, a cube carried from beside a cabinet meets the closed door next to
+    // the open one and stays there (T2 seed 4: held 20 cm in front of the left door for 400
+    // control steps); lined up with the opening first, it goes straight in.
+    CostTerm entry;
+    entry.kind = TermKind::kMinimizeDistance;
+    entry.shaping = Shaping::kCarryEntry;
+    entry.label = "carry entry (" + name + ")";
+    entry.a = t.a;
+    entry.b = t.b;
+    entry.near_m = kEntryThrough;
+    carry_.entry_term = AddTerm(entry);
+  }
   return true;
 }
 
@@ -178,11 +229,9 @@ GraspOrientation Cost::grasp(const mjData* d) const {
   // The fingers close along the palm's y axis, which is the palm yaw minus a quarter turn.
   // Closing across the box's x extent needs yaw = body yaw + pi/2, across its y extent yaw =
   // body yaw (each modulo a half turn).
-  const double opening = 2 * scene_->robot().finger_open_m;
-  const double margin = 0.01;
-  const bool across_x = 2 * o.half_extents[0] + margin < opening;
-  const bool across_y = 2 * o.half_extents[1] + margin < opening;
-  if (!across_x && !across_y) return g;
+  const int fits = FitsBetweenFingers(*scene_, o);
+  if (fits == 0) return g;
+  const bool across_x = fits & 1, across_y = fits & 2;
   g.align_body = o.body_id;
   g.yaw_offset = across_y ? 0 : M_PI / 2;
   g.yaw_period = across_x && across_y ? M_PI / 2 : M_PI;
@@ -196,13 +245,8 @@ GraspOrientation Cost::grasp(const mjData* d) const {
     // cabinet's depth axis on T2/T3 seeds, so it picked the cube face nearly at random.
     const CostTerm& t = terms_[carry_.carry_term];
     double dx = 0, dy = 0;
-    if (!t.b_fixed && t.b.part != nullptr && t.b.part->has_enter() &&
-        t.b.kind == PointRef::Kind::kSite) {
-      const mjtNum* r = d->site_xmat + 9 * t.b.id;
-      const auto& e = t.b.part->enter_axis;
-      dx = r[0] * e[0] + r[1] * e[1] + r[2] * e[2];
-      dy = r[3] * e[0] + r[4] * e[1] + r[5] * e[2];
-      if (std::hypot(dx, dy) < 0.5) dx = dy = 0;  // entered from above or below: no yaw to prefer
+    if (!t.b_fixed && t.b.part != nullptr && t.b.part->has_enter()) {
+      if (!HorizontalEntry(d, t.b, &dx, &dy)) dx = dy = 0;  // from above or below: no yaw
     } else {
       const mjtNum* a = PointPosition(d, t.a);
       const mjtNum* b = t.b_fixed ? t.fixed_b.data() : PointPosition(d, t.b);
@@ -233,9 +277,31 @@ double Cost::UnweightedTermCost(const mjData* d, int index) const {
   const CostTerm& t = terms_[index];
   double r[3] = {0, 0, 0};
   int n = 1;
+  if (t.shaping == Shaping::kCarryEntry) {
+    // The object's offset from the target across the way in, in the horizontal plane, while it
+    // is still in front of the target along the way in (more than near_m before it).
+    const mjtNum *pa = PointPosition(d, t.a), *pb = PointPosition(d, t.b);
+    double ax, ay;
+    if (!HorizontalEntry(d, t.b, &ax, &ay)) return 0;
+    const double dx = pa[0] - pb[0], dy = pa[1] - pb[1];
+    const double along = dx * ax + dy * ay;  // negative before the target
+    if (along > -t.near_m) return 0;
+    r[0] = -dx * ay + dy * ax;
+    return SmoothL2(r, 1, t.smoothing);
+  }
   if (t.shaping == Shaping::kCarryClearance) {
     const mjtNum *pa = PointPosition(d, t.a), *pb = PointPosition(d, t.b);
-    const double horizontal = std::hypot(pa[0] - pb[0], pa[1] - pb[1]);
+    const double dx = pa[0] - pb[0], dy = pa[1] - pb[1];
+    double horizontal = std::hypot(dx, dy);
+    double ax, ay;
+    if (HorizontalEntry(d, t.b, &ax, &ay)) {
+      // Entered from the side: the distance to the way in behind the target, so the object
+      // comes down only once through the opening. Fading on the straight distance, T2 seed 0's
+      // cube came down while still at the cabinet's front edge (10 cm from the target), caught
+      // the edge of its floor and was scraped out of the hand.
+      const double before = std::max(0.0, -(dx * ax + dy * ay));
+      horizontal = std::hypot(before, -dx * ay + dy * ax);
+    }
     const double away = 1 - Fade(horizontal, t.near_m, t.far_m);
     r[0] = away * std::max(0.0, pb[2] + t.target - pa[2]);
     return SmoothL2(r, 1, t.smoothing);

@@ -20,6 +20,7 @@ namespace replan {
 enum class Shaping {
   kNone,            // a term the program asked for
   kCarryClearance,  // a carried object stays above its target until it is over it
+  kCarryEntry,      // a carried object lines up with the way its target part is entered
 };
 
 // A program term that brings a movable object to a point (or away from one) while another
@@ -30,6 +31,7 @@ struct Carry {
   int palm_term = -1;       // palm -> object (or its part)
   int carry_term = -1;      // object -> target (minimised or maximised)
   int clearance_term = -1;  // kCarryClearance; -1 when the object is taken away from a point
+  int entry_term = -1;      // kCarryEntry; -1 unless the target part declares its way in
 };
 
 struct CostTerm {
@@ -74,7 +76,9 @@ class Cost {
   // Finds the first program term that brings a movable object to a point, or away from one,
   // while the palm is sent to that object or a part of it; for one brought to a point, adds a
   // clearance term: the object stays `clearance_m` above the target until within
-  // `near_m`..`far_m` of it horizontally. Returns whether there is such a carry (see carry()).
+  // `near_m`..`far_m` of it horizontally; when the target part declares the way it is entered
+  // (`enter:` in the catalogue), an entry term: until the object is through the opening, its
+  // horizontal offset across that way. Returns whether there is such a carry (see carry()).
   bool AddCarryShaping(const Scene& scene, double clearance_m = 0.07, double near_m = 0.04,
                        double far_m = 0.10);
   const Carry& carry() const { return carry_; }

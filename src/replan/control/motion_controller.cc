@@ -35,14 +35,26 @@ class CarryStager {
     const mjData* d = world.data();
     const CostTerm& palm = terms[c.palm_term];
     const double palm_distance = mju_dist3(PointPosition(d, palm.a), PointPosition(d, palm.b));
-    const bool holding = world.Holding(c.object);
+    const int touching = world.FingersTouching(c.object);
+    const bool holding = touching == 2;
     terms[c.carry_term].weight = holding ? base_weights_[c.carry_term] : 0;
     if (c.clearance_term >= 0) terms[c.clearance_term].weight = holding ? 1.0 : 0;
-    // Closing starts at the object and goes on while the palm stays near it (the closing
-    // fingers nudge the object); the hand opens again once it has clearly missed.
-    if (holding || palm_distance < settings_.carry_grasp_distance_m) {
+    if (c.entry_term >= 0) terms[c.entry_term].weight = holding ? 1.0 : 0;
+    // Closing starts at the object, or as soon as a finger touches it with the palm near: an
+    // open finger against a cube shoves it along, and the palm's distance to its target then
+    // stays where it is, so the planner has nothing to prefer and the cube wanders (T2 seed 4:
+    // pushed 21 cm towards the robot over 450 control steps, the palm 1.1-1.5 cm off its
+    // centre). It goes on while the palm stays near (the closing fingers nudge the object); the
+    // hand opens again once it has clearly missed.
+    // Only a finger beside it counts: one resting on its top, closed, pinches the top edges
+    // (T2 seed 0 so lifted the cube by its edges and lost it).
+    const double near = 3 * settings_.carry_grasp_distance_m;
+    const double below = std::abs(PointPosition(d, palm.a)[2] - PointPosition(d, palm.b)[2]);
+    const bool beside = touching > 0 && below < settings_.carry_grasp_distance_m;
+    if (holding || palm_distance < settings_.carry_grasp_distance_m ||
+        (beside && palm_distance < near)) {
       closing_ = true;
-    } else if (palm_distance > 3 * settings_.carry_grasp_distance_m) {
+    } else if (palm_distance > near) {
       closing_ = false;
     }
     return closing_ ? 0 : 1;

@@ -105,7 +105,7 @@ void World::RecordContacts() {
   }
 }
 
-bool World::Holding(int object) const {
+int World::FingersTouching(int object) const {
   const Robot& robot = scene_.robot();
   bool touching[2] = {false, false};
   for (int i = 0; i < data_->ncon; ++i) {
@@ -119,7 +119,7 @@ bool World::Holding(int object) const {
       }
     }
   }
-  return touching[0] && touching[1];
+  return (touching[0] ? 1 : 0) + (touching[1] ? 1 : 0);
 }
 
 std::vector<std::string> World::TouchedObjects() const {

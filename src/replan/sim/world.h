@@ -57,8 +57,10 @@ class World {
   bool diverged() const { return !divergence_.empty(); }
   const std::string& divergence() const { return divergence_; }  // why, or "" if fine
 
-  // True when both fingers touch the object (index into scene().objects()) right now.
-  bool Holding(int object) const;
+  // How many of the two fingers touch the object (index into scene().objects()) right now.
+  int FingersTouching(int object) const;
+  // True when both fingers touch it.
+  bool Holding(int object) const { return FingersTouching(object) == 2; }
 
   // Largest |qvel| / speed limit over the arm joints since the last ClearStatistics().
   double max_speed_ratio() const { return max_speed_ratio_; }
