@@ -24,6 +24,13 @@ class CarryStager {
   CarryStager(Cost& cost, const MotionSettings& settings)
       : cost_(cost), settings_(settings), active_(cost.carry().object >= 0) {
     for (const auto& t : cost.terms()) base_weights_.push_back(t.weight);
+    if (active_) {
+      // Closing on a finger's touch is for an object grasped by its body from above; a part
+      // approached along its frame (a block's end from the side) is touched long before the
+      // palm is at it (T3's block removal took 780 control steps instead of 133 so).
+      const CostTerm& palm = cost.terms()[cost.carry().palm_term];
+      close_on_touch_ = palm.a.part == nullptr && palm.b.part == nullptr;
+    }
   }
 
   // Re-weights the terms for the current stage; returns the gripper opening it fixes (0
@@ -50,7 +57,8 @@ class CarryStager {
     // (T2 seed 0 so lifted the cube by its edges and lost it).
     const double near = 3 * settings_.carry_grasp_distance_m;
     const double below = std::abs(PointPosition(d, palm.a)[2] - PointPosition(d, palm.b)[2]);
-    const bool beside = touching > 0 && below < settings_.carry_grasp_distance_m;
+    const bool beside =
+        close_on_touch_ && touching > 0 && below < settings_.carry_grasp_distance_m;
     if (holding || palm_distance < settings_.carry_grasp_distance_m ||
         (beside && palm_distance < near)) {
       closing_ = true;
@@ -65,6 +73,7 @@ class CarryStager {
   const MotionSettings& settings_;
   bool active_;
   bool closing_ = false;
+  bool close_on_touch_ = false;
   std::vector<double> base_weights_;
 };
 
