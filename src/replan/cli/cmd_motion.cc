@@ -64,6 +64,11 @@ nlohmann::json TraceLine(const replan::World& w, size_t program, int step) {
     objects[all[i].name] = {{"pos", {p[0], p[1], p[2]}}, {"held", w.Holding(static_cast<int>(i))}};
   }
   line["objects"] = objects;
+  nlohmann::json articulations = nlohmann::json::object();
+  for (const auto& o : all) {
+    for (const auto& a : o.articulations) articulations[a.name] = d->qpos[a.qpos_adr];
+  }
+  line["articulations"] = articulations;
   return line;
 }
 
@@ -92,7 +97,8 @@ REPLAN_COMMAND(Motion) {
   sub->add_option("--camera", opts->camera, "camera for --video (default: the scene camera)");
   sub->add_option("--trace", opts->trace,
                   "write one JSON line per control step to this path: servo target, palm, arm "
-                  "joints as fractions of their range, movable objects and whether each is held");
+                  "joints as fractions of their range, movable objects and whether each is held, "
+                  "articulation values");
   sub->add_option("--threads", opts->threads, "rollout threads")->capture_default_str();
   sub->add_option("--rollouts", opts->rollouts, "rollouts per planning iteration")->capture_default_str();
   sub->add_option("--spline", opts->spline, "zero|linear|cubic")->capture_default_str();
