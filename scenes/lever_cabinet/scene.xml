@@ -32,6 +32,9 @@
 
     <body name="wooden_cabinet" pos="0.76 0 0">
       <geom name="cabinet_base" type="box" pos="0 0 0.15" size="0.15 0.25 0.15" material="wood"/>
+      <!-- The lever's bracket: two cheeks either side of its pivot, out from the base's face. -->
+      <geom name="lever_bracket_left" type="box" pos="-0.185 0.182 0.10" size="0.035 0.005 0.03" material="lever_dark"/>
+      <geom name="lever_bracket_right" type="box" pos="-0.185 0.118 0.10" size="0.035 0.005 0.03" material="lever_dark"/>
       <geom name="cabinet_back" type="box" pos="0.14 0 0.55" size="0.01 0.25 0.25" material="wood"/>
       <geom name="cabinet_left_wall" type="box" pos="0 0.24 0.55" size="0.15 0.01 0.25" material="wood"/>
       <geom name="cabinet_right_wall" type="box" pos="0 -0.24 0.55" size="0.15 0.01 0.25" material="wood"/>
@@ -59,10 +62,13 @@
       </body>
     </body>
 
-    <!-- Red lever on the front of the cabinet's base (front face x = 0.61, top z = 0.30): pivot at
-         0.10 m, knob at 0.26 m, below the doors (bottom 0.31 m). It leans 0.08 rad into its closed
-         stop; pulling the knob towards the robot swings it open. -->
-    <body name="red_lever" pos="0.575 0.15 0.10">
+    <!-- Red lever in front of the cabinet's base (front face x = 0.61, top z = 0.30), on a bracket
+         that holds its pivot 8 cm out from the face: pivot at 0.10 m, knob at 0.26 m, below the
+         doors (bottom 0.31 m). It leans 0.08 rad into its closed stop; pulling the knob towards
+         the robot swings it open. With the pivot 3.5 cm from the face the knob stood 4 mm off it,
+         no room for a finger behind it, and the hand could only pull it by pinching the stem
+         (T5 seed 3 timed out; the others took 241-770 control steps). -->
+    <body name="red_lever" pos="0.53 0.15 0.10">
       <joint name="red_lever_hinge" type="hinge" axis="0 -1 0" range="0 1.3" damping="0.3" frictionloss="0.1"/>
       <geom type="cylinder" fromto="0 -0.025 0 0 0.025 0" size="0.022" mass="0.02" material="lever_dark"/>
       <geom type="capsule" fromto="0 0 0 0.012 0 0.145" size="0.01" mass="0.04" material="lever_red"/>
