@@ -175,6 +175,22 @@ TEST(LeverCabinet, DoorsStayShutUntilTheLeverIsPulled) {
   EXPECT_GT(PushOpen(world, "wooden_cabinet_right_door", kOpeningTorque, kOneSecond), 1.0);
 }
 
+TEST(LeverCabinet, AFingerFitsBehindTheLeversKnob) {
+  // An open finger is 1.4 cm thick and stands 4 cm from the hand's centre line: pulling the knob
+  // towards the robot needs that much room between the knob and the cabinet's face.
+  Task task = LoadTask("t5");
+  World world(*task.scene);
+  const mjModel* m = world.model();
+  const mjData* d = world.data();
+  const int base = mj_name2id(m, mjOBJ_GEOM, "cabinet_base");
+  ASSERT_GE(base, 0);
+  const double face_x = d->geom_xpos[3 * base] - m->geom_size[3 * base];
+  const int knob_site = mj_name2id(m, mjOBJ_SITE, "red_lever_handle");
+  const double knob_x = d->site_xpos[3 * knob_site];
+  const double finger_back = knob_x + task.scene->robot().finger_open_m + 0.014;
+  EXPECT_LT(finger_back, face_x - 0.005) << "knob at x=" << knob_x << ", face at x=" << face_x;
+}
+
 TEST(LongHorizon, SlideDoorOpensOnlyWithTheWeightOnTheSensor) {
   Task task = LoadTask("t8");
   World world(*task.scene);
