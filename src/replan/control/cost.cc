@@ -172,12 +172,17 @@ bool Cost::AddCarryShaping(const Scene& scene, double clearance_m, double near_m
   const std::string& name = scene.objects()[carry_.object].name;
   const CostTerm& t = terms_[carry_.carry_term];
   if (t.kind == TermKind::kMaximizeDistance) return true;  // taken away: no target to stay above
-  CostTerm clearance;
-  clearance.kind = TermKind::kMinimizeDistance;
-  clearance.shaping = Shaping::kCarryClearance;
-  clearance.label = "carry clearance (" + name + ")";
-  clearance.a = t.a;
-  clearance.b = t.b;
+  // A shaping term on the same two points as the carry term.
+  auto shaping = [&](Shaping kind, const std::string& what) {
+    CostTerm s;
+    s.kind = TermKind::kMinimizeDistance;
+    s.shaping = kind;
+    s.label = what + " (" + name + ")";
+    s.a = t.a;
+    s.b = t.b;
+    return s;
+  };
+  CostTerm clearance = shaping(Shaping::kCarryClearance, "carry clearance");
   clearance.target = clearance_m;
   clearance.near_m = near_m;
   clearance.far_m = far_m;
@@ -192,12 +197,7 @@ bool Cost::AddCarryShaping(const Scene& scene, double clearance_m, double near_m
     // Straight at the target, a cube carried from beside a cabinet meets the closed door next to
     // the open one and stays there (T2 seed 4: held 20 cm in front of the left door for 400
     // control steps); lined up with the opening first, it goes straight in.
-    CostTerm entry;
-    entry.kind = TermKind::kMinimizeDistance;
-    entry.shaping = Shaping::kCarryEntry;
-    entry.label = "carry entry (" + name + ")";
-    entry.a = t.a;
-    entry.b = t.b;
+    CostTerm entry = shaping(Shaping::kCarryEntry, "carry entry");
     entry.near_m = kEntryThrough;
     carry_.entry_term = AddTerm(entry);
   }
