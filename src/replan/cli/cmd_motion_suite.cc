@@ -95,7 +95,8 @@ void WriteResults(const SuiteOptions& opts, const std::vector<replan::SuiteRecor
        << "Every step of each task's reference solution (`tasks/rc/<id>.solution.yaml`) run by the\n"
        << "motion controller, each from the state the previous step left; a chain stops at its\n"
        << "first failed step. Seeds " << 0 << "–" << opts.seeds - 1 << " (the task's seed and "
-       << "the MPC's noise seed)" << (opts.report ? ", those recorded; the success column counts them" : "")
+       << "the MPC's noise seed)"
+       << (opts.report ? ", those recorded; the success column counts them" : "")
        << ".\n\n"
        << "- command: `" << CommandLine() << "`" << (opts.report ? " (table from the recorded runs)" : opts.resume ? " (resumed)" : "")
        << "\n"

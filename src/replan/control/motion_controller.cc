@@ -27,7 +27,7 @@ class CarryStager {
     if (active_) {
       // Closing on a finger's touch is for an object grasped by its body from above; a part
       // approached along its frame (a block's end from the side) is touched long before the
-      // palm is at it (T3's block removal took 780 control steps instead of 133 so).
+      // palm is at it (T3 seed 1's block removal took about 750 control steps instead of 133 so).
       const CostTerm& palm = cost.terms()[cost.carry().palm_term];
       close_on_touch_ = palm.a.part == nullptr && palm.b.part == nullptr;
     }
