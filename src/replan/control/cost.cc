@@ -119,11 +119,13 @@ int FitsBetweenFingers(const Scene& scene, const SceneObject& o) {
          (2 * o.half_extents[1] + margin < opening ? 2 : 0);
 }
 
-}  // namespace
-
-namespace {
 // An object this far (m) before a target part along its way in is through the opening.
 constexpr double kEntryThrough = 0.05;
+
+// True when the term's second point is a part that declares the way it is entered.
+bool TargetDeclaresEntry(const CostTerm& t) {
+  return !t.b_fixed && t.b.part != nullptr && t.b.part->has_enter();
+}
 
 // The horizontal unit direction in which the part `p` is entered, when its catalogue entry
 // declares one that is not (nearly) vertical.
@@ -138,6 +140,7 @@ bool HorizontalEntry(const mjData* d, const PointRef& p, double* ax, double* ay)
   *ax = x / n, *ay = y / n;
   return true;
 }
+
 }  // namespace
 
 int Cost::AddTerm(CostTerm term) {
@@ -186,7 +189,7 @@ bool Cost::AddCarryShaping(const Scene& scene, double clearance_m, double near_m
   clearance.target = clearance_m;
   clearance.near_m = near_m;
   clearance.far_m = far_m;
-  const bool entered = !t.b_fixed && t.b.part != nullptr && t.b.part->has_enter();
+  const bool entered = TargetDeclaresEntry(t);
   if (entered) {
     // Measured to the way in behind the target (see UnweightedTermCost): through the opening.
     clearance.near_m = kEntryThrough / 2;
@@ -245,8 +248,8 @@ GraspOrientation Cost::grasp(const mjData* d) const {
     // cabinet's depth axis on T2/T3 seeds, so it picked the cube face nearly at random.
     const CostTerm& t = terms_[carry_.carry_term];
     double dx = 0, dy = 0;
-    if (!t.b_fixed && t.b.part != nullptr && t.b.part->has_enter()) {
-      if (!HorizontalEntry(d, t.b, &dx, &dy)) dx = dy = 0;  // from above or below: no yaw
+    if (TargetDeclaresEntry(t)) {
+      HorizontalEntry(d, t.b, &dx, &dy);  // leaves 0, 0 (no yaw) for a way in from above or below
     } else {
       const mjtNum* a = PointPosition(d, t.a);
       const mjtNum* b = t.b_fixed ? t.fixed_b.data() : PointPosition(d, t.b);

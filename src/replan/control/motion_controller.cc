@@ -41,7 +41,9 @@ class CarryStager {
     auto& terms = cost_.mutable_terms();
     const mjData* d = world.data();
     const CostTerm& palm = terms[c.palm_term];
-    const double palm_distance = mju_dist3(PointPosition(d, palm.a), PointPosition(d, palm.b));
+    const mjtNum* palm_a = PointPosition(d, palm.a);
+    const mjtNum* palm_b = PointPosition(d, palm.b);
+    const double palm_distance = mju_dist3(palm_a, palm_b);
     const int touching = world.FingersTouching(c.object);
     const bool holding = touching == 2;
     terms[c.carry_term].weight = holding ? base_weights_[c.carry_term] : 0;
@@ -56,7 +58,7 @@ class CarryStager {
     // Only a finger beside it counts: one resting on its top, closed, pinches the top edges
     // (T2 seed 0 so lifted the cube by its edges and lost it).
     const double near = 3 * settings_.carry_grasp_distance_m;
-    const double below = std::abs(PointPosition(d, palm.a)[2] - PointPosition(d, palm.b)[2]);
+    const double below = std::abs(palm_a[2] - palm_b[2]);
     const bool beside =
         close_on_touch_ && touching > 0 && below < settings_.carry_grasp_distance_m;
     if (holding || palm_distance < settings_.carry_grasp_distance_m ||
