@@ -119,6 +119,33 @@ TEST_F(CabinetWorld, PalmReachesAServoTarget) {
   EXPECT_NEAR(std::remainder(now[3] - 0.7, M_PI), 0.0, 0.05);  // yaw, modulo the half turn
 }
 
+TEST_F(CabinetWorld, TheWristTurnsTheLongWayWhenTheShortWayPassesItsLimit) {
+  World world(*scene_);
+  mjData* d = world.data();
+  const Robot& robot = scene_->robot();
+  const int wrist = kArmDof - 1;
+  // Which way the palm's yaw goes as the wrist turns towards its upper limit.
+  const auto yaw_at = [&](double q) {
+    d->qpos[robot.qpos_adr[wrist]] = q;
+    mj_forward(world.model(), d);
+    return world.controller().CurrentAction(d)[3];
+  };
+  const double near_limit = robot.q_max[wrist] - 0.1;
+  const double towards_limit = std::remainder(yaw_at(near_limit) - yaw_at(near_limit - 0.1), 2 * M_PI);
+  ASSERT_GT(std::abs(towards_limit), 0.05);
+  const double start = yaw_at(near_limit);
+  Action a = world.controller().CurrentAction(d);
+  // A yaw 0.6 rad on: 0.5 rad past the wrist's limit this way, 2.54 rad the other way.
+  a[3] = start + std::copysign(0.6, towards_limit);
+  world.Step(a, 700);
+  mj_kinematics(world.model(), d);
+  const double yaw = world.controller().CurrentAction(d)[3];
+  EXPECT_NEAR(std::remainder(yaw - a[3], M_PI), 0.0, 0.05);  // there, modulo the half turn
+  const double q = d->qpos[robot.qpos_adr[wrist]];
+  EXPECT_LT(q, near_limit - 1.5);  // it went the long way (other joints share the turn)
+  EXPECT_GT(q, robot.q_min[wrist]);
+}
+
 TEST_F(CabinetWorld, AlignedGraspTurnsThePalmSquareToTheBodyWhateverTheActionYaw) {
   World world(*scene_);
   // Turn the cube 0.5 rad about z.

@@ -1,6 +1,8 @@
 // `replan motion`: run one reward program in a scene and print the MotionResult.
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -49,7 +51,8 @@ nlohmann::json TraceLine(const replan::World& w, size_t program, int step) {
   const replan::Action now = w.controller().CurrentAction(d);
   nlohmann::json line = {{"program", program}, {"step", step}, {"time", d->time},
                          {"target", std::vector<double>(a.begin(), a.end())},
-                         {"palm", std::vector<double>(now.begin(), now.end())}};
+                         {"palm", std::vector<double>(now.begin(), now.end())},
+                         {"gripper_command", w.controller().grasp().gripper}};
   std::vector<double> joints;
   for (int j = 0; j < replan::kArmDof; ++j) {
     const double q = d->qpos[robot.qpos_adr[j]];
@@ -61,7 +64,11 @@ nlohmann::json TraceLine(const replan::World& w, size_t program, int step) {
   for (size_t i = 0; i < all.size(); ++i) {
     if (!all[i].movable) continue;
     const mjtNum* p = d->xpos + 3 * all[i].body_id;
-    objects[all[i].name] = {{"pos", {p[0], p[1], p[2]}}, {"held", w.Holding(static_cast<int>(i))}};
+    const mjtNum* r = d->xmat + 9 * all[i].body_id;
+    objects[all[i].name] = {{"pos", {p[0], p[1], p[2]}},
+                            {"yaw", std::atan2(r[3], r[0])},  // body x axis on the floor
+                            {"tilt", std::acos(std::clamp(r[8], -1.0, 1.0))},  // body z from up
+                            {"held", w.Holding(static_cast<int>(i))}};
   }
   line["objects"] = objects;
   nlohmann::json articulations = nlohmann::json::object();
@@ -170,7 +177,7 @@ REPLAN_COMMAND(Motion) {
       if (trace.is_open()) {
         each = [&, i, step = 0](const replan::World& w) mutable {
           if (frame) frame(w);
-          trace << TraceLine(w, i, ++step).dump() << "\n";
+          trace << TraceLine(w, i, ++step).dump() << std::endl;  // an interrupted run keeps it
         };
       }
       replan::MotionResult result = controller.Run(world, texts[i], progress, each);

@@ -20,7 +20,60 @@ void ClipNorm(mjtNum* v, int n, mjtNum max_norm) {
   if (norm > max_norm) mju_scl(v, v, max_norm / norm, n);
 }
 
+// Rotates v about the unit axis a by angle (right hand).
+void RotateAbout(mjtNum v[3], const mjtNum a[3], double angle) {
+  mjtNum axv[3], out[3];
+  mju_cross(axv, a, v);
+  const double c = std::cos(angle), sn = std::sin(angle), along = mju_dot3(a, v) * (1 - c);
+  for (int i = 0; i < 3; ++i) out[i] = v[i] * c + axv[i] * sn + a[i] * along;
+  mju_copy3(v, out);
+}
+
+// The signed angle about the unit axis a from u to v, both projected on the plane normal to a.
+double AngleAbout(const mjtNum a[3], const mjtNum u[3], const mjtNum v[3]) {
+  mjtNum up[3], vp[3], c[3];
+  mju_addScl3(up, u, a, -mju_dot3(u, a));
+  mju_addScl3(vp, v, a, -mju_dot3(v, a));
+  mju_cross(c, up, vp);
+  return std::atan2(mju_dot3(c, a), mju_dot3(up, vp));
+}
+
 }  // namespace
+
+// Of the two frames a half turn apart about the approach axis, the nearer one, unless turning the
+// wrist (the last joint, whose axis is the approach axis) to it would take the wrist past its
+// range and the other one is in range: then the other one, approached at most a quarter turn at
+// a time (the cross-product error fades towards a half turn). T7 seed 8's hand came down on a cube
+// 30 degrees off square with the wrist at 99 % of its range, landed on an edge and tipped it over,
+// while the other frame was 150 degrees away the other way.
+void ArmController::ChooseHalfTurn(const mjData* d, const mjtNum x[3], mjtNum xd[3],
+                                   mjtNum yd[3]) const {
+  const int wrist = kArmDof - 1;
+  const mjtNum* axis = d->xaxis + 3 * robot_.joint_id[wrist];
+  double turn = AngleAbout(axis, x, xd);  // wrist turn to (xd, yd), in (-pi, pi]
+  if (std::abs(turn) > M_PI / 2) {        // the other frame is nearer
+    mju_scl3(xd, xd, -1);
+    mju_scl3(yd, yd, -1);
+    turn -= std::copysign(M_PI, turn);
+  }
+  const double q = d->qpos[robot_.qpos_adr[wrist]];
+  const auto in_range = [&](double t, double margin) {
+    return q + t >= robot_.q_min[wrist] + margin && q + t <= robot_.q_max[wrist] - margin;
+  };
+  const double other = turn - std::copysign(M_PI, turn);
+  // The other frame must clear the limit by more: the wrist angle a frame needs drifts as the
+  // arm moves.
+  if (in_range(turn, settings_.joint_limit_margin) || !in_range(other, settings_.wrist_turn_margin)) {
+    return;
+  }
+  mju_scl3(xd, xd, -1);
+  mju_scl3(yd, yd, -1);
+  if (std::abs(other) > M_PI / 2) {
+    const double back = other - std::copysign(M_PI / 2, other);  // leaves a quarter turn to go
+    RotateAbout(xd, axis, -back);
+    RotateAbout(yd, axis, -back);
+  }
+}
 
 ArmControllerWorkspace::ArmControllerWorkspace(const mjModel* m)
     : jacp(3 * m->nv), jacr(3 * m->nv) {}
@@ -75,8 +128,8 @@ void ArmController::Compute(const mjModel* m, mjData* d, const Action& action,
   mju_scl3(twist, twist, s.position_gain);
   ClipNorm(twist, 3, s.max_linear_speed);
 
-  // Orientation error from axis cross products; the gripper is symmetric under a half turn about
-  // its approach axis, so aim for whichever of the two equivalent frames is closer.
+  // Orientation error from axis cross products, towards one of the two equivalent frames (the
+  // gripper is symmetric under a half turn about its approach axis).
   mjtNum x[3], y[3], z[3], xd[3], yd[3], zd[3];
   Axes(d->site_xmat + 9 * palm, x, y, z);
   if (grasp_.frame_site >= 0) {
@@ -95,10 +148,7 @@ void ArmController::Compute(const mjModel* m, mjData* d, const Action& action,
     yd[0] = sn, yd[1] = -c, yd[2] = 0;
     zd[0] = 0, zd[1] = 0, zd[2] = -1;
   }
-  if (mju_dot3(x, xd) + mju_dot3(y, yd) < 0) {
-    mju_scl3(xd, xd, -1);
-    mju_scl3(yd, yd, -1);
-  }
+  ChooseHalfTurn(d, x, xd, yd);
   mjtNum err[3] = {0, 0, 0}, cross[3];
   mju_cross(cross, x, xd), mju_addTo3(err, cross);
   mju_cross(cross, y, yd), mju_addTo3(err, cross);

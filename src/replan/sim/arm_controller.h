@@ -27,6 +27,9 @@ struct ArmControllerSettings {
   double damping = 0.05;                // damped-least-squares lambda
   double posture_gain = 1.5;            // 1/s: null-space pull towards the home posture
   double joint_limit_margin = 0.05;     // rad: commanded motion into a limit stops this close to it
+  double wrist_turn_margin = 0.15;      // rad: when the wrist cannot turn to the nearer of two
+                                        // half-turn-equivalent frames, it turns to the other one
+                                        // if that ends at least this far inside the wrist's range
   double speed_fraction = 0.8;          // joint speed commands stay under this share of the limit
                                         // (contacts can push a joint past its command)
   std::array<double, kArmDof> velocity_gain = {60, 60, 60, 60, 12, 12, 5};  // N m s/rad
@@ -70,6 +73,9 @@ class ArmController : public Servo {
   const ArmControllerSettings& settings() const { return settings_; }
 
  private:
+  // Picks (xd, yd) or its half turn as the target frame for a palm with x axis x; see the .cc.
+  void ChooseHalfTurn(const mjData* d, const mjtNum x[3], mjtNum xd[3], mjtNum yd[3]) const;
+
   Robot robot_;
   ArmControllerSettings settings_;
   GraspOrientation grasp_;
