@@ -107,7 +107,7 @@ TEST_F(CostOnCabinet, ACarriedBoxIsGraspedAcrossTheFacesThatFitTheOpenFingers) {
 minimize_l2_distance_reward("yellow_cube", "wooden_cabinet_inside", primary_reward=True))");
   EXPECT_EQ(cube.grasp().align_body, -1);  // no carry shaping yet: free yaw
   ASSERT_TRUE(cube.AddCarryShaping(*scene_));
-  GraspOrientation g = cube.grasp();
+  HandMode g = cube.grasp();
   EXPECT_EQ(g.frame_site, -1);
   EXPECT_EQ(g.align_body, scene_->FindObject("yellow_cube")->body_id);
   EXPECT_DOUBLE_EQ(g.yaw_period, M_PI / 2);  // a 6 cm cube fits either way
@@ -127,7 +127,7 @@ TEST_F(CostOnCabinet, ACarriedCubeIsGraspedWithTheFingersClosingAlongTheWayItGoe
 minimize_l2_distance_reward("yellow_cube", "red_block", primary_reward=True))");
   ASSERT_TRUE(cube.AddCarryShaping(*scene_));
   EXPECT_FALSE(cube.grasp().has_preferred_yaw);  // without a state, no direction
-  const GraspOrientation g = cube.grasp(world_->data());
+  const HandMode g = cube.grasp(world_->data());
   ASSERT_TRUE(g.has_preferred_yaw);
   const mjtNum* from = Pos("yellow_cube");
   const mjtNum* to = Pos("red_block");
@@ -172,7 +172,7 @@ minimize_l2_distance_reward("yellow_cube", "wooden_cabinet_inside", primary_rewa
   const mjtNum* from = Pos("yellow_cube");
   const mjtNum* to = SitePos("wooden_cabinet_inside");
   ASSERT_GT(std::abs(std::atan2(to[1] - from[1], to[0] - from[0])), 0.2);  // a real diagonal
-  const GraspOrientation g = place.grasp(world_->data());
+  const HandMode g = place.grasp(world_->data());
   ASSERT_TRUE(g.has_preferred_yaw);
   EXPECT_NEAR(std::remainder(g.preferred_yaw - M_PI / 2, M_PI), 0.0, 1e-9);
   // Taken out again: the same line, the other way.
@@ -200,7 +200,7 @@ TEST(CostOnKitchen, ACarriedObjectsTopDownHandleKeepsTheHandPointingDown) {
   Cost carry = compile(R"(minimize_l2_distance_reward("palm", "blue_kettle_handle")
 maximize_l2_distance_reward("blue_kettle", "microwave_handle", primary_reward=True))");
   ASSERT_TRUE(carry.AddCarryShaping(*scene));
-  const GraspOrientation g = carry.grasp();
+  const HandMode g = carry.grasp();
   EXPECT_EQ(g.frame_site, -1);
   EXPECT_EQ(g.align_body, scene->FindObject("blue_kettle")->body_id);
   EXPECT_NEAR(std::remainder(g.yaw_offset, M_PI), 0.0, 1e-9);

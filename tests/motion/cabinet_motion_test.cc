@@ -45,22 +45,25 @@ minimize_l2_distance_reward("palm", "wooden_cabinet_right_handle")
 set_joint_fraction_reward("wooden_cabinet", 1, primary_reward=True)
 execute_plan())";
 
-TEST_F(CabinetMotion, OpensTheRightDoorForAtLeastNineOfTenSeeds) {
+TEST_F(CabinetMotion, OpensTheRightDoorAndLetsGoOfItForAtLeastNineOfTenSeeds) {
   int successes = 0;
   for (int seed = 0; seed < 10; ++seed) {
     auto world = MakeWorld(seed);
     MotionResult r = Run(*world, kOpenRightDoor, seed);
     const Articulation* door = scene_->FindArticulation("wooden_cabinet");
     const double angle = world->data()->qpos[door->qpos_adr];
-    const bool open = r.success && angle >= 1.4;
+    // The hand let go of the handle and reached the retract pose.
+    const mjtNum* palm = world->data()->site_xpos + 3 * scene_->robot().palm_site;
+    const double from_pose = mju_dist3(palm, MotionSettings{}.retract_position.data());
+    const bool open = r.success && angle >= 1.4 && from_pose < 0.05;
     successes += open;
     // The door moved by contact with the robot, not by itself, and it stays open after retract.
     if (open) {
       EXPECT_NE(std::find(r.touched.begin(), r.touched.end(), "wooden_cabinet"), r.touched.end());
     }
     EXPECT_LE(r.max_speed_ratio, 1.0) << "seed " << seed;
-    std::printf("seed %d: %s, %d steps, door %.2f rad, %.1f s wall\n", seed,
-                MotionReasonName(r.reason), r.control_steps, angle, r.wall_time_s);
+    std::printf("seed %d: %s, %d steps, door %.2f rad, palm %.3f m from the retract pose, %.1f s wall\n",
+                seed, MotionReasonName(r.reason), r.control_steps, angle, from_pose, r.wall_time_s);
   }
   EXPECT_GE(successes, 9);
 }

@@ -153,7 +153,7 @@ TEST_F(CabinetWorld, AlignedGraspTurnsThePalmSquareToTheBodyWhateverTheActionYaw
   mjtNum* q = world.data()->qpos + cube.free_qpos_adr;
   q[3] = std::cos(0.25), q[4] = 0, q[5] = 0, q[6] = std::sin(0.25);
   mj_forward(world.model(), world.data());
-  GraspOrientation grasp;
+  HandMode grasp;
   grasp.align_body = cube.body_id;
   grasp.yaw_period = M_PI / 2;
   world.controller().SetGrasp(grasp);
@@ -174,7 +174,7 @@ TEST_F(CabinetWorld, AlignedGraspTurnsThePalmSquareToTheBodyWhateverTheActionYaw
 TEST_F(CabinetWorld, APreferredYawPicksWhichOfTheBodysFacesThePalmSquaresTo) {
   World world(*scene_);
   const SceneObject& cube = *scene_->FindObject("yellow_cube");
-  GraspOrientation grasp;
+  HandMode grasp;
   grasp.align_body = cube.body_id;  // the cube stands square to the world axes
   grasp.yaw_period = M_PI / 2;
   grasp.has_preferred_yaw = true;
@@ -198,7 +198,7 @@ TEST_F(CabinetWorld, AFixedGripperOpeningOverridesTheActions) {
   const double open = scene_->robot().finger_open_m;
   Action a = world.controller().CurrentAction(world.data());
   a[4] = 0;  // the action asks for closed fingers
-  GraspOrientation grasp;
+  HandMode grasp;
   grasp.gripper = 1;
   world.controller().SetGrasp(grasp);
   EXPECT_FALSE(world.controller().active(4));  // the planner no longer samples the gripper

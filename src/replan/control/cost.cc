@@ -207,8 +207,8 @@ bool Cost::AddCarryShaping(const Scene& scene, double clearance_m, double near_m
   return true;
 }
 
-GraspOrientation Cost::grasp(const mjData* d) const {
-  GraspOrientation g;
+HandMode Cost::grasp(const mjData* d) const {
+  HandMode g;
   g.frame_site = grasp_frame_site_;
   if (carry_.object < 0 || scene_ == nullptr) return g;
   const SceneObject& o = scene_->objects()[carry_.object];

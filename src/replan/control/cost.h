@@ -91,7 +91,7 @@ class Cost {
   // faces; otherwise top-down with a free yaw. Given the state `d`, a carry across a box's
   // faces prefers the face yaw whose fingers close along the carry's horizontal direction, so
   // the hand's long side leads (see docs/motion.md).
-  GraspOrientation grasp(const mjData* d = nullptr) const;
+  HandMode grasp(const mjData* d = nullptr) const;
 
  private:
   const Scene* scene_ = nullptr;

@@ -80,7 +80,7 @@ class CarryStager {
 };
 
 // The World's servo and the planner's copy take the same hand orientation.
-void SetGrasp(World& world, PredictiveSampling& planner, const GraspOrientation& grasp) {
+void SetGrasp(World& world, PredictiveSampling& planner, const HandMode& grasp) {
   world.controller().SetGrasp(grasp);
   planner.servo().SetGrasp(grasp);
 }
@@ -129,7 +129,7 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
 
   // The planner plans on the scene's model: the World's hidden mechanisms are not in it.
   PredictiveSampling planner(world.scene().model(), world.controller(), s.sampling);
-  GraspOrientation hand = cost.grasp(d);
+  HandMode hand = cost.grasp(d);
   SetGrasp(world, planner, hand);
   planner.SetCost(&cost);
   world.ClearStatistics();
@@ -201,7 +201,7 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
   }
   result.touched = world.TouchedObjects();
   result.max_speed_ratio = world.max_speed_ratio();
-  if (s.retract && !world.diverged()) Retract(world, planner, cost, progress, frame);
+  if (s.retract && !world.diverged()) Retract(world, planner, cost, hand, progress, frame);
   result.rollout_steps = planner.stats().rollout_steps;
   result.max_speed_ratio = std::max(result.max_speed_ratio, world.max_speed_ratio());
   result.wall_time_s = Seconds(wall_start);
@@ -209,7 +209,8 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
 }
 
 void MotionController::Retract(World& world, PredictiveSampling& planner, const Cost& program_cost,
-                               const ProgressFn& progress, const FrameFn& frame) {
+                               const HandMode& program_hand, const ProgressFn& progress,
+                               const FrameFn& frame) {
   const MotionSettings& s = settings_;
   mjData* d = world.data();
   const mjModel* m = world.model();
@@ -230,9 +231,16 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
   const int pose_term = retract.AddTerm(pose);
 
   planner.SetCost(&retract);
-  GraspOrientation open_hand;
+  // The hand opens and backs off as the program held it, and only then turns to point down:
+  // turned at once, a hand with a door's bar handle between its fingers hooked itself into the
+  // loop of bar and standoffs, fingers down, and stayed there (T3 seed 8: the retract after
+  // opening the door never left the handle, and the place then timed out with the palm stuck
+  // at it).
+  HandMode withdraw = program_hand;
+  withdraw.gripper = 1;
+  HandMode open_hand;
   open_hand.gripper = 1;
-  SetGrasp(world, planner, open_hand);
+  SetGrasp(world, planner, withdraw);
   planner.ResetPolicy(world.controller().CurrentAction(d), d->time);
 
   // Waypoints: back off along the gripper's approach axis, rise above everything nearby when
@@ -270,6 +278,10 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
   int step = 0;
   for (size_t w = 0; w < waypoints.size(); ++w) {
     retract.mutable_terms()[pose_term].fixed_b = waypoints[w];
+    if (w == 2 && !(withdraw == open_hand)) {  // backed off: point down from here on
+      SetGrasp(world, planner, open_hand);
+      planner.ResetPolicy(world.controller().CurrentAction(d), d->time);
+    }
     const bool last = w + 1 == waypoints.size();
     const int budget = last ? s.retract_steps : s.retract_waypoint_steps;
     for (int i = 0; i < budget; ++i, ++step) {

@@ -90,8 +90,10 @@ class MotionController {
   const MotionSettings& settings() const { return settings_; }
 
  private:
+  // `program_hand` is how the program held the hand; the retract keeps that orientation until
+  // the hand has backed off.
   void Retract(World& world, PredictiveSampling& planner, const Cost& program_cost,
-               const ProgressFn& progress, const FrameFn& frame);
+               const HandMode& program_hand, const ProgressFn& progress, const FrameFn& frame);
 
   MotionSettings settings_;
 };

@@ -58,8 +58,8 @@ class ArmController : public Servo {
     if (i == 4) return grasp_.gripper < 0;
     return true;
   }
-  void SetGrasp(const GraspOrientation& grasp) override { grasp_ = grasp; }
-  GraspOrientation grasp() const override { return grasp_; }
+  void SetGrasp(const HandMode& grasp) override { grasp_ = grasp; }
+  HandMode grasp() const override { return grasp_; }
 
   // Writes arm torques and the gripper command into d->ctrl. Needs mj_step1-level data.
   void Compute(const mjModel* m, mjData* d, const Action& action, ArmControllerWorkspace& ws) const;
@@ -78,7 +78,7 @@ class ArmController : public Servo {
 
   Robot robot_;
   ArmControllerSettings settings_;
-  GraspOrientation grasp_;
+  HandMode grasp_;
   std::vector<ArmControllerWorkspace> workspaces_;
 };
 

@@ -183,6 +183,20 @@ class SceneLoader {
     return value.Scalar();
   }
 
+  // The index in `choices` of the optional scalar under `key`, or -1 when it is absent; any
+  // other value fails with "<key> '<value>' must be <must_be>".
+  int OptionalChoice(const YAML::Node& map, const char* key,
+                     const std::vector<std::string>& choices, const std::string& must_be,
+                     const std::string& context) const {
+    YAML::Node value = map[key];
+    if (!value.IsDefined() || value.IsNull()) return -1;
+    const std::string v = value.IsScalar() ? value.Scalar() : "";
+    for (size_t i = 0; i < choices.size(); ++i) {
+      if (v == choices[i]) return static_cast<int>(i);
+    }
+    Fail(value, context, fmt::format("{} '{}' must be {}", key, v, must_be));
+  }
+
   std::pair<double, YAML::Node> RequireNumber(const YAML::Node& map, const std::string& key,
                                               const std::string& context) const {
     YAML::Node value = Require(map, key, context);
@@ -398,29 +412,12 @@ class SceneLoader {
            fmt::format("site '{}' is on body '{}', which is not part of object '{}'", site,
                        BodyName(m_, body), obj.name));
     }
-    YAML::Node grasp = node["grasp"];
-    if (grasp.IsDefined() && !grasp.IsNull()) {
-      std::string g = grasp.IsScalar() ? grasp.Scalar() : "";
-      if (g != "frame" && g != "top") {
-        Fail(grasp, context, fmt::format("grasp '{}' must be one of: frame, top", g));
-      }
-      part.grasp_frame = g == "frame";
-    }
-    YAML::Node enter = node["enter"];
-    if (enter.IsDefined() && !enter.IsNull()) {
-      static const char* const kAxes[] = {"x", "-x", "y", "-y", "z", "-z"};
-      const std::string e = enter.IsScalar() ? enter.Scalar() : "";
-      int axis = -1;
-      for (int i = 0; i < 6; ++i) {
-        if (e == kAxes[i]) axis = i;
-      }
-      if (axis < 0) {
-        Fail(enter, context,
-             fmt::format("enter '{}' must be an axis of site '{}': x, -x, y, -y, z or -z", e,
-                         site));
-      }
-      part.enter_axis[axis / 2] = axis % 2 == 0 ? 1.0 : -1.0;
-    }
+    part.grasp_frame = OptionalChoice(node, "grasp", {"top", "frame"}, "one of: frame, top",
+                                      context) == 1;
+    const int axis =
+        OptionalChoice(node, "enter", {"x", "-x", "y", "-y", "z", "-z"},
+                       fmt::format("an axis of site '{}': x, -x, y, -y, z or -z", site), context);
+    if (axis >= 0) part.enter_axis[axis / 2] = axis % 2 == 0 ? 1.0 : -1.0;
     return part;
   }
 

@@ -15,7 +15,7 @@ using Action = std::array<double, kActionDim>;
 
 // How the hand is held while a program runs (part of the per-program configuration): its
 // orientation, and whether the gripper follows the action or a fixed command.
-struct GraspOrientation {
+struct HandMode {
   // Orient like this site's frame (its z = approach axis) instead of top-down; -1: top-down.
   int frame_site = -1;
   // Top-down with the yaw taken from this body's horizontal x axis plus yaw_offset, to the
@@ -31,7 +31,7 @@ struct GraspOrientation {
   // A fixed gripper opening, 0 (closed) .. 1 (open), instead of the action's; -1: the action's.
   double gripper = -1;
 
-  bool operator==(const GraspOrientation&) const = default;
+  bool operator==(const HandMode&) const = default;
 };
 
 class Servo {
@@ -52,8 +52,8 @@ class Servo {
   // Whether dimension i is currently meaningful (the planner does not perturb the others).
   virtual bool active(int i) const { return i >= 0 && i < kActionDim; }
   // The hand's orientation mode; servos without one ignore it.
-  virtual void SetGrasp(const GraspOrientation&) {}
-  virtual GraspOrientation grasp() const { return {}; }
+  virtual void SetGrasp(const HandMode&) {}
+  virtual HandMode grasp() const { return {}; }
 };
 
 }  // namespace replan
