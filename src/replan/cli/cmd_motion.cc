@@ -1,8 +1,6 @@
 // `replan motion`: run one reward program in a scene and print the MotionResult.
 #include <fmt/format.h>
 
-#include <algorithm>
-#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -41,43 +39,6 @@ struct MotionOptions {
   std::string spline = "linear";
   double rollout_timestep_s = 0;
 };
-
-// One JSON line per control step: what the servo was asked for and what the arm and the movable
-// objects did, to see why a step stalls (a joint at its limit, a grasp lost, a target unreached).
-nlohmann::json TraceLine(const replan::World& w, size_t program, int step) {
-  const mjData* d = w.data();
-  const replan::Robot& robot = w.scene().robot();
-  const replan::Action& a = w.last_action();
-  const replan::Action now = w.controller().CurrentAction(d);
-  nlohmann::json line = {{"program", program}, {"step", step}, {"time", d->time},
-                         {"target", std::vector<double>(a.begin(), a.end())},
-                         {"palm", std::vector<double>(now.begin(), now.end())},
-                         {"gripper_command", w.controller().grasp().gripper}};
-  std::vector<double> joints;
-  for (int j = 0; j < replan::kArmDof; ++j) {
-    const double q = d->qpos[robot.qpos_adr[j]];
-    joints.push_back((q - robot.q_min[j]) / (robot.q_max[j] - robot.q_min[j]));
-  }
-  line["joint_fraction"] = joints;
-  nlohmann::json objects = nlohmann::json::object();
-  const auto& all = w.scene().objects();
-  for (size_t i = 0; i < all.size(); ++i) {
-    if (!all[i].movable) continue;
-    const mjtNum* p = d->xpos + 3 * all[i].body_id;
-    const mjtNum* r = d->xmat + 9 * all[i].body_id;
-    objects[all[i].name] = {{"pos", {p[0], p[1], p[2]}},
-                            {"yaw", std::atan2(r[3], r[0])},  // body x axis on the floor
-                            {"tilt", std::acos(std::clamp(r[8], -1.0, 1.0))},  // body z from up
-                            {"held", w.Holding(static_cast<int>(i))}};
-  }
-  line["objects"] = objects;
-  nlohmann::json articulations = nlohmann::json::object();
-  for (const auto& o : all) {
-    for (const auto& a : o.articulations) articulations[a.name] = d->qpos[a.qpos_adr];
-  }
-  line["articulations"] = articulations;
-  return line;
-}
 
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path);
@@ -177,7 +138,7 @@ REPLAN_COMMAND(Motion) {
       if (trace.is_open()) {
         each = [&, i, step = 0](const replan::World& w) mutable {
           if (frame) frame(w);
-          trace << TraceLine(w, i, ++step).dump() << std::endl;  // an interrupted run keeps it
+          trace << replan::MotionTraceLine(w, i, ++step).dump() << std::endl;  // an interrupted run keeps it
         };
       }
       replan::MotionResult result = controller.Run(world, texts[i], progress, each);

@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+
 namespace replan {
 
 nlohmann::json ToJson(const MotionResult& r) {
@@ -36,6 +39,41 @@ std::string Summary(const MotionResult& r) {
   out += fmt::format("  touched: {}\n", r.touched.empty() ? "nothing" : fmt::format("{}", fmt::join(r.touched, ", ")));
   out += fmt::format("  peak joint speed: {:.0f} % of the limit\n", 100 * r.max_speed_ratio);
   return out;
+}
+
+nlohmann::json MotionTraceLine(const World& w, size_t program, int step) {
+  const mjData* d = w.data();
+  const Robot& robot = w.scene().robot();
+  const Action& a = w.last_action();
+  const Action now = w.controller().CurrentAction(d);
+  nlohmann::json line = {{"program", program}, {"step", step}, {"time", d->time},
+                         {"target", std::vector<double>(a.begin(), a.end())},
+                         {"palm", std::vector<double>(now.begin(), now.end())},
+                         {"gripper_command", w.controller().grasp().gripper}};
+  std::vector<double> joints;
+  for (int j = 0; j < kArmDof; ++j) {
+    const double q = d->qpos[robot.qpos_adr[j]];
+    joints.push_back((q - robot.q_min[j]) / (robot.q_max[j] - robot.q_min[j]));
+  }
+  line["joint_fraction"] = joints;
+  nlohmann::json objects = nlohmann::json::object();
+  const auto& all = w.scene().objects();
+  for (size_t i = 0; i < all.size(); ++i) {
+    if (!all[i].movable) continue;
+    const mjtNum* p = d->xpos + 3 * all[i].body_id;
+    const mjtNum* r = d->xmat + 9 * all[i].body_id;
+    objects[all[i].name] = {{"pos", {p[0], p[1], p[2]}},
+                            {"yaw", std::atan2(r[3], r[0])},  // body x axis on the floor
+                            {"tilt", std::acos(std::clamp(r[8], -1.0, 1.0))},  // body z from up
+                            {"held", w.Holding(static_cast<int>(i))}};
+  }
+  line["objects"] = objects;
+  nlohmann::json articulations = nlohmann::json::object();
+  for (const auto& o : all) {
+    for (const auto& a : o.articulations) articulations[a.name] = d->qpos[a.qpos_adr];
+  }
+  line["articulations"] = articulations;
+  return line;
 }
 
 }  // namespace replan
