@@ -62,8 +62,9 @@ TEST_F(CabinetMotion, OpensTheRightDoorAndLetsGoOfItForAtLeastNineOfTenSeeds) {
       EXPECT_NE(std::find(r.touched.begin(), r.touched.end(), "wooden_cabinet"), r.touched.end());
     }
     EXPECT_LE(r.max_speed_ratio, 1.0) << "seed " << seed;
-    std::printf("seed %d: %s, %d steps, door %.2f rad, palm %.3f m from the retract pose, %.1f s wall\n",
-                seed, MotionReasonName(r.reason), r.control_steps, angle, from_pose, r.wall_time_s);
+    std::printf(
+        "seed %d: %s, %d steps, door %.2f rad, palm %.3f m from the retract pose, %.1f s wall\n",
+        seed, MotionReasonName(r.reason), r.control_steps, angle, from_pose, r.wall_time_s);
   }
   EXPECT_GE(successes, 9);
 }

@@ -131,7 +131,8 @@ TEST_F(CabinetWorld, TheWristTurnsTheLongWayWhenTheShortWayPassesItsLimit) {
     return world.controller().CurrentAction(d)[3];
   };
   const double near_limit = robot.q_max[wrist] - 0.1;
-  const double towards_limit = std::remainder(yaw_at(near_limit) - yaw_at(near_limit - 0.1), 2 * M_PI);
+  const double towards_limit =
+      std::remainder(yaw_at(near_limit) - yaw_at(near_limit - 0.1), 2 * M_PI);
   ASSERT_GT(std::abs(towards_limit), 0.05);
   const double start = yaw_at(near_limit);
   Action a = world.controller().CurrentAction(d);

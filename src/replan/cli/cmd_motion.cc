@@ -138,7 +138,8 @@ REPLAN_COMMAND(Motion) {
       if (trace.is_open()) {
         each = [&, i, step = 0](const replan::World& w) mutable {
           if (frame) frame(w);
-          trace << replan::MotionTraceLine(w, i, ++step).dump() << std::endl;  // an interrupted run keeps it
+          // Flushed per line: an interrupted run keeps what it traced.
+          trace << replan::MotionTraceLine(w, i, ++step).dump() << std::endl;
         };
       }
       replan::MotionResult result = controller.Run(world, texts[i], progress, each);

@@ -46,7 +46,9 @@ nlohmann::json MotionTraceLine(const World& w, size_t program, int step) {
   const Robot& robot = w.scene().robot();
   const Action& a = w.last_action();
   const Action now = w.controller().CurrentAction(d);
-  nlohmann::json line = {{"program", program}, {"step", step}, {"time", d->time},
+  nlohmann::json line = {{"program", program},
+                         {"step", step},
+                         {"time", d->time},
                          {"target", std::vector<double>(a.begin(), a.end())},
                          {"palm", std::vector<double>(now.begin(), now.end())},
                          {"gripper_command", w.controller().grasp().gripper}};

@@ -63,7 +63,8 @@ void ArmController::ChooseHalfTurn(const mjData* d, const mjtNum x[3], mjtNum xd
   const double other = turn - std::copysign(M_PI, turn);
   // The other frame must clear the limit by more: the wrist angle a frame needs drifts as the
   // arm moves.
-  if (in_range(turn, settings_.joint_limit_margin) || !in_range(other, settings_.wrist_turn_margin)) {
+  if (in_range(turn, settings_.joint_limit_margin) ||
+      !in_range(other, settings_.wrist_turn_margin)) {
     return;
   }
   mju_scl3(xd, xd, -1);

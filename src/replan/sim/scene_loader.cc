@@ -412,8 +412,8 @@ class SceneLoader {
            fmt::format("site '{}' is on body '{}', which is not part of object '{}'", site,
                        BodyName(m_, body), obj.name));
     }
-    part.grasp_frame = OptionalChoice(node, "grasp", {"top", "frame"}, "one of: frame, top",
-                                      context) == 1;
+    part.grasp_frame =
+        OptionalChoice(node, "grasp", {"top", "frame"}, "one of: frame, top", context) == 1;
     const int axis =
         OptionalChoice(node, "enter", {"x", "-x", "y", "-y", "z", "-z"},
                        fmt::format("an axis of site '{}': x, -x, y, -y, z or -z", site), context);

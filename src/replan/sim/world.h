@@ -18,7 +18,7 @@ struct PhysicsState {
   double time = 0;
   std::vector<mjtNum> qpos, qvel, act, qacc_warmstart, ctrl, qfrc_applied, xfrc_applied;
   std::vector<mjtByte> eq_active;  // lives in mjModel in MuJoCo 2.2.2; locks may toggle it
-  HandMode grasp;  // the servo's orientation mode
+  HandMode grasp;                  // the servo's orientation mode
 };
 
 class World {
