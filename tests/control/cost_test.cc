@@ -163,6 +163,31 @@ minimize_l2_distance_reward("yellow_cube", "red_block", primary_reward=True))");
   EXPECT_EQ(onto.carry().entry_term, -1);
 }
 
+TEST_F(CostOnCabinet, ThePalmComesToACubeFromAbove) {
+  Cost place = Compile(R"(minimize_l2_distance_reward("palm", "yellow_cube")
+minimize_l2_distance_reward("yellow_cube", "wooden_cabinet_inside", primary_reward=True))");
+  ASSERT_TRUE(place.AddCarryShaping(*scene_));
+  const int reach = place.carry().reach_term;
+  ASSERT_GE(reach, 0);
+  mjData* d = world_->data();
+  mjtNum* palm = d->site_xpos + 3 * scene_->robot().palm_site;
+  const mjtNum* cube = Pos("yellow_cube");
+  auto cost_with_palm_at = [&](double dx, double dz) {
+    palm[0] = cube[0] + dx, palm[1] = cube[1], palm[2] = cube[2] + dz;
+    return place.UnweightedTermCost(d, reach);
+  };
+  // Level with the 6 cm cube and 8 cm beside it: its height under 3 + 1.5 + 1.5 cm above it.
+  EXPECT_NEAR(cost_with_palm_at(0.08, 0), Smooth(0.06, 0.01), 1e-9);
+  // High enough beside it, or right over it at any height: nothing.
+  EXPECT_EQ(cost_with_palm_at(0.08, 0.07), 0);
+  EXPECT_EQ(cost_with_palm_at(0.01, 0), 0);
+  // A part reached along its frame (a block's end from the side) gets no such term.
+  Cost remove = Compile(R"(minimize_l2_distance_reward("palm", "red_block_right_side")
+maximize_l2_distance_reward("red_block_right_side", "wooden_cabinet_right_handle", distance=0.45, primary_reward=True))");
+  ASSERT_TRUE(remove.AddCarryShaping(*scene_));
+  EXPECT_EQ(remove.carry().reach_term, -1);
+}
+
 TEST_F(CostOnCabinet, ACubeGoesIntoTheCabinetAlongTheWayItsInsideIsEntered) {
   // The inside declares `enter: x`: through the front, along world +x, whatever the diagonal
   // from the cube to the inside's point.

@@ -119,6 +119,9 @@ int FitsBetweenFingers(const Scene& scene, const SceneObject& o) {
          (2 * o.half_extents[1] + margin < opening ? 2 : 0);
 }
 
+// How far the fingertips reach below the palm site (m).
+constexpr double kFingertipBelowPalm = 0.015;
+
 // An object this far (m) before a target part along its way in is through the opening.
 constexpr double kEntryThrough = 0.05;
 
@@ -172,7 +175,25 @@ bool Cost::AddCarryShaping(const Scene& scene, double clearance_m, double near_m
     }
   }
   if (carry_.object < 0) return false;
-  const std::string& name = scene.objects()[carry_.object].name;
+  const SceneObject& object = scene.objects()[carry_.object];
+  const std::string& name = object.name;
+  const CostTerm& palm = terms_[carry_.palm_term];
+  if (palm.a.part == nullptr && palm.b.part == nullptr && FitsBetweenFingers(scene, object) != 0) {
+    // Level with a cube and beside it, the hand slid along it with a finger's outside against
+    // its face: closer cost a shove, higher cost distance, and T3 seed 1's place spent 500
+    // control steps there. Reached from above, the fingers come down around it.
+    CostTerm reach;
+    reach.kind = TermKind::kMinimizeDistance;
+    reach.shaping = Shaping::kReachFromAbove;
+    reach.label = "reach from above (" + name + ")";
+    reach.a = is_palm(palm.a) ? palm.a : palm.b;
+    reach.b = is_palm(palm.a) ? palm.b : palm.a;
+    // The fingertips reach 1.5 cm below the palm: they clear the top by 1.5 cm more.
+    reach.target = object.half_extents[2] + kFingertipBelowPalm + 0.015;
+    reach.near_m = 0.015;
+    reach.far_m = 0.04;
+    carry_.reach_term = AddTerm(reach);
+  }
   const CostTerm& t = terms_[carry_.carry_term];
   if (t.kind == TermKind::kMaximizeDistance) return true;  // taken away: no target to stay above
   // A shaping term on the same two points as the carry term.
@@ -290,6 +311,13 @@ double Cost::UnweightedTermCost(const mjData* d, int index) const {
     const double along = dx * ax + dy * ay;  // negative before the target
     if (along > -t.near_m) return 0;
     r[0] = -dx * ay + dy * ax;
+    return SmoothL2(r, 1, t.smoothing);
+  }
+  if (t.shaping == Shaping::kReachFromAbove) {
+    // The palm's height under `target` above the object, while it is horizontally away from it.
+    const mjtNum *pa = PointPosition(d, t.a), *pb = PointPosition(d, t.b);
+    const double away = 1 - Fade(std::hypot(pa[0] - pb[0], pa[1] - pb[1]), t.near_m, t.far_m);
+    r[0] = away * std::max(0.0, pb[2] + t.target - pa[2]);
     return SmoothL2(r, 1, t.smoothing);
   }
   if (t.shaping == Shaping::kCarryClearance) {

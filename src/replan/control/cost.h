@@ -21,6 +21,7 @@ enum class Shaping {
   kNone,            // a term the program asked for
   kCarryClearance,  // a carried object stays above its target until it is over it
   kCarryEntry,      // a carried object lines up with the way its target part is entered
+  kReachFromAbove,  // the palm stays above a box it grasps from above until nearly over it
 };
 
 // A program term that brings a movable object to a point (or away from one) while another
@@ -32,6 +33,8 @@ struct Carry {
   int carry_term = -1;      // object -> target (minimised or maximised)
   int clearance_term = -1;  // kCarryClearance; -1 when the object is taken away from a point
   int entry_term = -1;      // kCarryEntry; -1 unless the target part declares its way in
+  int reach_term = -1;      // kReachFromAbove; -1 unless the palm goes to a box's body that
+                            // fits between the fingers
 };
 
 struct CostTerm {

@@ -49,6 +49,7 @@ class CarryStager {
     terms[c.carry_term].weight = holding ? base_weights_[c.carry_term] : 0;
     if (c.clearance_term >= 0) terms[c.clearance_term].weight = holding ? 1.0 : 0;
     if (c.entry_term >= 0) terms[c.entry_term].weight = holding ? 1.0 : 0;
+    if (c.reach_term >= 0) terms[c.reach_term].weight = holding ? 0 : 1.0;
     // Closing starts at the object, or as soon as a finger touches it with the palm near: an
     // open finger against a cube shoves it along, and the palm's distance to its target then
     // stays where it is, so the planner has nothing to prefer and the cube wanders (T2 seed 4:
