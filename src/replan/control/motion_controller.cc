@@ -21,7 +21,7 @@ double Seconds(Clock::time_point since) {
 // by its top edges and fell.
 class CarryStager {
  public:
-  CarryStager(Cost& cost, const MotionSettings& settings)
+  CarryStager(Cost& cost, const Scene& scene, const MotionSettings& settings)
       : cost_(cost), settings_(settings), active_(cost.carry().object >= 0) {
     for (const auto& t : cost.terms()) base_weights_.push_back(t.weight);
     if (active_) {
@@ -30,6 +30,20 @@ class CarryStager {
       // palm is at it (T3 seed 1's block removal took about 750 control steps instead of 133 so).
       const CostTerm& palm = cost.terms()[cost.carry().palm_term];
       close_on_touch_ = palm.a.part == nullptr && palm.b.part == nullptr;
+      // A box grasped by its body is gripped to its width less a squeeze, as a real gripper's
+      // grasp(width, force) does: commanded shut, the light fingers' soft contacts let 70 N
+      // drive them 2.5 cm into a 6 cm cube (opening 0.13 while "held"), which then squirted out
+      // sideways between the pads (T2 seed 4's place).
+      const SceneObject& o = scene.objects()[cost.carry().object];
+      const double open = 2 * scene.robot().finger_open_m;
+      double width = std::numeric_limits<double>::infinity();
+      for (int axis = 0; axis < 2; ++axis) {
+        const double w = 2 * o.half_extents[axis];
+        if (w + 0.01 < open) width = std::min(width, w);
+      }
+      if (close_on_touch_ && std::isfinite(width)) {
+        grip_ = std::max(0.0, (width - settings.carry_grip_squeeze_m) / open);
+      }
     }
   }
 
@@ -58,17 +72,26 @@ class CarryStager {
     // hand opens again once it has clearly missed.
     // Only a finger beside it counts: one resting on its top, closed, pinches the top edges
     // (T2 seed 0 so lifted the cube by its edges and lost it).
+    // And only a finger centred on the object's face: the fingers centre it along their closing
+    // axis (the palm's y) as they close, but not across it; closed 4 cm off along the palm's x,
+    // the pads caught the cube's edge, turned it 37 degrees and held it by a corner until it fell
+    // (T3 seed 6's place timed out so).
     const double near = 3 * settings_.carry_grasp_distance_m;
     const double below = std::abs(palm_a[2] - palm_b[2]);
-    const bool beside =
-        close_on_touch_ && touching > 0 && below < settings_.carry_grasp_distance_m;
+    const mjtNum* palm_x = d->site_xmat + 9 * world.scene().robot().palm_site;  // first column
+    const double across = std::abs((palm_b[0] - palm_a[0]) * palm_x[0] +
+                                   (palm_b[1] - palm_a[1]) * palm_x[3] +
+                                   (palm_b[2] - palm_a[2]) * palm_x[6]);
+    const bool beside = close_on_touch_ && touching > 0 &&
+                        below < settings_.carry_grasp_distance_m &&
+                        across < settings_.carry_grasp_distance_m;
     if (holding || palm_distance < settings_.carry_grasp_distance_m ||
         (beside && palm_distance < near)) {
       closing_ = true;
     } else if (palm_distance > near) {
       closing_ = false;
     }
-    return closing_ ? 0 : 1;
+    return closing_ ? grip_ : 1;
   }
 
  private:
@@ -77,6 +100,7 @@ class CarryStager {
   bool active_;
   bool closing_ = false;
   bool close_on_touch_ = false;
+  double grip_ = 0;  // the opening commanded while closing
   std::vector<double> base_weights_;
 };
 
@@ -121,7 +145,7 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
 
   Cost cost = Cost::Compile(program, world.scene(), d);
   if (s.carry_shaping) cost.AddCarryShaping(world.scene());
-  CarryStager stager(cost, s);
+  CarryStager stager(cost, world.scene(), s);
   // Reported costs are without weights: stages re-weight terms while they run.
   for (int i = 0; i < static_cast<int>(cost.terms().size()); ++i) {
     result.terms.push_back({cost.terms()[i].label, cost.terms()[i].primary,

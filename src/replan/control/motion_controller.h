@@ -26,6 +26,8 @@ struct MotionSettings {
   int max_attempts = 2;                // attempts, each from the state the previous left
   bool carry_shaping = true;           // stage programs that carry an object (reach, grasp, carry)
   double carry_grasp_distance_m = 0.012;  // m: the gripper closes once the palm is this close
+  double carry_grip_squeeze_m = 0.015;    // m: a box grasped by its body is gripped to its
+                                          // width less this (the fingers' force comes from it)
   bool retract = true;                 // retract to a camera-clear pose afterwards
   int retract_steps = 120;             // control steps of the retract motion's last leg
   int retract_waypoint_steps = 50;     // control steps at most for each earlier leg
