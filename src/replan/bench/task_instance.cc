@@ -7,6 +7,7 @@
 #include <random>
 
 #include "replan/common/error.h"
+#include "replan/sim/frames.h"
 
 namespace replan {
 namespace {
@@ -29,12 +30,6 @@ void YawQuat(double yaw, mjtNum q[4]) {
 
 // Placed relative to another object, after that object has moved.
 bool Relative(const Placement& p) { return p.on >= 0 || p.at.has_value(); }
-
-// Yaw of a body's orientation about world z (its x axis projected on the floor).
-double YawOf(const mjData* d, int body) {
-  const mjtNum* r = d->xmat + 9 * body;
-  return std::atan2(r[3], r[0]);
-}
 
 }  // namespace
 
@@ -270,7 +265,7 @@ void TaskInstance::PlaceRelative(const Placement& p) {
   target[0] += rb[0] * p.offset_m[0] + rb[1] * p.offset_m[1];
   target[1] += rb[3] * p.offset_m[0] + rb[4] * p.offset_m[1];
   const int adr = a.free_qpos_adr;
-  YawQuat(p.yaw_rad ? *p.yaw_rad : YawOf(d, b.body_id), d->qpos + adr + 3);
+  YawQuat(p.yaw_rad ? *p.yaw_rad : FloorYaw(d->xmat + 9 * b.body_id), d->qpos + adr + 3);
   mjtNum ra[9];
   mju_quat2Mat(ra, d->qpos + adr + 3);
   if (p.on >= 0) {  // resting on top: the object's bottom just above the support's top

@@ -282,6 +282,7 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
   // outside the 5 cm of its target that the task asks for).
   const std::array<double, 3> here = {palm[0], palm[1], palm[2]};
   std::vector<std::array<double, 3>> waypoints = {here, back};
+  const size_t legs_as_held = waypoints.size();               // then the hand points down
   const mjtByte scene_groups[mjNGROUP] = {1, 0, 1, 1, 1, 1};  // robot geoms are group 1
   const mjtNum up[3] = {0, 0, 1};
   int hit = -1;
@@ -303,7 +304,7 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
   int step = 0;
   for (size_t w = 0; w < waypoints.size(); ++w) {
     retract.mutable_terms()[pose_term].fixed_b = waypoints[w];
-    if (w == 2 && !(withdraw == open_hand)) {  // backed off: point down from here on
+    if (w == legs_as_held && !(withdraw == open_hand)) {  // backed off: point down from here
       SetGrasp(world, planner, open_hand);
       planner.ResetPolicy(world.controller().CurrentAction(d), d->time);
     }

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "replan/sim/frames.h"
+
 namespace replan {
 
 nlohmann::json ToJson(const MotionResult& r) {
@@ -65,7 +67,7 @@ nlohmann::json MotionTraceLine(const World& w, size_t program, int step) {
     const mjtNum* p = d->xpos + 3 * all[i].body_id;
     const mjtNum* r = d->xmat + 9 * all[i].body_id;
     objects[all[i].name] = {{"pos", {p[0], p[1], p[2]}},
-                            {"yaw", std::atan2(r[3], r[0])},  // body x axis on the floor
+                            {"yaw", FloorYaw(r)},
                             {"tilt", std::acos(std::clamp(r[8], -1.0, 1.0))},  // body z from up
                             {"held", w.Holding(static_cast<int>(i))}};
   }

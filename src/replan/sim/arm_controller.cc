@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "replan/sim/frames.h"
+
 namespace replan {
 namespace {
 
@@ -110,7 +112,7 @@ const Action& ArmController::ActionUpper() {
 Action ArmController::CurrentAction(const mjData* d) const {
   const mjtNum* p = d->site_xpos + 3 * robot_.palm_site;
   const mjtNum* mat = d->site_xmat + 9 * robot_.palm_site;
-  double yaw = std::atan2(mat[3], mat[0]);  // palm x axis projected on the floor
+  const double yaw = FloorYaw(mat);
   double opening = 0;
   for (int f = 0; f < 2; ++f) opening += d->qpos[robot_.finger_qpos_adr[f]];
   opening = std::clamp(opening / (2 * robot_.finger_open_m), 0.0, 1.0);
@@ -140,7 +142,7 @@ void ArmController::Compute(const mjModel* m, mjData* d, const Action& action,
     if (grasp_.align_body >= 0) {
       // The body's face direction nearest to the preferred yaw, or to the palm's current one.
       const mjtNum* bm = d->xmat + 9 * grasp_.align_body;
-      const double face = std::atan2(bm[3], bm[0]) + grasp_.yaw_offset;
+      const double face = FloorYaw(bm) + grasp_.yaw_offset;
       const double ref = grasp_.has_preferred_yaw ? grasp_.preferred_yaw : std::atan2(x[1], x[0]);
       yaw = face + grasp_.yaw_period * std::round((ref - face) / grasp_.yaw_period);
     }

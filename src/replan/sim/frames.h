@@ -1,0 +1,13 @@
+// Small facts about MuJoCo frames (row-major 3x3 rotation matrices, as in xmat and site_xmat).
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+
+namespace replan {
+
+// The heading about world z of a frame's x axis projected on the floor (rad, -pi..pi).
+inline double FloorYaw(const mjtNum* mat) { return std::atan2(mat[3], mat[0]); }
+
+}  // namespace replan
