@@ -79,6 +79,8 @@ INSTANTIATE_TEST_SUITE_P(
                   6,
                   {"mechanisms[0].unlocked_while:", "visible() is only allowed in 'success'"}},
         ErrorCase{"bad_number.yaml", 5, {"time_budget_s:", "must be a number, not 'soon'"}},
+        ErrorCase{
+            "list_instruction.yaml", 4, {"instruction:", "must be a non-empty string, not a list"}},
         ErrorCase{"joint_out_of_range.yaml",
                   6,
                   {"initial.joints.wooden_cabinet_right_door:",

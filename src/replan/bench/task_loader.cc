@@ -88,29 +88,20 @@ class TaskLoader {
   YAML::Node Require(const YAML::Node& map, const std::string& key,
                      const std::string& field) const {
     YAML::Node value = map[key];
-    if (!value.IsDefined() || value.IsNull()) {
-      Fail(map, field, fmt::format("missing required key '{}'", key));
-    }
+    if (IsAbsent(value)) Fail(map, field, fmt::format("missing required key '{}'", key));
     return value;
   }
 
   std::pair<std::string, YAML::Node> RequireString(const YAML::Node& map, const std::string& key,
                                                    const std::string& field) const {
     YAML::Node value = Require(map, key, field);
-    if (!value.IsScalar() || value.Scalar().empty()) {
-      Fail(value, Join(field, key), "must be a non-empty string");
-    }
+    if (auto problem = NonEmptyStringProblem(value)) Fail(value, Join(field, key), *problem);
     return {value.Scalar(), value};
   }
 
   double Number(const YAML::Node& value, const std::string& field) const {
-    double out = 0;
-    if (!value.IsScalar() || !YAML::convert<double>::decode(value, out) || !std::isfinite(out)) {
-      Fail(value, field,
-           fmt::format("must be a number, not '{}'",
-                       value.IsScalar() ? value.Scalar() : YAML::Dump(value)));
-    }
-    return out;
+    if (auto problem = NumberProblem(value)) Fail(value, field, *problem);
+    return AsNumber(value);
   }
 
   double RequirePositive(const YAML::Node& map, const std::string& key,
@@ -140,7 +131,7 @@ class TaskLoader {
 
   // A map that may be absent or empty.
   YAML::Node OptionalMap(const YAML::Node& value, const std::string& field) const {
-    if (!value.IsDefined() || value.IsNull()) return YAML::Node(YAML::NodeType::Map);
+    if (IsAbsent(value)) return YAML::Node(YAML::NodeType::Map);
     if (!value.IsMap()) Fail(value, field, "must be a map");
     return value;
   }
@@ -358,7 +349,7 @@ class TaskLoader {
 
   void LoadMechanisms(const YAML::Node& value) {
     const std::string field = "mechanisms";
-    if (!value.IsDefined() || value.IsNull()) return;
+    if (IsAbsent(value)) return;
     if (!value.IsSequence())
       Fail(value, field, "must be a list of mechanisms such as {lock: ..., unlocked_while: ...}");
     for (size_t i = 0; i < value.size(); ++i) {

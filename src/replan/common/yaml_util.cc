@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "replan/common/error.h"
 #include "replan/common/strings.h"
@@ -36,6 +37,35 @@ std::string UnknownKeyMessage(const std::string& key, const std::vector<std::str
                          ? fmt::format(" (did you mean '{}'?)", close[0])
                          : "";
   return fmt::format("unknown key '{}'{}; valid keys: {}", key, hint, JoinNames(valid));
+}
+
+bool IsAbsent(const YAML::Node& value) { return !value.IsDefined() || value.IsNull(); }
+
+std::optional<std::string> NonEmptyStringProblem(const YAML::Node& value) {
+  if (value.IsScalar() && !value.Scalar().empty()) return std::nullopt;
+  if (value.IsScalar()) return "must be a non-empty string";
+  return fmt::format("must be a non-empty string, not a {}", value.IsSequence() ? "list" : "map");
+}
+
+namespace {
+
+bool DecodeNumber(const YAML::Node& value, double& out) {
+  return value.IsScalar() && YAML::convert<double>::decode(value, out) && std::isfinite(out);
+}
+
+}  // namespace
+
+std::optional<std::string> NumberProblem(const YAML::Node& value) {
+  double out = 0;
+  if (DecodeNumber(value, out)) return std::nullopt;
+  return fmt::format("must be a number, not '{}'",
+                     value.IsScalar() ? value.Scalar() : YAML::Dump(value));
+}
+
+double AsNumber(const YAML::Node& value) {
+  double out = 0;
+  DecodeNumber(value, out);
+  return out;
 }
 
 }  // namespace replan

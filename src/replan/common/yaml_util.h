@@ -21,4 +21,15 @@ std::optional<std::pair<std::string, YAML::Node>> FindUnknownKey(
 // "unknown key 'x' (did you mean 'y'?); valid keys: a, b".
 std::string UnknownKeyMessage(const std::string& key, const std::vector<std::string>& valid);
 
+// Whether a map entry is absent or written as null (`key:` or `key: ~`).
+bool IsAbsent(const YAML::Node& value);
+
+// Checks of one value, each returning what is wrong as "must be ..." or nothing: the loaders
+// put their own position (file, line, field) in front of it.
+std::optional<std::string> NonEmptyStringProblem(const YAML::Node& value);
+std::optional<std::string> NumberProblem(const YAML::Node& value);
+
+// The value as a finite number; call after NumberProblem found nothing.
+double AsNumber(const YAML::Node& value);
+
 }  // namespace replan

@@ -157,20 +157,15 @@ class SceneLoader {
   YAML::Node Require(const YAML::Node& map, const std::string& key,
                      const std::string& context) const {
     YAML::Node value = map[key];
-    if (!value.IsDefined() || value.IsNull()) {
-      Fail(map, context, fmt::format("missing required key '{}'", key));
-    }
+    if (IsAbsent(value)) Fail(map, context, fmt::format("missing required key '{}'", key));
     return value;
   }
 
   std::pair<std::string, YAML::Node> RequireString(const YAML::Node& map, const std::string& key,
                                                    const std::string& context) const {
     YAML::Node value = Require(map, key, context);
-    if (!value.IsScalar() || value.Scalar().empty()) {
-      Fail(value, context,
-           value.IsScalar() ? fmt::format("'{}' must be a non-empty string", key)
-                            : fmt::format("'{}' must be a non-empty string, not a {}", key,
-                                          value.IsSequence() ? "list" : "map"));
+    if (auto problem = NonEmptyStringProblem(value)) {
+      Fail(value, context, fmt::format("'{}' {}", key, *problem));
     }
     return {value.Scalar(), value};
   }
@@ -178,7 +173,7 @@ class SceneLoader {
   std::string OptionalString(const YAML::Node& map, const std::string& key,
                              const std::string& context) const {
     YAML::Node value = map[key];
-    if (!value.IsDefined() || value.IsNull()) return "";
+    if (IsAbsent(value)) return "";
     if (!value.IsScalar()) Fail(value, context, fmt::format("'{}' must be a string", key));
     return value.Scalar();
   }
@@ -189,7 +184,7 @@ class SceneLoader {
                      const std::vector<std::string>& choices, const std::string& must_be,
                      const std::string& context) const {
     YAML::Node value = map[key];
-    if (!value.IsDefined() || value.IsNull()) return -1;
+    if (IsAbsent(value)) return -1;
     const std::string v = value.IsScalar() ? value.Scalar() : "";
     for (size_t i = 0; i < choices.size(); ++i) {
       if (v == choices[i]) return static_cast<int>(i);
@@ -200,20 +195,17 @@ class SceneLoader {
   std::pair<double, YAML::Node> RequireNumber(const YAML::Node& map, const std::string& key,
                                               const std::string& context) const {
     YAML::Node value = Require(map, key, context);
-    double out = 0;
-    if (!value.IsScalar() || !YAML::convert<double>::decode(value, out) || !std::isfinite(out)) {
-      Fail(value, context,
-           fmt::format("'{}' must be a number, not '{}'", key,
-                       value.IsScalar() ? value.Scalar() : YAML::Dump(value)));
+    if (auto problem = NumberProblem(value)) {
+      Fail(value, context, fmt::format("'{}' {}", key, *problem));
     }
-    return {out, value};
+    return {AsNumber(value), value};
   }
 
   // An optional list of maps.
   YAML::Node OptionalList(const YAML::Node& map, const std::string& key,
                           const std::string& context) const {
     YAML::Node value = map[key];
-    if (!value.IsDefined() || value.IsNull()) return YAML::Node(YAML::NodeType::Sequence);
+    if (IsAbsent(value)) return YAML::Node(YAML::NodeType::Sequence);
     if (!value.IsSequence()) Fail(value, context, fmt::format("'{}' must be a list", key));
     for (const YAML::Node& item : value) {
       if (!item.IsMap()) Fail(item, context, fmt::format("each entry of '{}' must be a map", key));
