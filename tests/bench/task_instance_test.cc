@@ -4,11 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "replan/common/error.h"
 #include "replan/sim/renderer.h"
 
 namespace replan {
@@ -47,6 +49,68 @@ TEST(TaskInstance, DifferentSeedsMoveObjectsWithinTheirRanges) {
     EXPECT_NEAR(q[2], 0.03, 0.003);  // on the floor
   }
   EXPECT_EQ(xs.size(), 8u);
+}
+
+const std::string kData = std::string(REPLAN_SOURCE_DIR) + "/tests/bench/data/";
+
+// The deepest penetration (m, >= 0) of any contact involving `body`.
+double DeepestContact(const World& world, int body) {
+  double deepest = 0;
+  const mjData* d = world.data();
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    const mjModel* m = world.model();
+    if (m->geom_bodyid[c.geom1] == body || m->geom_bodyid[c.geom2] == body) {
+      deepest = std::max(deepest, -c.dist);
+    }
+  }
+  return deepest;
+}
+
+TEST(TaskInstance, ADrawThatPutsAnObjectInsideAnotherIsDrawnAgain) {
+  // The cube's range reaches 3.5 cm into the cabinet's base (its front face at x = 0.61).
+  const Task task = LoadTask(kData + "crowded_cube.yaml");
+  World world(*task.scene);
+  TaskInstance instance(task, world);
+  const SceneObject* cube = task.scene->FindObject("yellow_cube");
+  int near_the_base = 0;
+  for (uint64_t seed = 0; seed < 10; ++seed) {
+    instance.Reset(seed);
+    const mjtNum* q = world.data()->qpos + cube->free_qpos_adr;
+    EXPECT_LE(q[0] + 0.03, 0.61 + 0.001) << seed;  // not inside the base (settled out of it)
+    EXPECT_GE(q[0], 0.585 - 0.03 - 0.001) << seed;
+    EXPECT_NEAR(q[2], 0.03, 0.003) << seed;  // still on the floor, not thrown
+    EXPECT_LT(DeepestContact(world, cube->body_id), 0.001) << seed;
+    if (q[0] > 0.575) ++near_the_base;
+  }
+  EXPECT_GT(near_the_base, 0);  // the draws still use the part of the range that fits
+}
+
+TEST(TaskInstance, AnObjectInsideAnotherInEveryDrawIsAnErrorNamingBoth) {
+  const Task task = LoadTask(kData + "buried_cube.yaml");
+  World world(*task.scene);
+  TaskInstance instance(task, world);
+  try {
+    instance.Reset(3);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("buried_cube.yaml"), std::string::npos) << message;
+    EXPECT_NE(message.find("seed 3"), std::string::npos) << message;
+    EXPECT_NE(message.find("'yellow_cube' starts"), std::string::npos) << message;
+    EXPECT_NE(message.find("inside 'wooden_cabinet'"), std::string::npos) << message;
+  }
+}
+
+TEST(TaskInstance, EveryBenchmarkTaskStartsWithNothingInsideAnything) {
+  for (const char* id : {"t1", "t2", "t3", "t4", "t5", "t6", "t7", "t8"}) {
+    const Task task = LoadTask(id);
+    World world(*task.scene);
+    TaskInstance instance(task, world);
+    for (uint64_t seed = 0; seed < 20; ++seed) {
+      EXPECT_NO_THROW(instance.Reset(seed)) << id << " seed " << seed;
+    }
+  }
 }
 
 TEST(TaskInstance, ObjectsStartAtRest) {

@@ -12,6 +12,9 @@
 namespace replan {
 namespace {
 
+constexpr int kPlacementDraws = 50;              // draws of the ranges before giving up
+constexpr double kMaxStartPenetration_m = 0.01;  // deeper, an object starts inside another
+                                                 // (a few mm settle out gently)
 constexpr double kLockWidth = 1e-3;    // rad or m: width of the clamped range while locked
 constexpr double kLockCatch = 0.03;    // rad or m: a joint this close to closed is locked
 constexpr double kPlaceGap_m = 0.002;  // gap left under an object placed on another
@@ -156,14 +159,44 @@ void TaskInstance::Reset(uint64_t seed) {
   seed_ = seed;
   mjModel* m = world_.mutable_model();
   mjData* d = world_.data();
-  const Scene& scene = *task_.scene;
   locks_->ReleaseAll(m);
   world_.Reset();
 
-  // Every random number is drawn first, in file order, so the draws never depend on the state.
+  // Every random number of a draw is drawn first, in file order, so the draws never depend on
+  // the state.
   std::mt19937_64 rng(seed);
   std::vector<size_t> colour_choice;
   for (const ColourChoice& c : task_.colours) colour_choice.push_back(rng() % c.colours.size());
+  ApplyColours(colour_choice);
+  // A draw that puts an object into another is drawn again, from the same generator (so a seed
+  // still gives one state): T4 seed 5's kettle, 1 cm nearer the counter's rail and turned, was
+  // thrown off the counter while the scene settled.
+  const std::vector<mjtNum> start(d->qpos, d->qpos + m->nq);
+  std::string overlap;
+  for (int draw = 0; draw < kPlacementDraws; ++draw) {
+    overlap = PlaceObjects(rng, start);
+    if (overlap.empty()) break;
+  }
+  if (!overlap.empty()) {
+    throw InputError(fmt::format(
+        "{}: randomisation: seed {}: {} in each of {} draws of the declared ranges; move the "
+        "object or narrow its ranges",
+        task_.file, seed, overlap, kPlacementDraws));
+  }
+  SyncLocks();
+
+  // Settle: objects come to rest under gravity while the arm holds its pose.
+  const Action hold = world_.controller().CurrentAction(d);
+  const int steps = static_cast<int>(std::lround(task_.settle_s / m->opt.timestep));
+  world_.Step(hold, steps);
+  d->time = 0;
+  world_.ClearStatistics();
+}
+
+std::string TaskInstance::PlaceObjects(std::mt19937_64& rng, const std::vector<mjtNum>& start) {
+  mjModel* m = world_.mutable_model();
+  mjData* d = world_.data();
+  const Scene& scene = *task_.scene;
   struct Offset {
     double dx, dy, yaw;
   };
@@ -172,7 +205,7 @@ void TaskInstance::Reset(uint64_t seed) {
     const double dx = Uniform(rng, r.dx_m), dy = Uniform(rng, r.dy_m);
     offsets.push_back({dx, dy, Uniform(rng, r.yaw_rad)});
   }
-  ApplyColours(colour_choice);
+  std::copy(start.begin(), start.end(), d->qpos);
   for (const JointSetting& s : task_.joints) d->qpos[s.articulation->qpos_adr] = s.value;
   mj_kinematics(m, d);
 
@@ -213,14 +246,34 @@ void TaskInstance::Reset(uint64_t seed) {
     }
   }
   mj_forward(m, d);
-  SyncLocks();
+  return Overlap();
+}
 
-  // Settle: objects come to rest under gravity while the arm holds its pose.
-  const Action hold = world_.controller().CurrentAction(d);
-  const int steps = static_cast<int>(std::lround(task_.settle_s / m->opt.timestep));
-  world_.Step(hold, steps);
-  d->time = 0;
-  world_.ClearStatistics();
+std::string TaskInstance::Overlap() const {
+  const mjModel* m = world_.model();
+  const mjData* d = world_.data();
+  const Scene& scene = *task_.scene;
+  auto object_of = [&](int body) -> const SceneObject* {
+    for (const SceneObject& o : scene.objects()) {
+      if (std::find(o.body_ids.begin(), o.body_ids.end(), body) != o.body_ids.end()) return &o;
+    }
+    return nullptr;
+  };
+  auto name_of = [&](int body) {
+    if (const SceneObject* o = object_of(body)) return o->name;
+    const char* name = mj_id2name(m, mjOBJ_BODY, body);
+    return std::string(name ? name : "an unnamed body");
+  };
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    if (c.dist > -kMaxStartPenetration_m) continue;
+    int b1 = m->geom_bodyid[c.geom1], b2 = m->geom_bodyid[c.geom2];
+    const SceneObject* o1 = object_of(b1);
+    if (!o1 || !o1->movable) std::swap(b1, b2), o1 = object_of(b1);
+    if (!o1 || !o1->movable) continue;  // the scene's own fixed parts are the scene's business
+    return fmt::format("'{}' starts {:.1f} mm inside '{}'", o1->name, -c.dist * 1000, name_of(b2));
+  }
+  return "";
 }
 
 void TaskInstance::ApplyColours(const std::vector<size_t>& choice) {

@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,11 @@ class TaskInstance {
   void ApplyColours(const std::vector<size_t>& choice);
   // Puts p.object on p.on's top or at p.at, in the support's current pose.
   void PlaceRelative(const Placement& p);
+  // Draws the randomised offsets and places every object from the arm's start state `start`
+  // (qpos); returns what starts inside what ("'a' starts 4.0 mm inside 'b'"), or "" when nothing
+  // does.
+  std::string PlaceObjects(std::mt19937_64& rng, const std::vector<mjtNum>& start);
+  std::string Overlap() const;
 
   Task task_;
   World& world_;
