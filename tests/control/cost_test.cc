@@ -102,9 +102,12 @@ TEST_F(CostOnCabinet, ThePalmTakesTheFrameOfAGraspPart) {
   EXPECT_EQ(cube.grasp().align_body, -1);  // with the action's yaw: nothing is carried
 }
 
+// The reference solution's place: grasp the cube, bring it inside the cabinet.
+constexpr char kPlaceTheCubeInside[] = R"(minimize_l2_distance_reward("palm", "yellow_cube")
+minimize_l2_distance_reward("yellow_cube", "wooden_cabinet_inside", primary_reward=True))";
+
 TEST_F(CostOnCabinet, ACarriedBoxIsGraspedAcrossTheFacesThatFitTheOpenFingers) {
-  Cost cube = Compile(R"(minimize_l2_distance_reward("palm", "yellow_cube")
-minimize_l2_distance_reward("yellow_cube", "wooden_cabinet_inside", primary_reward=True))");
+  Cost cube = Compile(kPlaceTheCubeInside);
   EXPECT_EQ(cube.grasp().align_body, -1);  // no carry shaping yet: free yaw
   ASSERT_TRUE(cube.AddCarryShaping(*scene_));
   HandMode g = cube.grasp();
@@ -137,8 +140,7 @@ minimize_l2_distance_reward("yellow_cube", "red_block", primary_reward=True))");
 }
 
 TEST_F(CostOnCabinet, ACarriedCubeLinesUpWithTheCabinetsOpeningBeforeGoingIn) {
-  Cost place = Compile(R"(minimize_l2_distance_reward("palm", "yellow_cube")
-minimize_l2_distance_reward("yellow_cube", "wooden_cabinet_inside", primary_reward=True))");
+  Cost place = Compile(kPlaceTheCubeInside);
   ASSERT_TRUE(place.AddCarryShaping(*scene_));
   const int entry = place.carry().entry_term;
   ASSERT_GE(entry, 0);
@@ -164,8 +166,7 @@ minimize_l2_distance_reward("yellow_cube", "red_block", primary_reward=True))");
 }
 
 TEST_F(CostOnCabinet, ThePalmComesToACubeFromAbove) {
-  Cost place = Compile(R"(minimize_l2_distance_reward("palm", "yellow_cube")
-minimize_l2_distance_reward("yellow_cube", "wooden_cabinet_inside", primary_reward=True))");
+  Cost place = Compile(kPlaceTheCubeInside);
   ASSERT_TRUE(place.AddCarryShaping(*scene_));
   const int reach = place.carry().reach_term;
   ASSERT_GE(reach, 0);
@@ -191,8 +192,7 @@ maximize_l2_distance_reward("red_block_right_side", "wooden_cabinet_right_handle
 TEST_F(CostOnCabinet, ACubeGoesIntoTheCabinetAlongTheWayItsInsideIsEntered) {
   // The inside declares `enter: x`: through the front, along world +x, whatever the diagonal
   // from the cube to the inside's point.
-  Cost place = Compile(R"(minimize_l2_distance_reward("palm", "yellow_cube")
-minimize_l2_distance_reward("yellow_cube", "wooden_cabinet_inside", primary_reward=True))");
+  Cost place = Compile(kPlaceTheCubeInside);
   ASSERT_TRUE(place.AddCarryShaping(*scene_));
   const mjtNum* from = Pos("yellow_cube");
   const mjtNum* to = SitePos("wooden_cabinet_inside");
