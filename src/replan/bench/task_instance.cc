@@ -168,9 +168,9 @@ void TaskInstance::Reset(uint64_t seed) {
   std::vector<size_t> colour_choice;
   for (const ColourChoice& c : task_.colours) colour_choice.push_back(rng() % c.colours.size());
   ApplyColours(colour_choice);
-  // A draw that puts an object into another is drawn again, from the same generator (so a seed
-  // still gives one state): T4 seed 5's kettle, 1 cm nearer the counter's rail and turned, was
-  // thrown off the counter while the scene settled.
+  // A draw that starts an object inside another is drawn again, from the same generator (so a
+  // seed still gives one state): objects that start deep inside one another are thrown apart
+  // as the scene settles, and the task is then not the one its file describes.
   const std::vector<mjtNum> start(d->qpos, d->qpos + m->nq);
   std::string overlap;
   for (int draw = 0; draw < kPlacementDraws; ++draw) {
