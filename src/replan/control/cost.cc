@@ -108,16 +108,14 @@ Cost Cost::Compile(const RewardProgram& program, const Scene& scene, const mjDat
   return cost;
 }
 
-namespace {
-
-// Which of the object's horizontal box extents fit between the open fingers with 1 cm to spare:
-// bit 0 its x extent, bit 1 its y extent; 0 when neither does.
 int FitsBetweenFingers(const Scene& scene, const SceneObject& o) {
   const double opening = 2 * scene.robot().finger_open_m;
   const double margin = 0.01;
   return (2 * o.half_extents[0] + margin < opening ? 1 : 0) |
          (2 * o.half_extents[1] + margin < opening ? 2 : 0);
 }
+
+namespace {
 
 // How far the fingertips reach below the palm site (m).
 constexpr double kFingertipBelowPalm = 0.015;

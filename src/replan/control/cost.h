@@ -37,6 +37,10 @@ struct Carry {
                             // fits between the fingers
 };
 
+// Which of the object's horizontal box extents fit between the open fingers with 1 cm to spare:
+// bit 0 its x extent, bit 1 its y extent; 0 when neither does.
+int FitsBetweenFingers(const Scene& scene, const SceneObject& o);
+
 struct CostTerm {
   TermKind kind = TermKind::kMinimizeDistance;
   Shaping shaping = Shaping::kNone;

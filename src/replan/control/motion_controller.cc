@@ -35,12 +35,12 @@ class CarryStager {
       // drive them 2.5 cm into a 6 cm cube (opening 0.13 while "held"), which then squirted out
       // sideways between the pads (T2 seed 4's place).
       const SceneObject& o = scene.objects()[cost.carry().object];
-      const double open = 2 * scene.robot().finger_open_m;
+      const int fits = FitsBetweenFingers(scene, o);
       double width = std::numeric_limits<double>::infinity();
       for (int axis = 0; axis < 2; ++axis) {
-        const double w = 2 * o.half_extents[axis];
-        if (w + 0.01 < open) width = std::min(width, w);
+        if (fits & (1 << axis)) width = std::min(width, 2 * o.half_extents[axis]);
       }
+      const double open = 2 * scene.robot().finger_open_m;
       if (close_on_touch_ && std::isfinite(width)) {
         grip_ = std::max(0.0, (width - settings.carry_grip_squeeze_m) / open);
       }
