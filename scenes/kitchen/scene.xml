@@ -87,11 +87,18 @@
       </body>
     </body>
 
-    <!-- Blue kettle (0.7 kg): a square base plate (stable box contacts), a round body, a spout
-         towards +y and an arched handle on top (bar along x at 0.60 m). -->
+    <!-- Blue kettle (0.7 kg): a square base plate, a round body, a spout towards +y and an
+         arched handle on top (bar along x at 0.60 m). The plate stands on a rim of four capsules
+         along its edges (capsule-box contacts, two per capsule); the plate itself does not
+         collide: MuJoCo 2.2.2's box-box collider reported contacts at the counter block's far
+         corners, 0.5-0.9 m deep, for some of the plate's yaws, and threw the kettle off. -->
     <body name="blue_kettle" pos="0.495 0.12 0.47">
       <freejoint name="blue_kettle_free"/>
-      <geom name="blue_kettle_base" type="box" pos="0 0 -0.062" size="0.066 0.066 0.008" mass="0.15" material="kettle_dark" friction="0.8 0.005 0.0001" condim="3"/>
+      <geom name="blue_kettle_base" type="box" pos="0 0 -0.062" size="0.066 0.066 0.008" mass="0.11" material="kettle_dark" contype="0" conaffinity="0"/>
+      <geom type="capsule" fromto="-0.058 -0.058 -0.062 0.058 -0.058 -0.062" size="0.008" mass="0.01" material="kettle_dark" friction="0.8 0.005 0.0001" condim="3"/>
+      <geom type="capsule" fromto="-0.058 0.058 -0.062 0.058 0.058 -0.062" size="0.008" mass="0.01" material="kettle_dark" friction="0.8 0.005 0.0001" condim="3"/>
+      <geom type="capsule" fromto="-0.058 -0.058 -0.062 -0.058 0.058 -0.062" size="0.008" mass="0.01" material="kettle_dark" friction="0.8 0.005 0.0001" condim="3"/>
+      <geom type="capsule" fromto="0.058 -0.058 -0.062 0.058 0.058 -0.062" size="0.008" mass="0.01" material="kettle_dark" friction="0.8 0.005 0.0001" condim="3"/>
       <geom name="blue_kettle_body" type="cylinder" pos="0 0 0.004" size="0.075 0.06" mass="0.45" material="kettle_blue" friction="0.8 0.005 0.0001" condim="3"/>
       <geom type="cylinder" pos="0 0 0.068" size="0.045 0.006" mass="0.02" material="kettle_dark" friction="0.8 0.005 0.0001" condim="3"/>
       <geom name="blue_kettle_spout" type="capsule" fromto="0 0.06 -0.02 0 0.125 0.045" size="0.014" mass="0.02" material="kettle_blue" friction="0.8 0.005 0.0001" condim="3"/>

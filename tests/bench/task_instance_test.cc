@@ -113,6 +113,33 @@ TEST(TaskInstance, EveryBenchmarkTaskStartsWithNothingInsideAnything) {
   }
 }
 
+// The settle lets objects come to rest, a few mm at most; an object thrown during it (as MuJoCo
+// 2.2.2's box-box collider once threw the kettle's thin base plate off a much larger counter
+// block, reporting contacts at the block's far corners 0.5-0.9 m deep) starts the task from a
+// state its file does not describe.
+TEST(TaskInstance, EveryBenchmarkObjectSettlesWhereItsDrawPutIt) {
+  for (const char* id : {"t1", "t2", "t3", "t4", "t5", "t6", "t7", "t8"}) {
+    const Task task = LoadTask(id);
+    Task drawn_only = task;
+    drawn_only.settle_s = 0;
+    World settled_world(*task.scene);
+    TaskInstance settled(task, settled_world);
+    World drawn_world(*task.scene);
+    TaskInstance drawn(drawn_only, drawn_world);
+    for (uint64_t seed = 0; seed < 20; ++seed) {
+      drawn.Reset(seed);
+      settled.Reset(seed);
+      for (const SceneObject& obj : task.scene->objects()) {
+        if (obj.free_qpos_adr < 0) continue;
+        const mjtNum* a = drawn_world.data()->qpos + obj.free_qpos_adr;
+        const mjtNum* b = settled_world.data()->qpos + obj.free_qpos_adr;
+        const double moved = std::hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
+        EXPECT_LT(moved, 0.01) << id << " seed " << seed << ": '" << obj.name << "'";
+      }
+    }
+  }
+}
+
 TEST(TaskInstance, ObjectsStartAtRest) {
   const Task task = LoadTask("t7");
   World world(*task.scene);
