@@ -80,6 +80,7 @@ TEST(MotionSuite, ResumeSkipsRecordedSeedsAndSurvivesACutLine) {
   EXPECT_EQ(FormatSuiteTable(read), FormatSuiteTable({records[0], records[2]}));
   EXPECT_EQ(PendingSuiteSeeds(read, "t3", 4), (std::vector<uint64_t>{1, 3}));
   EXPECT_EQ(PendingSuiteSeeds(read, "t1", 2), (std::vector<uint64_t>{0, 1}));
+  EXPECT_EQ(PendingSuiteSeeds(read, "t3", 4, 2), (std::vector<uint64_t>{3}));  // --first-seed 2
   fs::remove(file);
 }
 

@@ -91,9 +91,9 @@ bool HasSuiteRecord(const std::vector<SuiteRecord>& records, const std::string& 
 }
 
 std::vector<uint64_t> PendingSuiteSeeds(const std::vector<SuiteRecord>& records,
-                                        const std::string& task, int seeds) {
+                                        const std::string& task, int seeds, int first) {
   std::vector<uint64_t> pending;
-  for (int seed = 0; seed < seeds; ++seed) {
+  for (int seed = first; seed < seeds; ++seed) {
     if (!HasSuiteRecord(records, task, seed)) pending.push_back(seed);
   }
   return pending;

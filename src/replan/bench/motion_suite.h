@@ -51,9 +51,9 @@ void AppendSuiteRecord(const std::filesystem::path& file, const SuiteRecord& rec
 bool HasSuiteRecord(const std::vector<SuiteRecord>& records, const std::string& task,
                     uint64_t seed);
 
-// Seeds 0..seeds-1 of `task` that `records` do not hold yet, in order (what --resume runs).
+// Seeds first..seeds-1 of `task` that `records` do not hold yet, in order (what --resume runs).
 std::vector<uint64_t> PendingSuiteSeeds(const std::vector<SuiteRecord>& records,
-                                        const std::string& task, int seeds);
+                                        const std::string& task, int seeds, int first = 0);
 
 // The median of `values` (mean of the middle two for an even count); 0 when empty.
 double Median(std::vector<double> values);

@@ -25,6 +25,7 @@ namespace fs = std::filesystem;
 struct SuiteOptions {
   std::string tasks = "t1,t2,t3,t4,t5,t6,t7,t8";
   int seeds = 20;
+  int first_seed = 0;
   int threads = 2;
   std::string out = "docs/results/motion-suite.md";
   std::string json;
@@ -91,21 +92,25 @@ void WriteResults(const SuiteOptions& opts, const std::vector<replan::SuiteRecor
   if (out.has_parent_path()) fs::create_directories(out.parent_path());
   std::ofstream file(out);
   if (!file) throw replan::InputError(fmt::format("cannot write '{}'", opts.out));
-  file << "# Motion suite\n\n"
-       << "Every step of each task's reference solution (`tasks/rc/<id>.solution.yaml`) run by the\n"
-       << "motion controller, each from the state the previous step left; a chain stops at its\n"
-       << "first failed step. Seeds " << 0 << "–" << opts.seeds - 1 << " (the task's seed and "
-       << "the MPC's noise seed)"
-       << (opts.report ? ", those recorded; the success column counts them" : "")
-       << ".\n\n"
-       << "- command: `" << CommandLine() << "`" << (opts.report ? " (table from the recorded runs)" : opts.resume ? " (resumed)" : "")
-       << "\n"
-       << "- date: " << Today() << "\n"
-       << "- machine: " << CpuModel() << ", nproc " << std::thread::hardware_concurrency() << "\n"
-       << "- records: `" << jsonl.string() << "`\n\n"
-       << "Success is over the seeds in which the step ran; medians are over those runs, failures\n"
-       << "included; wall time includes the retract after each step.\n\n"
-       << replan::FormatSuiteTable(records);
+  file
+      << "# Motion suite\n\n"
+      << "Every step of each task's reference solution (`tasks/rc/<id>.solution.yaml`) run by the\n"
+      << "motion controller, each from the state the previous step left; a chain stops at its\n"
+      << "first failed step. Seeds " << opts.first_seed << "–" << opts.seeds - 1
+      << " (the task's seed and "
+      << "the MPC's noise seed)"
+      << (opts.report ? ", those recorded; the success column counts them" : "") << ".\n\n"
+      << "- command: `" << CommandLine() << "`"
+      << (opts.report   ? " (table from the recorded runs)"
+          : opts.resume ? " (resumed)"
+                        : "")
+      << "\n"
+      << "- date: " << Today() << "\n"
+      << "- machine: " << CpuModel() << ", nproc " << std::thread::hardware_concurrency() << "\n"
+      << "- records: `" << jsonl.string() << "`\n\n"
+      << "Success is over the seeds in which the step ran; medians are over those runs, failures\n"
+      << "included; wall time includes the retract after each step.\n\n"
+      << replan::FormatSuiteTable(records);
   if (!notes.empty()) file << "\n" << notes;
 }
 
@@ -117,6 +122,10 @@ int Run(const SuiteOptions& opts) {
     done = replan::ReadSuiteRecords(jsonl);
   } else {
     std::ofstream truncate(jsonl, std::ios::trunc);
+  }
+  if (opts.first_seed >= opts.seeds) {
+    throw replan::InputError(fmt::format(
+        "--first-seed {} runs no seed: it must be below --seeds {}", opts.first_seed, opts.seeds));
   }
   const std::vector<std::string> ids = SplitList(opts.tasks);
   if (ids.empty()) throw replan::InputError("--tasks: give at least one task id");
@@ -133,10 +142,14 @@ int Run(const SuiteOptions& opts) {
   const auto start = std::chrono::steady_clock::now();
   for (size_t t = 0; t < tasks.size(); ++t) {
     for (const auto& r : done) {
-      if (r.task == tasks[t].id && r.seed < static_cast<uint64_t>(opts.seeds)) records.push_back(r);
+      if (r.task == tasks[t].id && r.seed >= static_cast<uint64_t>(opts.first_seed) &&
+          r.seed < static_cast<uint64_t>(opts.seeds)) {
+        records.push_back(r);
+      }
     }
     if (opts.report) continue;
-    for (uint64_t seed : replan::PendingSuiteSeeds(done, tasks[t].id, opts.seeds)) {
+    for (uint64_t seed :
+         replan::PendingSuiteSeeds(done, tasks[t].id, opts.seeds, opts.first_seed)) {
       replan::SuiteProgressFn progress;
       if (!opts.quiet) {
         progress = [&](const replan::SuiteProgress& p) {
@@ -187,6 +200,11 @@ REPLAN_COMMAND(MotionSuite) {
   sub->add_option("--tasks", opts->tasks, "comma-separated task ids")->capture_default_str();
   sub->add_option("--seeds", opts->seeds, "seeds 0..N-1 per task")->capture_default_str()
       ->check(CLI::PositiveNumber);
+  sub->add_option("--first-seed", opts->first_seed,
+                  "start at this seed (seeds K..N-1): splits one run over processes, each with "
+                  "its own --out, then --report on the joined .jsonl")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--threads", opts->threads, "MPC rollout threads")->capture_default_str();
   sub->add_option("--out", opts->out, "Markdown results; records go to the same path as .jsonl")
       ->capture_default_str();
