@@ -97,8 +97,7 @@ void WriteResults(const SuiteOptions& opts, const std::vector<replan::SuiteRecor
       << "Every step of each task's reference solution (`tasks/rc/<id>.solution.yaml`) run by the\n"
       << "motion controller, each from the state the previous step left; a chain stops at its\n"
       << "first failed step. Seeds " << opts.first_seed << "–" << opts.seeds - 1
-      << " (the task's seed and "
-      << "the MPC's noise seed)"
+      << " (the task's seed and the MPC's noise seed)"
       << (opts.report ? ", those recorded; the success column counts them" : "") << ".\n\n"
       << "- command: `" << CommandLine() << "`"
       << (opts.report   ? " (table from the recorded runs)"
@@ -115,14 +114,6 @@ void WriteResults(const SuiteOptions& opts, const std::vector<replan::SuiteRecor
 }
 
 int Run(const SuiteOptions& opts) {
-  const fs::path jsonl = fs::path(opts.out).replace_extension(".jsonl");
-  if (jsonl.has_parent_path()) fs::create_directories(jsonl.parent_path());
-  std::vector<replan::SuiteRecord> done;
-  if (opts.resume || opts.report) {
-    done = replan::ReadSuiteRecords(jsonl);
-  } else {
-    std::ofstream truncate(jsonl, std::ios::trunc);
-  }
   if (opts.first_seed >= opts.seeds) {
     throw replan::InputError(fmt::format(
         "--first-seed {} runs no seed: it must be below --seeds {}", opts.first_seed, opts.seeds));
@@ -135,6 +126,15 @@ int Run(const SuiteOptions& opts) {
   for (const std::string& id : ids) {
     tasks.push_back(replan::LoadTask(id));
     solutions.push_back(replan::LoadSolutionOf(id));
+  }
+  // Only now, with every file read, are the records touched.
+  const fs::path jsonl = fs::path(opts.out).replace_extension(".jsonl");
+  if (jsonl.has_parent_path()) fs::create_directories(jsonl.parent_path());
+  std::vector<replan::SuiteRecord> done;
+  if (opts.resume || opts.report) {
+    done = replan::ReadSuiteRecords(jsonl);
+  } else {
+    std::ofstream truncate(jsonl, std::ios::trunc);
   }
   replan::MotionSettings settings;
   settings.sampling.num_threads = opts.threads;
