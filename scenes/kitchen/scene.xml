@@ -104,7 +104,11 @@
       <geom name="blue_kettle_spout" type="capsule" fromto="0 0.06 -0.02 0 0.125 0.045" size="0.014" mass="0.02" material="kettle_blue" friction="0.8 0.005 0.0001" condim="3"/>
       <geom type="capsule" fromto="-0.045 0 0.064 -0.045 0 0.13" size="0.008" mass="0.015" material="kettle_dark" friction="1.0 0.01 0.001" condim="3"/>
       <geom type="capsule" fromto="0.045 0 0.064 0.045 0 0.13" size="0.008" mass="0.015" material="kettle_dark" friction="1.0 0.01 0.001" condim="3"/>
-      <geom name="blue_kettle_grip" type="capsule" fromto="-0.045 0 0.13 0.045 0 0.13" size="0.011" mass="0.03" material="kettle_dark" friction="1.0 0.01 0.001" condim="3"/>
+      <!-- A square bar, not a round one: MuJoCo lets a capsule pinched between two flat pads
+           spin about its axis freely whatever the squeeze (measured: 70 N per pad, 0.3 N m turned
+           it like a pendulum), so the kettle swung about a round grip when dragged; pads on a
+           box's faces hold about 1 N m at 70 N. -->
+      <geom name="blue_kettle_grip" type="box" pos="0 0 0.13" size="0.045 0.011 0.011" mass="0.03" material="kettle_dark" friction="1.0 0.01 0.001" condim="3"/>
       <!-- Grasp frame: from above, the fingers closing across the bar (along y). -->
       <site name="blue_kettle_handle" pos="0 0 0.13" xyaxes="-1 0 0 0 1 0" size="0.012" rgba="1 0 0 0.4" group="3"/>
     </body>

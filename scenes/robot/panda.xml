@@ -5,7 +5,8 @@
      speed limits (custom numeric panda_speed_limit, rad/s), enforced by the controller and the World.
      The arm is torque-controlled (actuator1..7); the fingers are coupled slide joints driven by one
      position servo on the tendon `gripper_split`. Robot geoms collide with the scene, not with
-     each other (contype 2, conaffinity 1). -->
+     each other (contype 2, conaffinity 1). The finger pads' contacts are stiff and take
+     precedence (priority 1): a 70 N grasp sinks under 2 mm into what it holds. -->
 <mujoco model="panda">
   <default>
     <default class="panda">
@@ -16,7 +17,7 @@
       </default>
       <default class="panda_finger">
         <joint type="slide" axis="0 1 0" range="0 0.04" damping="20" armature="0.05" frictionloss="0"/>
-        <geom type="box" rgba="0.2 0.2 0.22 1" condim="4" friction="1.5 0.01 0.001"/>
+        <geom type="box" rgba="0.2 0.2 0.22 1" condim="4" friction="1.5 0.01 0.001" priority="1" solref="0.006 1" solimp="0.95 0.99 0.001"/>
       </default>
     </default>
   </default>
@@ -106,8 +107,10 @@
     <motor name="actuator5" joint="joint5" ctrlrange="-12 12" forcerange="-12 12"/>
     <motor name="actuator6" joint="joint6" ctrlrange="-12 12" forcerange="-12 12"/>
     <motor name="actuator7" joint="joint7" ctrlrange="-12 12" forcerange="-12 12"/>
-    <!-- Finger servo: 0 closed, 0.04 open (m of each finger); up to 70 N per finger. -->
-    <position name="gripper" tendon="gripper_split" kp="3000" ctrlrange="0 0.04" forcerange="-140 140"/>
+    <!-- Finger servo: 0 closed, 0.04 open (m of each finger); up to 70 N per finger. Shut, the
+         controller commands the lower bound, -0.04: on anything 1.4 cm thick or more the servo
+         then squeezes at its force limit (a grasp by force), not at kp x the shortfall. -->
+    <position name="gripper" tendon="gripper_split" kp="3000" ctrlrange="-0.04 0.04" forcerange="-140 140"/>
   </actuator>
 
   <custom>

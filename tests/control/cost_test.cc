@@ -185,8 +185,10 @@ TEST_F(CostOnCabinet, ThePalmComesToACubeFromAbove) {
   // A part reached along its frame (a block's end from the side) gets no such term.
   Cost remove = Compile(R"(minimize_l2_distance_reward("palm", "red_block_right_side")
 maximize_l2_distance_reward("red_block_right_side", "wooden_cabinet_right_handle", distance=0.45, primary_reward=True))");
-  ASSERT_TRUE(remove.AddCarryShaping(*scene_));
+  ASSERT_TRUE(remove.AddCarryShaping(*scene_, world_->data()));
   EXPECT_EQ(remove.carry().reach_term, -1);
+  EXPECT_EQ(remove.carry().lift_term, -1);  // nor is it lifted: it may sit in a slot
+  EXPECT_EQ(remove.carry().support_term, -1);
 }
 
 TEST_F(CostOnCabinet, ACubeGoesIntoTheCabinetAlongTheWayItsInsideIsEntered) {
@@ -225,11 +227,46 @@ TEST(CostOnKitchen, ACarriedObjectsTopDownHandleKeepsTheHandPointingDown) {
   Cost carry = compile(R"(minimize_l2_distance_reward("palm", "blue_kettle_handle")
 maximize_l2_distance_reward("blue_kettle", "microwave_handle", primary_reward=True))");
   ASSERT_TRUE(carry.AddCarryShaping(*scene));
+  Cost lifted = compile(R"(minimize_l2_distance_reward("palm", "blue_kettle_handle")
+maximize_l2_distance_reward("blue_kettle", "microwave_handle", primary_reward=True))");
   const HandMode g = carry.grasp();
   EXPECT_EQ(g.frame_site, -1);
   EXPECT_EQ(g.align_body, scene->FindObject("blue_kettle")->body_id);
   EXPECT_NEAR(std::remainder(g.yaw_offset, M_PI), 0.0, 1e-9);
   EXPECT_DOUBLE_EQ(g.yaw_period, M_PI);
+  EXPECT_EQ(carry.carry().lift_term, -1);  // no start state, no lift
+  // Given the state it starts from, it travels 3 cm above its start height.
+  ASSERT_TRUE(lifted.AddCarryShaping(*scene, world.data()));
+  const int lift = lifted.carry().lift_term;
+  ASSERT_GE(lift, 0);
+  mjData* d = world.data();
+  mjtNum* q = d->qpos + scene->FindObject("blue_kettle")->free_qpos_adr;
+  const mjtNum start[3] = {q[0], q[1], q[2]};
+  auto lift_cost = [&](double dx, double dz) {
+    q[0] = start[0] + dx, q[2] = start[2] + dz;
+    mj_kinematics(scene->model(), d);
+    return lifted.UnweightedTermCost(d, lift);
+  };
+  EXPECT_NEAR(lift_cost(0, 0), Smooth(0.03, 0.01), 1e-9);        // where it stands
+  EXPECT_NEAR(lift_cost(0.30, 0.01), Smooth(0.02, 0.01), 1e-9);  // dragged 30 cm, 1 cm up
+  EXPECT_EQ(lift_cost(0.30, 0.03), 0);                           // carried
+  // And kept over the counter it stands on, its centre at least its own half-size (or as far
+  // as it started, if less) inside the top's edges: nothing where it starts, 5 cm closer to
+  // the front edge (x = 0.40) its distance past that margin.
+  const int over = lifted.carry().support_term;
+  ASSERT_GE(over, 0);
+  EXPECT_EQ(lifted.terms()[over].support_geom,
+            mj_name2id(scene->model(), mjOBJ_GEOM, "counter_block"));
+  const double margin = lifted.terms()[over].target;
+  EXPECT_GE(margin, 0.075);  // the kettle's body is 7.5 cm in radius
+  EXPECT_LE(margin, start[0] - 0.40 + 1e-9);
+  auto support_cost = [&](double x) {
+    q[0] = x, q[2] = start[2];
+    mj_kinematics(scene->model(), d);
+    return lifted.UnweightedTermCost(d, over);
+  };
+  EXPECT_EQ(support_cost(start[0] + 0.05), 0);
+  EXPECT_NEAR(support_cost(0.40 + margin - 0.05), Smooth(0.05, 0.01), 1e-9);
   // A door's handle (a fixed object) keeps its frame.
   Cost door = compile(R"(minimize_l2_distance_reward("palm", "microwave_handle")
 set_joint_fraction_reward("microwave", 1, primary_reward=True))");

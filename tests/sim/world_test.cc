@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 
 namespace replan {
 namespace {
@@ -214,6 +216,88 @@ TEST_F(CabinetWorld, AFixedGripperOpeningOverridesTheActions) {
   EXPECT_TRUE(world.controller().active(4));
   world.Step(a, 300);
   EXPECT_GT(world.data()->qpos[finger], 0.9 * open);
+}
+
+// The total normal force the finger pads press on a body with.
+double FingerSqueeze(const World& world, int body) {
+  const mjModel* m = world.model();
+  const mjData* d = world.data();
+  double total = 0;
+  for (int i = 0; i < d->ncon; ++i) {
+    const int b1 = m->geom_bodyid[d->contact[i].geom1], b2 = m->geom_bodyid[d->contact[i].geom2];
+    const int other = b1 == body ? b2 : (b2 == body ? b1 : -1);
+    if (other < 0 || !world.scene().robot().OwnsBody(other)) continue;
+    mjtNum f[6];
+    mj_contactForce(m, d, i, f);
+    total += f[0];
+  }
+  return total;
+}
+
+// Puts a free body's origin at `pos` with its x axis along the palm's x (so its y axis is the
+// fingers' closing axis), at rest.
+void PutUnderPalm(World& world, const SceneObject& o, const mjtNum* pos) {
+  mjData* d = world.data();
+  const mjtNum* rot = d->site_xmat + 9 * world.scene().robot().palm_site;
+  const double yaw = std::atan2(rot[3], rot[0]) / 2;  // the palm's x axis, halved for the quat
+  mjtNum* q = d->qpos + o.free_qpos_adr;
+  for (int i = 0; i < 3; ++i) q[i] = pos[i];
+  q[3] = std::cos(yaw), q[4] = 0, q[5] = 0, q[6] = std::sin(yaw);
+  mju_zero(d->qvel + world.model()->jnt_dofadr[world.model()->body_jntadr[o.body_id]], 6);
+  mj_forward(world.model(), d);
+}
+
+TEST_F(CabinetWorld, AShutHandSqueezesAtTheGrippersForceLimitWithoutSinkingIn) {
+  World world(*scene_);
+  const SceneObject& cube = *scene_->FindObject("yellow_cube");
+  const int index = static_cast<int>(&cube - scene_->objects().data());
+  const mjtNum* palm = world.data()->site_xpos + 3 * scene_->robot().palm_site;
+  const mjtNum at_palm[3] = {palm[0], palm[1], palm[2]};
+  PutUnderPalm(world, cube, at_palm);
+  HandMode shut;
+  shut.gripper = 0;
+  world.controller().SetGrasp(shut);
+  world.Step(world.controller().CurrentAction(world.data()), 200);
+  ASSERT_TRUE(world.Holding(index));
+  // A real Panda hand grasps with up to 70 N per finger; a servo shut on its closed position
+  // would press with kp times the shortfall instead (33 N in all on a 2.2 cm bar).
+  EXPECT_GT(FingerSqueeze(world, cube.body_id), 120);
+  EXPECT_LT(FingerSqueeze(world, cube.body_id), 160);
+  // The pads' contacts are stiff: at that force they sink under 2 mm into the 6 cm cube.
+  const Robot& robot = scene_->robot();
+  const double gap =
+      world.data()->qpos[robot.finger_qpos_adr[0]] + world.data()->qpos[robot.finger_qpos_adr[1]];
+  EXPECT_GT(gap, 2 * cube.half_extents[1] - 0.002);
+}
+
+TEST(KitchenWorld, AKettleHeldByItsHandleDoesNotTurnInTheHand) {
+  std::unique_ptr<Scene> scene = Scene::Load("kitchen");
+  World world(*scene);
+  // Raise the hand clear of the counter, the kettle hanging from it by its bar.
+  Action up = world.controller().CurrentAction(world.data());
+  up[2] += 0.15;
+  world.Step(up, 300);
+  const SceneObject& kettle = *scene->FindObject("blue_kettle");
+  const int handle = mj_name2id(world.model(), mjOBJ_SITE, "blue_kettle_handle");
+  ASSERT_GE(handle, 0);
+  const mjtNum* palm = world.data()->site_xpos + 3 * scene->robot().palm_site;
+  const mjtNum* site = world.data()->site_xpos + 3 * handle;
+  PutUnderPalm(world, kettle, palm);
+  const mjtNum below[3] = {2 * palm[0] - site[0], 2 * palm[1] - site[1], 2 * palm[2] - site[2]};
+  PutUnderPalm(world, kettle, below);  // now the handle is at the palm
+  HandMode shut;
+  shut.gripper = 0;
+  world.controller().SetGrasp(shut);
+  world.Step(up, 200);
+  ASSERT_TRUE(world.Holding(static_cast<int>(&kettle - scene->objects().data())));
+  // 0.7 N m about the bar (the palm's x axis): what dragging the 0.7 kg kettle's base along
+  // the counter asks, 19 cm below the bar.
+  const mjtNum* rot = world.data()->site_xmat + 9 * scene->robot().palm_site;
+  for (int i = 0; i < 3; ++i)
+    world.data()->xfrc_applied[6 * kettle.body_id + 3 + i] = 0.7 * rot[3 * i];
+  world.Step(up, 300);
+  const mjtNum* k = world.data()->xmat + 9 * kettle.body_id;
+  EXPECT_LT(std::acos(std::clamp(k[8], -1.0, 1.0)), 0.1);  // its axis stays within 6 degrees
 }
 
 TEST_F(CabinetWorld, HooksRunAfterEveryStep) {

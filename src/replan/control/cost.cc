@@ -142,6 +142,42 @@ bool HorizontalEntry(const mjData* d, const PointRef& p, double* ax, double* ay)
   return true;
 }
 
+// The box geom the object stands on at `d`: the one its contacts push up on hardest, when it is
+// a box with a vertical z axis, not the robot's and not part of object `except`; -1 if none.
+int SupportBox(const Scene& scene, const mjData* d, const SceneObject& o, int except) {
+  const mjModel* m = scene.model();
+  int best = -1;
+  double best_up = 0;
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    const int b1 = m->geom_bodyid[c.geom1], b2 = m->geom_bodyid[c.geom2];
+    if (b1 != o.body_id && b2 != o.body_id) continue;
+    const int geom = b1 == o.body_id ? c.geom2 : c.geom1;
+    const int body = m->geom_bodyid[geom];
+    if (scene.robot().OwnsBody(body)) continue;
+    if (except >= 0 && m->body_rootid[body] == m->body_rootid[scene.objects()[except].body_id]) {
+      continue;
+    }
+    mjtNum f[6];
+    mj_contactForce(m, d, i, f);
+    // The normal (frame's first row) points from geom1 to geom2: up into the object from below.
+    const double up = f[0] * (b2 == o.body_id ? c.frame[2] : -c.frame[2]);
+    if (up > best_up) best_up = up, best = geom;
+  }
+  if (best < 0 || m->geom_type[best] != mjGEOM_BOX || d->geom_xmat[9 * best + 8] < 0.99) return -1;
+  return best;
+}
+
+// How far the point `t.a` is past the edge of the box `t.support_geom`'s top along the box's
+// x (axis 0) or y (axis 1) axis, horizontally; negative inside.
+double SupportOverhang(const Scene& scene, const mjData* d, const CostTerm& t, int axis) {
+  const mjtNum* pa = PointPosition(d, t.a);
+  const mjtNum* c = d->geom_xpos + 3 * t.support_geom;
+  const mjtNum* rot = d->geom_xmat + 9 * t.support_geom;
+  const double along = (pa[0] - c[0]) * rot[axis] + (pa[1] - c[1]) * rot[3 + axis];
+  return std::abs(along) - scene.model()->geom_size[3 * t.support_geom + axis];
+}
+
 }  // namespace
 
 int Cost::AddTerm(CostTerm term) {
@@ -149,7 +185,8 @@ int Cost::AddTerm(CostTerm term) {
   return static_cast<int>(terms_.size()) - 1;
 }
 
-bool Cost::AddCarryShaping(const Scene& scene, double clearance_m, double near_m, double far_m) {
+bool Cost::AddCarryShaping(const Scene& scene, const mjData* start, double clearance_m,
+                           double near_m, double far_m, double lift_m) {
   auto is_palm = [&](const PointRef& r) {
     return r.kind == PointRef::Kind::kSite && r.id == scene.robot().palm_site;
   };
@@ -193,7 +230,46 @@ bool Cost::AddCarryShaping(const Scene& scene, double clearance_m, double near_m
     carry_.reach_term = AddTerm(reach);
   }
   const CostTerm& t = terms_[carry_.carry_term];
-  if (t.kind == TermKind::kMaximizeDistance) return true;  // taken away: no target to stay above
+  if (t.kind == TermKind::kMaximizeDistance) {
+    // Taken away: no target to stay above. Dragged along the counter by its handle, T4's kettle
+    // turned about the grip (the counter's friction at its base, 19 cm below, outweighed what
+    // the pads held) and fell against the microwave; lifted, it hangs from the grip. Lifted
+    // only near its start, it was set down 25 cm on, dragged, turned and stuck (seeds 1, 2).
+    // Only for a grasp from above: a part held from the side (T3's block by its end) may sit
+    // in a slot that does not let it rise.
+    if (start != nullptr && grasp(start).frame_site < 0) {
+      CostTerm lift;
+      lift.kind = TermKind::kMinimizeDistance;
+      lift.shaping = Shaping::kCarryLift;
+      lift.label = "carry lift (" + name + ")";
+      lift.a = t.a;
+      lift.b_fixed = true;
+      const mjtNum* p = PointPosition(start, t.a);
+      lift.fixed_b = {p[0], p[1], p[2]};
+      lift.target = lift_m;
+      carry_.lift_term = AddTerm(lift);
+      // Lifted over the counter's front rail, T4's kettle was carried off the counter towards
+      // the robot and let go over the floor (the primary only asks for distance).
+      const int support = SupportBox(scene, start, object, t.b.object);
+      if (support >= 0) {
+        CostTerm over;
+        over.kind = TermKind::kMinimizeDistance;
+        over.shaping = Shaping::kCarryOverSupport;
+        over.label = "carry over support (" + name + ")";
+        over.a = t.a;
+        over.support_geom = support;
+        // Its centre stays as far inside the top's edges as its own half-size, or as it began if
+        // that was less: let go with its centre 1 cm inside the counter's edge, seed 1's kettle
+        // tipped over it onto the floor.
+        over.target = std::max(object.half_extents[0], object.half_extents[1]);
+        const double inset = -std::max(SupportOverhang(scene, start, over, 0),
+                                       SupportOverhang(scene, start, over, 1));
+        over.target = std::max(0.0, std::min(over.target, inset));
+        carry_.support_term = AddTerm(over);
+      }
+    }
+    return true;
+  }
   // A shaping term on the same two points as the carry term.
   auto shaping = [&](Shaping kind, const std::string& what) {
     CostTerm s;
@@ -316,6 +392,18 @@ double Cost::UnweightedTermCost(const mjData* d, int index) const {
     const mjtNum *pa = PointPosition(d, t.a), *pb = PointPosition(d, t.b);
     const double away = 1 - Fade(std::hypot(pa[0] - pb[0], pa[1] - pb[1]), t.near_m, t.far_m);
     r[0] = away * std::max(0.0, pb[2] + t.target - pa[2]);
+    return SmoothL2(r, 1, t.smoothing);
+  }
+  if (t.shaping == Shaping::kCarryOverSupport) {
+    // How far the object's centre is past the edges of the box's top shrunk by `target`.
+    for (int axis = 0; axis < 2; ++axis) {
+      r[axis] = std::max(0.0, SupportOverhang(*scene_, d, t, axis) + t.target);
+    }
+    return SmoothL2(r, 2, t.smoothing);
+  }
+  if (t.shaping == Shaping::kCarryLift) {
+    // The object's height under `target` above where it started.
+    r[0] = std::max(0.0, t.fixed_b[2] + t.target - PointPosition(d, t.a)[2]);
     return SmoothL2(r, 1, t.smoothing);
   }
   if (t.shaping == Shaping::kCarryClearance) {

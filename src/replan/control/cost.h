@@ -18,10 +18,12 @@ namespace replan {
 
 // Terms the controller adds on its own to make a program's request physically achievable.
 enum class Shaping {
-  kNone,            // a term the program asked for
-  kCarryClearance,  // a carried object stays above its target until it is over it
-  kCarryEntry,      // a carried object lines up with the way its target part is entered
-  kReachFromAbove,  // the palm stays above a box it grasps from above until nearly over it
+  kNone,              // a term the program asked for
+  kCarryClearance,    // a carried object stays above its target until it is over it
+  kCarryEntry,        // a carried object lines up with the way its target part is entered
+  kReachFromAbove,    // the palm stays above a box it grasps from above until nearly over it
+  kCarryLift,         // an object taken away, held from above, travels lifted
+  kCarryOverSupport,  // an object taken away, held from above, stays over what it stood on
 };
 
 // A program term that brings a movable object to a point (or away from one) while another
@@ -35,6 +37,9 @@ struct Carry {
   int entry_term = -1;      // kCarryEntry; -1 unless the target part declares its way in
   int reach_term = -1;      // kReachFromAbove; -1 unless the palm goes to a box's body that
                             // fits between the fingers
+  int lift_term = -1;       // kCarryLift; -1 unless the object is taken away, grasped from above
+  int support_term = -1;    // kCarryOverSupport; as lift_term, and it stood on a box that is not
+                            // what it is taken away from
 };
 
 // Which of the object's horizontal box extents fit between the open fingers with 1 cm to spare:
@@ -52,6 +57,7 @@ struct CostTerm {
   double target = 0;       // joint value (rad or m), distance (m), height (m), or fraction
   double stack_offset_m = 0;  // a's centre above b's centre when stacked
   double near_m = 0, far_m = 0;  // shaping: the distances over which a shaping term fades
+  int support_geom = -1;         // kCarryOverSupport: the box geom whose top the object stays over
   double weight = 1;
   double smoothing = 0.01; // q of the smooth-L2 norm
   bool primary = false;
@@ -85,9 +91,14 @@ class Cost {
   // clearance term: the object stays `clearance_m` above the target until within
   // `near_m`..`far_m` of it horizontally; when the target part declares the way it is entered
   // (`enter:` in the catalogue), an entry term: until the object is through the opening, its
-  // horizontal offset across that way. Returns whether there is such a carry (see carry()).
-  bool AddCarryShaping(const Scene& scene, double clearance_m = 0.07, double near_m = 0.04,
-                       double far_m = 0.10);
+  // horizontal offset across that way. For one taken away from a point and grasped from above,
+  // given the state `start` the carry begins in, a lift term: it travels `lift_m` above its
+  // start height (the hand lets it go from there); and when
+  // it stands on a box (a counter) other than what it is taken away from, a support term: it
+  // stays over that box's top (its centre inside the top's edges).
+  // Returns whether there is such a carry (see carry()).
+  bool AddCarryShaping(const Scene& scene, const mjData* start = nullptr, double clearance_m = 0.07,
+                       double near_m = 0.04, double far_m = 0.10, double lift_m = 0.03);
   const Carry& carry() const { return carry_; }
   // A term's cost without its weight.
   double UnweightedTermCost(const mjData* d, int index) const;

@@ -62,6 +62,8 @@ class CarryStager {
     const bool holding = touching == 2;
     terms[c.carry_term].weight = holding ? base_weights_[c.carry_term] : 0;
     if (c.clearance_term >= 0) terms[c.clearance_term].weight = holding ? 1.0 : 0;
+    if (c.lift_term >= 0) terms[c.lift_term].weight = holding ? settings_.carry_lift_weight : 0;
+    if (c.support_term >= 0) terms[c.support_term].weight = holding ? 1.0 : 0;
     if (c.entry_term >= 0) terms[c.entry_term].weight = holding ? 1.0 : 0;
     if (c.reach_term >= 0) terms[c.reach_term].weight = holding ? 0 : 1.0;
     // Closing starts at the object, or as soon as a finger touches it with the palm near: an
@@ -144,7 +146,7 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
   mj_kinematics(m, d);
 
   Cost cost = Cost::Compile(program, world.scene(), d);
-  if (s.carry_shaping) cost.AddCarryShaping(world.scene());
+  if (s.carry_shaping) cost.AddCarryShaping(world.scene(), world.data());
   CarryStager stager(cost, world.scene(), s);
   // Reported costs are without weights: stages re-weight terms while they run.
   for (int i = 0; i < static_cast<int>(cost.terms().size()); ++i) {

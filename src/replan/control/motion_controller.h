@@ -28,6 +28,7 @@ struct MotionSettings {
   double carry_grasp_distance_m = 0.012;  // m: the gripper closes once the palm is this close
   double carry_grip_squeeze_m = 0.015;    // m: a box grasped by its body is gripped to its
                                           // width less this (the fingers' force comes from it)
+  double carry_lift_weight = 5;           // an object taken away rises first (Cost's lift term)
   bool retract = true;                 // retract to a camera-clear pose afterwards
   int retract_steps = 120;             // control steps of the retract motion's last leg
   int retract_waypoint_steps = 50;     // control steps at most for each earlier leg

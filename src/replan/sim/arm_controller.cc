@@ -206,7 +206,8 @@ void ArmController::Compute(const mjModel* m, mjData* d, const Action& action,
     d->ctrl[robot_.actuator_id[j]] = std::clamp(tau, -robot_.torque_max[j], robot_.torque_max[j]);
   }
   const double opening = grasp_.gripper >= 0 ? grasp_.gripper : action[4];
-  d->ctrl[robot_.gripper_actuator] = std::clamp(opening, 0.0, 1.0) * robot_.finger_open_m;
+  d->ctrl[robot_.gripper_actuator] =
+      opening <= 0 ? robot_.grip_setpoint_m : std::min(opening, 1.0) * robot_.finger_open_m;
 }
 
 }  // namespace replan

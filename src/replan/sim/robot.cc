@@ -83,6 +83,9 @@ Robot Robot::FromModel(const mjModel* m, const std::string& file) {
   }
   r.finger_open_m = m->jnt_range[2 * r.finger_joint[0] + 1];
   r.gripper_actuator = RequireId(m, mjOBJ_ACTUATOR, "gripper", "actuator", file);
+  if (m->actuator_ctrllimited[r.gripper_actuator]) {
+    r.grip_setpoint_m = std::min(0.0, m->actuator_ctrlrange[2 * r.gripper_actuator]);
+  }
   r.palm_site = RequireId(m, mjOBJ_SITE, "palm", "site", file);
   r.hand_body = RequireId(m, mjOBJ_BODY, "hand", "body", file);
   r.base_body = RequireId(m, mjOBJ_BODY, "link0", "body", file);

@@ -23,6 +23,10 @@ struct Robot {
   int finger_qpos_adr[2] = {-1, -1};
   int gripper_actuator = -1;                 // position servo on the fingers
   double finger_open_m = 0.04;               // finger joint range upper bound (m)
+  // The servo's setpoint when the hand is shut (opening 0): its ctrlrange's lower bound. Below
+  // the closed position it squeezes whatever is between the fingers at the servo's force limit,
+  // as a real gripper's grasp(force) does, instead of at kp times what it is short of closed.
+  double grip_setpoint_m = 0;
   int palm_site = -1;                        // "palm": between the finger pads
   int hand_body = -1;                        // "hand"
   int base_body = -1;                        // "link0"
