@@ -6,7 +6,8 @@
      The arm is torque-controlled (actuator1..7); the fingers are coupled slide joints driven by one
      position servo on the tendon `gripper_split`. Robot geoms collide with the scene, not with
      each other (contype 2, conaffinity 1). The finger pads' contacts are stiff and take
-     precedence (priority 1): a 70 N grasp sinks under 2 mm into what it holds. -->
+     precedence (priority 1): a 70 N grasp sinks under 2 mm into what it holds. Only the pads
+     (the surfaces that grasp); the rest of each finger keeps MuJoCo's default contacts. -->
 <mujoco model="panda">
   <default>
     <default class="panda">
@@ -17,7 +18,7 @@
       </default>
       <default class="panda_finger">
         <joint type="slide" axis="0 1 0" range="0 0.04" damping="20" armature="0.05" frictionloss="0"/>
-        <geom type="box" rgba="0.2 0.2 0.22 1" condim="4" friction="1.5 0.01 0.001" priority="1" solref="0.006 1" solimp="0.95 0.99 0.001"/>
+        <geom type="box" rgba="0.2 0.2 0.22 1" condim="4" friction="1.5 0.01 0.001"/>
       </default>
     </default>
   </default>
@@ -69,13 +70,13 @@
                         <inertial pos="0 0.01 0.03" mass="0.015" diaginertia="2e-5 2e-5 5e-6"/>
                         <joint name="finger_joint1" class="panda_finger"/>
                         <geom class="panda_finger" pos="0 0.007 0.015" size="0.011 0.007 0.015"/>
-                        <geom class="panda_finger" name="left_pad" pos="0 0.005 0.042" size="0.011 0.005 0.013"/>
+                        <geom class="panda_finger" name="left_pad" pos="0 0.005 0.042" size="0.011 0.005 0.013" priority="1" solref="0.006 1" solimp="0.95 0.99 0.001"/>
                       </body>
                       <body name="right_finger" pos="0 0 0.06">
                         <inertial pos="0 -0.01 0.03" mass="0.015" diaginertia="2e-5 2e-5 5e-6"/>
                         <joint name="finger_joint2" class="panda_finger" axis="0 -1 0"/>
                         <geom class="panda_finger" pos="0 -0.007 0.015" size="0.011 0.007 0.015"/>
-                        <geom class="panda_finger" name="right_pad" pos="0 -0.005 0.042" size="0.011 0.005 0.013"/>
+                        <geom class="panda_finger" name="right_pad" pos="0 -0.005 0.042" size="0.011 0.005 0.013" priority="1" solref="0.006 1" solimp="0.95 0.99 0.001"/>
                       </body>
                     </body>
                   </body>

@@ -312,10 +312,17 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
     }
     const bool last = w + 1 == waypoints.size();
     const int budget = last ? s.retract_steps : s.retract_waypoint_steps;
+    // The last leg is a straight line the servo tracks, not a plan: planned, its palm targets
+    // wandered 20-50 cm (back towards a door that had converged at 1.50 of 1.57 rad, whose
+    // primary the retract holds) and its budget ran out 9-23 cm from the pose in 2 of the 10
+    // cabinet-door seeds of tests/motion. Tracked, every leg disturbed the door instead (one
+    // seed ended at 1.36 rad).
+    const Action current = world.controller().CurrentAction(d);
+    const Action straight = {waypoints[w][0], waypoints[w][1], waypoints[w][2], current[3], 1.0};
     for (int i = 0; i < budget; ++i, ++step) {
-      planner.Optimize(d);
+      if (!last) planner.Optimize(d);
       for (int k = 0; k < s.physics_steps_per_control; ++k) {
-        if (!world.Step(planner.ActionAt(d->time))) return;
+        if (!world.Step(last ? straight : planner.ActionAt(d->time))) return;
       }
       mj_kinematics(m, d);
       if (frame) frame(world);
