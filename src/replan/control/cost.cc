@@ -230,6 +230,16 @@ bool Cost::AddCarryShaping(const Scene& scene, const mjData* start, double clear
     carry_.reach_term = AddTerm(reach);
   }
   const CostTerm& t = terms_[carry_.carry_term];
+  // A shaping term on the same two points as the carry term.
+  auto shaping = [&](Shaping kind, const std::string& what) {
+    CostTerm s;
+    s.kind = TermKind::kMinimizeDistance;
+    s.shaping = kind;
+    s.label = what + " (" + name + ")";
+    s.a = t.a;
+    s.b = t.b;
+    return s;
+  };
   if (t.kind == TermKind::kMaximizeDistance) {
     // Taken away: no target to stay above. Dragged along the counter by its handle, T4's kettle
     // turned about the grip (the counter's friction at its base, 19 cm below, outweighed what
@@ -238,11 +248,7 @@ bool Cost::AddCarryShaping(const Scene& scene, const mjData* start, double clear
     // Only for a grasp from above: a part held from the side (T3's block by its end) may sit
     // in a slot that does not let it rise.
     if (start != nullptr && grasp(start).frame_site < 0) {
-      CostTerm lift;
-      lift.kind = TermKind::kMinimizeDistance;
-      lift.shaping = Shaping::kCarryLift;
-      lift.label = "carry lift (" + name + ")";
-      lift.a = t.a;
+      CostTerm lift = shaping(Shaping::kCarryLift, "carry lift");
       lift.b_fixed = true;
       const mjtNum* p = PointPosition(start, t.a);
       lift.fixed_b = {p[0], p[1], p[2]};
@@ -252,11 +258,7 @@ bool Cost::AddCarryShaping(const Scene& scene, const mjData* start, double clear
       // the robot and let go over the floor (the primary only asks for distance).
       const int support = SupportBox(scene, start, object, t.b.object);
       if (support >= 0) {
-        CostTerm over;
-        over.kind = TermKind::kMinimizeDistance;
-        over.shaping = Shaping::kCarryOverSupport;
-        over.label = "carry over support (" + name + ")";
-        over.a = t.a;
+        CostTerm over = shaping(Shaping::kCarryOverSupport, "carry over support");
         over.support_geom = support;
         // Its centre stays as far inside the top's edges as its own half-size, or as it began if
         // that was less: let go with its centre 1 cm inside the counter's edge, seed 1's kettle
@@ -270,16 +272,6 @@ bool Cost::AddCarryShaping(const Scene& scene, const mjData* start, double clear
     }
     return true;
   }
-  // A shaping term on the same two points as the carry term.
-  auto shaping = [&](Shaping kind, const std::string& what) {
-    CostTerm s;
-    s.kind = TermKind::kMinimizeDistance;
-    s.shaping = kind;
-    s.label = what + " (" + name + ")";
-    s.a = t.a;
-    s.b = t.b;
-    return s;
-  };
   CostTerm clearance = shaping(Shaping::kCarryClearance, "carry clearance");
   clearance.target = clearance_m;
   clearance.near_m = near_m;
