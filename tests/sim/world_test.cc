@@ -7,6 +7,8 @@
 #include <cmath>
 #include <memory>
 
+#include "replan/sim/contacts.h"
+
 namespace replan {
 namespace {
 
@@ -220,16 +222,10 @@ TEST_F(CabinetWorld, AFixedGripperOpeningOverridesTheActions) {
 
 // The total normal force the finger pads press on a body with.
 double FingerSqueeze(const World& world, int body) {
-  const mjModel* m = world.model();
-  const mjData* d = world.data();
   double total = 0;
-  for (int i = 0; i < d->ncon; ++i) {
-    const int b1 = m->geom_bodyid[d->contact[i].geom1], b2 = m->geom_bodyid[d->contact[i].geom2];
-    const int other = b1 == body ? b2 : (b2 == body ? b1 : -1);
-    if (other < 0 || !world.scene().robot().OwnsBody(other)) continue;
-    mjtNum f[6];
-    mj_contactForce(m, d, i, f);
-    total += f[0];
+  for (const BodyContact& c : ContactsOf(world.model(), world.data(), body)) {
+    const int other = world.model()->geom_bodyid[c.other_geom];
+    if (world.scene().robot().OwnsBody(other)) total += c.normal_force;
   }
   return total;
 }
@@ -245,6 +241,22 @@ void PutUnderPalm(World& world, const SceneObject& o, const mjtNum* pos) {
   q[3] = std::cos(yaw), q[4] = 0, q[5] = 0, q[6] = std::sin(yaw);
   mju_zero(d->qvel + world.model()->jnt_dofadr[world.model()->body_jntadr[o.body_id]], 6);
   mj_forward(world.model(), d);
+}
+
+TEST_F(CabinetWorld, AnObjectAtRestIsPushedUpByItsContactsWithItsOwnWeight) {
+  World world(*scene_);
+  world.Step(world.controller().CurrentAction(world.data()), 100);
+  const SceneObject& cube = *scene_->FindObject("yellow_cube");
+  const std::vector<BodyContact> contacts = ContactsOf(world.model(), world.data(), cube.body_id);
+  ASSERT_FALSE(contacts.empty());
+  double up = 0;
+  for (const BodyContact& c : contacts) {
+    EXPECT_NE(world.model()->geom_bodyid[c.other_geom], cube.body_id);
+    EXPECT_GT(c.normal_z, 0.99);  // it stands on a flat top: every normal points up into it
+    up += c.normal_force * c.normal_z;
+  }
+  const double weight = world.model()->body_subtreemass[cube.body_id] * 9.81;
+  EXPECT_NEAR(up, weight, 0.05 * weight);
 }
 
 TEST_F(CabinetWorld, AShutHandSqueezesAtTheGrippersForceLimitWithoutSinkingIn) {

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "replan/sim/contacts.h"
+
 namespace replan {
 namespace {
 
@@ -148,21 +150,14 @@ int SupportBox(const Scene& scene, const mjData* d, const SceneObject& o, int ex
   const mjModel* m = scene.model();
   int best = -1;
   double best_up = 0;
-  for (int i = 0; i < d->ncon; ++i) {
-    const mjContact& c = d->contact[i];
-    const int b1 = m->geom_bodyid[c.geom1], b2 = m->geom_bodyid[c.geom2];
-    if (b1 != o.body_id && b2 != o.body_id) continue;
-    const int geom = b1 == o.body_id ? c.geom2 : c.geom1;
-    const int body = m->geom_bodyid[geom];
+  for (const BodyContact& c : ContactsOf(m, d, o.body_id)) {
+    const int body = m->geom_bodyid[c.other_geom];
     if (scene.robot().OwnsBody(body)) continue;
     if (except >= 0 && m->body_rootid[body] == m->body_rootid[scene.objects()[except].body_id]) {
       continue;
     }
-    mjtNum f[6];
-    mj_contactForce(m, d, i, f);
-    // The normal (frame's first row) points from geom1 to geom2: up into the object from below.
-    const double up = f[0] * (b2 == o.body_id ? c.frame[2] : -c.frame[2]);
-    if (up > best_up) best_up = up, best = geom;
+    const double up = c.normal_force * c.normal_z;
+    if (up > best_up) best_up = up, best = c.other_geom;
   }
   if (best < 0 || m->geom_type[best] != mjGEOM_BOX || d->geom_xmat[9 * best + 8] < 0.99) return -1;
   return best;
@@ -263,10 +258,10 @@ bool Cost::AddCarryShaping(const Scene& scene, const mjData* start, double clear
         // Its centre stays as far inside the top's edges as its own half-size, or as it began if
         // that was less: let go with its centre 1 cm inside the counter's edge, seed 1's kettle
         // tipped over it onto the floor.
-        over.target = std::max(object.half_extents[0], object.half_extents[1]);
+        const double half = std::max(object.half_extents[0], object.half_extents[1]);
         const double inset = -std::max(SupportOverhang(scene, start, over, 0),
                                        SupportOverhang(scene, start, over, 1));
-        over.target = std::max(0.0, std::min(over.target, inset));
+        over.target = std::max(0.0, std::min(half, inset));
         carry_.support_term = AddTerm(over);
       }
     }

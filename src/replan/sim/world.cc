@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "replan/common/error.h"
+#include "replan/sim/contacts.h"
 
 namespace replan {
 namespace {
@@ -106,20 +107,16 @@ void World::RecordContacts() {
 }
 
 int World::FingersTouching(int object) const {
-  const Robot& robot = scene_.robot();
-  bool touching[2] = {false, false};
-  for (int i = 0; i < data_->ncon; ++i) {
-    const mjContact& c = data_->contact[i];
-    const int b1 = model_->geom_bodyid[c.geom1], b2 = model_->geom_bodyid[c.geom2];
-    for (int f = 0; f < 2; ++f) {
-      const int finger = model_->jnt_bodyid[robot.finger_joint[f]];
-      if ((b1 == finger && scene_.ObjectOfBody(b2) == object) ||
-          (b2 == finger && scene_.ObjectOfBody(b1) == object)) {
-        touching[f] = true;
+  int fingers = 0;
+  for (int joint : scene_.robot().finger_joint) {
+    for (const BodyContact& c : ContactsOf(model_, data_, model_->jnt_bodyid[joint])) {
+      if (scene_.ObjectOfBody(model_->geom_bodyid[c.other_geom]) == object) {
+        ++fingers;
+        break;
       }
     }
   }
-  return (touching[0] ? 1 : 0) + (touching[1] ? 1 : 0);
+  return fingers;
 }
 
 std::vector<std::string> World::TouchedObjects() const {
