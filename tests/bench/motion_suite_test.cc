@@ -84,5 +84,25 @@ TEST(MotionSuite, ResumeSkipsRecordedSeedsAndSurvivesACutLine) {
   fs::remove(file);
 }
 
+TEST(MotionSuite, AReMeasuredSeedCountsOnceWithItsLatestRecord) {
+  auto records = Synthetic();
+  // Seed 2 of t3 measured again after a fix, appended to the older records.
+  records.push_back(
+      Record("t3", 2, {Step("remove", true, 150, 15), Step("open", true, 250, 25)}, true));
+  const auto t3 = LatestSuiteRecords(records, "t3", 3);
+  ASSERT_EQ(t3.size(), 3u);
+  EXPECT_EQ(t3[2].seed, 2u);
+  EXPECT_TRUE(t3[2].chain_success());
+  EXPECT_EQ(t3[2].steps[0].control_steps, 150);
+  const std::string table = FormatSuiteTable(t3);
+  EXPECT_NE(table.find("| t3 | remove | 3/3 (100 %) |"), std::string::npos) << table;
+  // Only the seeds asked for, in seed order.
+  const auto later = LatestSuiteRecords(records, "t3", 3, 1);
+  ASSERT_EQ(later.size(), 2u);
+  EXPECT_EQ(later[0].seed, 1u);
+  EXPECT_TRUE(LatestSuiteRecords(records, "t3", 3, 3).empty());
+  EXPECT_TRUE(LatestSuiteRecords(records, "t9", 3).empty());
+}
+
 }  // namespace
 }  // namespace replan

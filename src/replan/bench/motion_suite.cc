@@ -99,6 +99,23 @@ std::vector<uint64_t> PendingSuiteSeeds(const std::vector<SuiteRecord>& records,
   return pending;
 }
 
+std::vector<SuiteRecord> LatestSuiteRecords(const std::vector<SuiteRecord>& records,
+                                            const std::string& task, int seeds, int first) {
+  std::vector<const SuiteRecord*> latest(std::max(0, seeds - first), nullptr);
+  for (const SuiteRecord& r : records) {
+    if (r.task != task || r.seed < static_cast<uint64_t>(first) ||
+        r.seed >= static_cast<uint64_t>(seeds)) {
+      continue;
+    }
+    latest[r.seed - first] = &r;
+  }
+  std::vector<SuiteRecord> out;
+  for (const SuiteRecord* r : latest) {
+    if (r) out.push_back(*r);
+  }
+  return out;
+}
+
 double Median(std::vector<double> values) {
   if (values.empty()) return 0;
   std::sort(values.begin(), values.end());

@@ -55,6 +55,11 @@ bool HasSuiteRecord(const std::vector<SuiteRecord>& records, const std::string& 
 std::vector<uint64_t> PendingSuiteSeeds(const std::vector<SuiteRecord>& records,
                                         const std::string& task, int seeds, int first = 0);
 
+// The records of `task` for seeds first..seeds-1, one per seed in seed order: where a seed was
+// recorded more than once (a re-measurement appended to older records), the last one counts.
+std::vector<SuiteRecord> LatestSuiteRecords(const std::vector<SuiteRecord>& records,
+                                            const std::string& task, int seeds, int first = 0);
+
 // The median of `values` (mean of the middle two for an even count); 0 when empty.
 double Median(std::vector<double> values);
 

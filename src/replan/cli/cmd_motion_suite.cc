@@ -141,11 +141,8 @@ int Run(const SuiteOptions& opts) {
   std::vector<replan::SuiteRecord> records;
   const auto start = std::chrono::steady_clock::now();
   for (size_t t = 0; t < tasks.size(); ++t) {
-    for (const auto& r : done) {
-      if (r.task == tasks[t].id && r.seed >= static_cast<uint64_t>(opts.first_seed) &&
-          r.seed < static_cast<uint64_t>(opts.seeds)) {
-        records.push_back(r);
-      }
+    for (auto& r : replan::LatestSuiteRecords(done, tasks[t].id, opts.seeds, opts.first_seed)) {
+      records.push_back(std::move(r));
     }
     if (opts.report) continue;
     for (uint64_t seed :
