@@ -304,25 +304,16 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
   const auto wall = Clock::now();
   const double sim = d->time;
   int step = 0;
-  for (size_t w = 0; w < waypoints.size(); ++w) {
-    retract.mutable_terms()[pose_term].fixed_b = waypoints[w];
-    if (w == legs_as_held && !(withdraw == open_hand)) {  // backed off: point down from here
-      SetGrasp(world, planner, open_hand);
-      planner.ResetPolicy(world.controller().CurrentAction(d), d->time);
-    }
-    const bool last = w + 1 == waypoints.size();
-    const int budget = last ? s.retract_steps : s.retract_waypoint_steps;
-    // The last leg is a straight line the servo tracks, not a plan: planned, its palm targets
-    // wandered 20-50 cm (back towards a door that had converged at 1.50 of 1.57 rad, whose
-    // primary the retract holds) and its budget ran out 9-23 cm from the pose in 2 of the 10
-    // cabinet-door seeds of tests/motion. Tracked, every leg disturbed the door instead (one
-    // seed ended at 1.36 rad).
-    const Action current = world.controller().CurrentAction(d);
-    const Action straight = {waypoints[w][0], waypoints[w][1], waypoints[w][2], current[3], 1.0};
+  // One leg towards `to`: `budget` control steps, each action the planner's or the straight line
+  // `straight` the servo tracks, until the palm is within 3 cm of `to` (or, `until_open`, until
+  // the fingers are open). False when the World diverged.
+  auto leg = [&](const std::array<double, 3>& to, int budget, const Action* straight,
+                 bool until_open) {
+    retract.mutable_terms()[pose_term].fixed_b = to;
     for (int i = 0; i < budget; ++i, ++step) {
-      if (!last) planner.Optimize(d);
+      if (!straight) planner.Optimize(d);
       for (int k = 0; k < s.physics_steps_per_control; ++k) {
-        if (!world.Step(last ? straight : planner.ActionAt(d->time))) return;
+        if (!world.Step(straight ? *straight : planner.ActionAt(d->time))) return false;
       }
       mj_kinematics(m, d);
       if (frame) frame(world);
@@ -331,14 +322,34 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
         progress({0, step, retract.TermCost(d, pose_term), retract.Evaluate(d),
                   wall_s > 0 ? (d->time - sim) / wall_s : 0, true});
       }
-      if (w == 0) {
-        const double opening = d->qpos[world.scene().robot().finger_qpos_adr[0]];
-        if (opening >= 0.9 * world.scene().robot().finger_open_m) break;
-      } else if (i > 10 && mju_dist3(palm, waypoints[w].data()) < 0.03) {
-        break;
-      }
+      const Robot& robot = world.scene().robot();
+      const bool arrived = until_open
+                               ? d->qpos[robot.finger_qpos_adr[0]] >= 0.9 * robot.finger_open_m
+                               : i > 10 && mju_dist3(palm, to.data()) < 0.03;
+      if (arrived) break;
     }
+    return true;
+  };
+  auto start_leg = [&](size_t w) {
+    if (w == legs_as_held && !(withdraw == open_hand)) {  // backed off: point down from here
+      SetGrasp(world, planner, open_hand);
+      planner.ResetPolicy(world.controller().CurrentAction(d), d->time);
+    }
+  };
+  for (size_t w = 0; w + 1 < waypoints.size(); ++w) {
+    start_leg(w);
+    if (!leg(waypoints[w], s.retract_waypoint_steps, nullptr, w == 0)) return;
   }
+  // The last leg is a straight line the servo tracks, not a plan: planned, its palm targets
+  // wandered 20-50 cm (back towards a door that had converged at 1.50 of 1.57 rad, whose primary
+  // the retract holds) and its budget ran out 9-23 cm from the pose in 2 of the 10 cabinet-door
+  // seeds of tests/motion. Tracked, every leg disturbed the door instead (one seed ended at 1.36
+  // rad).
+  start_leg(waypoints.size() - 1);
+  const Action current = world.controller().CurrentAction(d);
+  const std::array<double, 3>& pose_at = waypoints.back();
+  const Action straight = {pose_at[0], pose_at[1], pose_at[2], current[3], 1.0};
+  leg(pose_at, s.retract_steps, &straight, false);
 }
 
 }  // namespace replan
