@@ -340,16 +340,19 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
     start_leg(w);
     if (!leg(waypoints[w], s.retract_waypoint_steps, nullptr, w == 0)) return;
   }
-  // The last leg is a straight line the servo tracks, not a plan: planned, its palm targets
-  // wandered 20-50 cm (back towards a door that had converged at 1.50 of 1.57 rad, whose primary
-  // the retract holds) and its budget ran out 9-23 cm from the pose in 2 of the 10 cabinet-door
-  // seeds of tests/motion. Tracked, every leg disturbed the door instead (one seed ended at 1.36
-  // rad).
+  // Down from the clear height, the last leg is a straight line the servo tracks, not a plan:
+  // planned, its palm targets wandered 20-50 cm (back towards a door that had converged at 1.50
+  // of 1.57 rad, whose primary the retract holds) and its budget ran out 9-23 cm from the pose in
+  // 2 of the 10 cabinet-door seeds of tests/motion. Tracked, every leg disturbed the door instead
+  // (one seed ended at 1.36 rad). From a hand that could not rise (under a shelf, inside a
+  // cabinet) it stays planned: tracked straight out, the hand dragged the cube it had just
+  // placed out of the cabinet (T2 seed 7).
   start_leg(waypoints.size() - 1);
+  const bool rose = waypoints.size() > legs_as_held + 1;
   const Action current = world.controller().CurrentAction(d);
   const std::array<double, 3>& pose_at = waypoints.back();
   const Action straight = {pose_at[0], pose_at[1], pose_at[2], current[3], 1.0};
-  leg(pose_at, s.retract_steps, &straight, false);
+  leg(pose_at, s.retract_steps, rose ? &straight : nullptr, false);
 }
 
 }  // namespace replan
