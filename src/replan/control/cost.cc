@@ -224,7 +224,8 @@ bool Cost::AddCarryShaping(const Scene& scene, const mjData* start, double clear
     reach.far_m = 0.04;
     carry_.reach_term = AddTerm(reach);
   }
-  const CostTerm& t = terms_[carry_.carry_term];
+  // A copy: AddTerm below grows terms_ and would leave a reference dangling.
+  const CostTerm t = terms_[carry_.carry_term];
   // A shaping term on the same two points as the carry term.
   auto shaping = [&](Shaping kind, const std::string& what) {
     CostTerm s;
