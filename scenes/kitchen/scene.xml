@@ -32,20 +32,24 @@
   <include file="../robot/panda.xml"/>
 
   <worldbody>
-    <light pos="0.3 -0.1 2.2" dir="0 0 -1" diffuse="0.6 0.6 0.6"/>
+    <light pos="0.23 -0.1 2.2" dir="0 0 -1" diffuse="0.6 0.6 0.6"/>
     <geom name="floor" type="plane" size="3 3 0.1" material="floor_mat" friction="0.9 0.005 0.0001"/>
-    <camera name="scene" pos="-0.05 -0.95 1.55" xyaxes="0.782 -0.624 0.000 0.429 0.538 0.726" fovy="45"/>
+    <camera name="scene" pos="-0.12 -0.95 1.55" xyaxes="0.782 -0.624 0.000 0.429 0.538 0.726" fovy="45"/>
 
-    <!-- Counter: x 0.40..1.00, y -0.72..0.56, top at 0.40; the rail (x 0.40..0.415, 3 cm high)
-         keeps the kettle from being shoved off the front edge. -->
-    <body name="counter" pos="0.70 -0.08 0">
+    <!-- Counter: x 0.33..0.93, y -0.72..0.56, top at 0.40; the rail (x 0.33..0.345, 3 cm high)
+         keeps the kettle from being shoved off the front edge. The whole kitchen stands 7 cm
+         nearer the robot than it did: taking the kettle 0.3 m from the microwave's handle along
+         the counter carried it to the edge of the arm's reach with the hand pointing down (palm
+         radius 0.61 m at 0.64 m high, elbow nearly straight): T4 seeds 9 and 14 timed out
+         there. -->
+    <body name="counter" pos="0.63 -0.08 0">
       <geom name="counter_block" type="box" pos="0 0 0.20" size="0.30 0.64 0.20" material="counter_mat" friction="0.8 0.005 0.0001"/>
       <geom name="counter_rail" type="box" pos="-0.2925 0 0.415" size="0.0075 0.64 0.015" material="counter_rail" friction="0.8 0.005 0.0001"/>
     </body>
 
-    <!-- Microwave: x 0.65..0.97, y -0.26..0.18, z 0.40..0.72; a control panel on the right
+    <!-- Microwave: x 0.58..0.90, y -0.26..0.18, z 0.40..0.72; a control panel on the right
          (y -0.26..-0.18), the door over the rest of the front. -->
-    <body name="microwave" pos="0.81 -0.04 0.40">
+    <body name="microwave" pos="0.74 -0.04 0.40">
       <geom name="microwave_bottom" type="box" pos="0 0 0.0125" size="0.16 0.22 0.0125" material="silver"/>
       <geom name="microwave_top" type="box" pos="0 0 0.31" size="0.16 0.22 0.01" material="silver"/>
       <geom name="microwave_back" type="box" pos="0.15 0 0.16" size="0.01 0.22 0.16" material="silver"/>
@@ -68,9 +72,9 @@
       </body>
     </body>
 
-    <!-- Hinge cabinet: x 0.65..0.95, y -0.60..-0.34, z 0.40..0.72; one door hinged on its right
+    <!-- Hinge cabinet: x 0.58..0.88, y -0.60..-0.34, z 0.40..0.72; one door hinged on its right
          (-y) edge, opening with positive angle. -->
-    <body name="hinge_cabinet" pos="0.80 -0.47 0.40">
+    <body name="hinge_cabinet" pos="0.73 -0.47 0.40">
       <geom type="box" pos="0 0 0.01" size="0.15 0.13 0.01" material="wood"/>
       <geom type="box" pos="0 0 0.31" size="0.15 0.13 0.01" material="wood"/>
       <geom type="box" pos="0.14 0 0.16" size="0.01 0.13 0.16" material="wood"/>
@@ -92,7 +96,7 @@
          along its edges (capsule-box contacts, two per capsule); the plate itself does not
          collide: MuJoCo 2.2.2's box-box collider reported contacts at the counter block's far
          corners, 0.5-0.9 m deep, for some of the plate's yaws, and threw the kettle off. -->
-    <body name="blue_kettle" pos="0.495 0.02 0.47">
+    <body name="blue_kettle" pos="0.425 0.02 0.47">
       <freejoint name="blue_kettle_free"/>
       <geom name="blue_kettle_base" type="box" pos="0 0 -0.062" size="0.066 0.066 0.008" mass="0.11" material="kettle_dark" contype="0" conaffinity="0"/>
       <geom type="capsule" fromto="-0.058 -0.058 -0.062 0.058 -0.058 -0.062" size="0.008" mass="0.01" material="kettle_dark" friction="0.8 0.005 0.0001" condim="3"/>
@@ -113,7 +117,7 @@
       <site name="blue_kettle_handle" pos="0 0 0.13" xyaxes="-1 0 0 0 1 0" size="0.012" rgba="1 0 0 0.4" group="3"/>
     </body>
 
-    <body name="green_apple" pos="0.50 -0.30 0.44">
+    <body name="green_apple" pos="0.43 -0.30 0.44">
       <freejoint name="green_apple_free"/>
       <geom type="sphere" size="0.04" mass="0.15" rgba="0.35 0.75 0.15 1" friction="1.0 0.01 0.001" condim="3"/>
     </body>

@@ -252,21 +252,22 @@ maximize_l2_distance_reward("blue_kettle", "microwave_handle", primary_reward=Tr
   EXPECT_EQ(lift_cost(0.30, 0.03), 0);                           // carried
   // And kept over the counter it stands on, its centre at least its own half-size (or as far
   // as it started, if less) inside the top's edges: nothing where it starts, 5 cm closer to
-  // the front edge (x = 0.40) its distance past that margin.
+  // the front edge its distance past that margin.
   const int over = lifted.carry().support_term;
   ASSERT_GE(over, 0);
-  EXPECT_EQ(lifted.terms()[over].support_geom,
-            mj_name2id(scene->model(), mjOBJ_GEOM, "counter_block"));
+  const int counter = mj_name2id(scene->model(), mjOBJ_GEOM, "counter_block");
+  EXPECT_EQ(lifted.terms()[over].support_geom, counter);
+  const double front = d->geom_xpos[3 * counter] - scene->model()->geom_size[3 * counter];
   const double margin = lifted.terms()[over].target;
   EXPECT_GE(margin, 0.075);  // the kettle's body is 7.5 cm in radius
-  EXPECT_LE(margin, start[0] - 0.40 + 1e-9);
+  EXPECT_LE(margin, start[0] - front + 1e-9);
   auto support_cost = [&](double x) {
     q[0] = x, q[2] = start[2];
     mj_kinematics(scene->model(), d);
     return lifted.UnweightedTermCost(d, over);
   };
   EXPECT_EQ(support_cost(start[0] + 0.05), 0);
-  EXPECT_NEAR(support_cost(0.40 + margin - 0.05), Smooth(0.05, 0.01), 1e-9);
+  EXPECT_NEAR(support_cost(front + margin - 0.05), Smooth(0.05, 0.01), 1e-9);
   // A door's handle (a fixed object) keeps its frame.
   Cost door = compile(R"(minimize_l2_distance_reward("palm", "microwave_handle")
 set_joint_fraction_reward("microwave", 1, primary_reward=True))");
