@@ -28,6 +28,12 @@
     <material name="kettle_blue" rgba="0.12 0.30 0.85 1"/>
     <material name="kettle_dark" rgba="0.08 0.12 0.35 1"/>
   </asset>
+  <default>
+    <!-- The kettle's rim: thin capsules along its base plate's edges. -->
+    <default class="kettle_rim">
+      <geom type="capsule" size="0.008" mass="0.01" material="kettle_dark" friction="0.8 0.005 0.0001" condim="3"/>
+    </default>
+  </default>
 
   <include file="../robot/panda.xml"/>
 
@@ -99,10 +105,10 @@
     <body name="blue_kettle" pos="0.425 0.02 0.47">
       <freejoint name="blue_kettle_free"/>
       <geom name="blue_kettle_base" type="box" pos="0 0 -0.062" size="0.066 0.066 0.008" mass="0.11" material="kettle_dark" contype="0" conaffinity="0"/>
-      <geom type="capsule" fromto="-0.058 -0.058 -0.062 0.058 -0.058 -0.062" size="0.008" mass="0.01" material="kettle_dark" friction="0.8 0.005 0.0001" condim="3"/>
-      <geom type="capsule" fromto="-0.058 0.058 -0.062 0.058 0.058 -0.062" size="0.008" mass="0.01" material="kettle_dark" friction="0.8 0.005 0.0001" condim="3"/>
-      <geom type="capsule" fromto="-0.058 -0.058 -0.062 -0.058 0.058 -0.062" size="0.008" mass="0.01" material="kettle_dark" friction="0.8 0.005 0.0001" condim="3"/>
-      <geom type="capsule" fromto="0.058 -0.058 -0.062 0.058 0.058 -0.062" size="0.008" mass="0.01" material="kettle_dark" friction="0.8 0.005 0.0001" condim="3"/>
+      <geom class="kettle_rim" fromto="-0.058 -0.058 -0.062 0.058 -0.058 -0.062"/>
+      <geom class="kettle_rim" fromto="-0.058 0.058 -0.062 0.058 0.058 -0.062"/>
+      <geom class="kettle_rim" fromto="-0.058 -0.058 -0.062 -0.058 0.058 -0.062"/>
+      <geom class="kettle_rim" fromto="0.058 -0.058 -0.062 0.058 0.058 -0.062"/>
       <geom name="blue_kettle_body" type="cylinder" pos="0 0 0.004" size="0.075 0.06" mass="0.45" material="kettle_blue" friction="0.8 0.005 0.0001" condim="3"/>
       <geom type="cylinder" pos="0 0 0.068" size="0.045 0.006" mass="0.02" material="kettle_dark" friction="0.8 0.005 0.0001" condim="3"/>
       <geom name="blue_kettle_spout" type="capsule" fromto="0 0.06 -0.02 0 0.125 0.045" size="0.014" mass="0.02" material="kettle_blue" friction="0.8 0.005 0.0001" condim="3"/>
