@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "replan/sim/frames.h"
 #include "replan/sim/world.h"
 
 namespace replan {
@@ -207,6 +208,48 @@ TEST_F(CostOnCabinet, ACubeGoesIntoTheCabinetAlongTheWayItsInsideIsEntered) {
 maximize_l2_distance_reward("yellow_cube", "wooden_cabinet_inside", primary_reward=True))");
   ASSERT_TRUE(out.AddCarryShaping(*scene_));
   EXPECT_NEAR(std::remainder(out.grasp(world_->data()).preferred_yaw - M_PI / 2, M_PI), 0.0, 1e-9);
+}
+
+// The palm yaw `g` prefers, as the body axis its fingers close along: 0 (x) or 1 (y).
+int ClosingAxis(const HandMode& g, const mjData* d, int body) {
+  const double body_yaw = FloorYaw(d->xmat + 9 * body);
+  // The fingers close along the palm's y axis, a quarter turn from its yaw.
+  const double across_x = std::abs(std::remainder(g.preferred_yaw - M_PI / 2 - body_yaw, M_PI));
+  return across_x < M_PI / 4 ? 0 : 1;
+}
+
+TEST(CostOnCubesCrate, ACubeAgainstACratesWallIsGraspedAcrossTheFacesWithRoom) {
+  auto scene = Scene::Load("cubes_crate");
+  World world(*scene);
+  mjData* d = world.data();
+  const SceneObject& cube = *scene->FindObject("red_cube");
+  const SceneObject& crate = *scene->FindObject("crate");
+  const int inside = mj_name2id(scene->model(), mjOBJ_SITE, "crate_inside");
+  // The cube in the crate, 2.4 cm off its middle along `axis` of the crate (and the cube).
+  auto take_out_from = [&](int axis) {
+    mj_kinematics(scene->model(), d);
+    const mjtNum* at = d->site_xpos + 3 * inside;
+    const mjtNum* rot = d->xmat + 9 * crate.body_id;
+    mjtNum* q = d->qpos + cube.free_qpos_adr;
+    for (int i = 0; i < 3; ++i) q[i] = at[i] + 0.024 * rot[3 * i + axis];
+    for (int i = 0; i < 4; ++i) q[3 + i] = d->qpos[crate.free_qpos_adr + 3 + i];  // its yaw
+    mj_forward(scene->model(), d);
+    ParseResult parsed = ParseRewardProgram(R"(minimize_l2_distance_reward("palm", "red_cube")
+maximize_l2_distance_reward("red_cube", "crate", distance=0.25, primary_reward=True))",
+                                            NamesOf(*scene));
+    EXPECT_TRUE(parsed.ok()) << FormatProgramErrors(parsed.errors());
+    Cost cost = Cost::Compile(parsed.program(), *scene, d);
+    EXPECT_TRUE(cost.AddCarryShaping(*scene, d));
+    return cost.grasp(d);
+  };
+  // Between the cube and the near wall is 1 mm; an open finger's outside stands 2.4 cm beyond
+  // the cube's face. The fingers close along the other axis, whatever the way out.
+  const HandMode off_y = take_out_from(1);
+  ASSERT_TRUE(off_y.has_preferred_yaw);
+  EXPECT_EQ(ClosingAxis(off_y, d, cube.body_id), 0);
+  const HandMode off_x = take_out_from(0);
+  ASSERT_TRUE(off_x.has_preferred_yaw);
+  EXPECT_EQ(ClosingAxis(off_x, d, cube.body_id), 1);
 }
 
 TEST(CostOnKitchen, ACarriedObjectsTopDownHandleKeepsTheHandPointingDown) {

@@ -1,9 +1,11 @@
 #include "replan/control/cost.h"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "replan/sim/contacts.h"
+#include "replan/sim/frames.h"
 
 namespace replan {
 namespace {
@@ -121,6 +123,11 @@ namespace {
 
 // How far the fingertips reach below the palm site (m).
 constexpr double kFingertipBelowPalm = 0.015;
+// A finger's thickness across its pad, from the pad's face to the finger's outside (m).
+constexpr double kFingerThickness = 0.014;
+// The room beside the two pairs of a box's faces must differ by this much (m) for the grasp to
+// pick the roomier pair over the way the object goes.
+constexpr double kRoomDifference = 0.005;
 
 // An object this far (m) before a target part along its way in is through the opening.
 constexpr double kEntryThrough = 0.05;
@@ -161,6 +168,27 @@ int SupportBox(const Scene& scene, const mjData* d, const SceneObject& o, int ex
   }
   if (best < 0 || m->geom_type[best] != mjGEOM_BOX || d->geom_xmat[9 * best + 8] < 0.99) return -1;
   return best;
+}
+
+// The room (m) beside a box's faces across its body axis `axis` (0: x, 1: y): the lesser of the
+// gaps from either face to the nearest geom that is neither the box's nor the robot's, along the
+// axis at the box's centre and halfway down; infinity when nothing is there.
+double SideRoom(const Scene& scene, const mjData* d, const SceneObject& o, int axis) {
+  const mjModel* m = scene.model();
+  const mjtNum* c = d->xpos + 3 * o.body_id;
+  const mjtNum* rot = d->xmat + 9 * o.body_id;
+  const mjtByte scene_groups[mjNGROUP] = {1, 0, 1, 1, 1, 1};  // robot geoms are group 1
+  double room = std::numeric_limits<double>::infinity();
+  for (double down : {0.0, 0.5 * o.half_extents[2]}) {
+    const mjtNum from[3] = {c[0] - down * rot[2], c[1] - down * rot[5], c[2] - down * rot[8]};
+    for (double side : {-1.0, 1.0}) {
+      const mjtNum dir[3] = {side * rot[axis], side * rot[3 + axis], side * rot[6 + axis]};
+      int geom = -1;
+      const mjtNum distance = mj_ray(m, d, from, dir, scene_groups, 1, o.body_id, &geom);
+      if (distance >= 0) room = std::min(room, distance - o.half_extents[axis]);
+    }
+  }
+  return room;
 }
 
 // How far the point `t.a` is past the edge of the box `t.support_geom`'s top along the box's
@@ -342,6 +370,19 @@ HandMode Cost::grasp(const mjData* d) const {
     if (std::hypot(dx, dy) > 0.01) {
       g.has_preferred_yaw = true;
       g.preferred_yaw = std::atan2(dy, dx) + M_PI / 2;  // the fingers close along palm y
+    }
+    // Unless the fingers have no room there: the open fingers' outsides stand 5.4 cm from the
+    // middle, so a 6 cm cube needs 2.4 cm beside the faces they close on. T7's wrong cube sat
+    // 2.4 cm off the middle of its 11 cm crate; closing along that way, a finger came down on
+    // the crate's wall, the fingers never shut and the take-out timed out (seeds 4, 6).
+    const double need = scene_->robot().finger_open_m + kFingerThickness;
+    const double room_x = SideRoom(*scene_, d, o, 0), room_y = SideRoom(*scene_, d, o, 1);
+    const double short_x = need - o.half_extents[0] - room_x;  // > 0: too little room
+    const double short_y = need - o.half_extents[1] - room_y;
+    if (std::max(short_x, short_y) > 0 && std::abs(short_x - short_y) > kRoomDifference) {
+      g.has_preferred_yaw = true;
+      // Across x: the fingers close along body x, the palm's y; across y: along body y.
+      g.preferred_yaw = FloorYaw(d->xmat + 9 * o.body_id) + (short_x < short_y ? M_PI / 2 : 0);
     }
   }
   return g;
