@@ -374,7 +374,7 @@ HandMode Cost::grasp(const mjData* d) const {
     // Unless the fingers have no room there: the open fingers' outsides stand 5.4 cm from the
     // middle, so a 6 cm cube needs 2.4 cm beside the faces they close on. T7's wrong cube sat
     // 2.4 cm off the middle of its 11 cm crate; closing along that way, a finger came down on
-    // the crate's wall, the fingers never shut and the take-out timed out (seeds 4, 6).
+    // the crate's wall, the fingers never shut and the take-out timed out (seed 6).
     const double need = scene_->robot().finger_open_m + kFingerThickness;
     const double room_x = SideRoom(*scene_, d, o, 0), room_y = SideRoom(*scene_, d, o, 1);
     const double short_x = need - o.half_extents[0] - room_x;  // > 0: too little room
