@@ -99,6 +99,8 @@ class CarryStager {
 
   // Both fingers held the carried object at the last Update.
   bool holding() const { return holding_; }
+  // Neither holding nor closing at the last Update: the open hand is on its way to the object.
+  bool reaching() const { return !holding_ && !closing_; }
 
  private:
   Cost& cost_;
@@ -115,6 +117,20 @@ class CarryStager {
 void SetGrasp(World& world, PredictiveSampling& planner, const HandMode& grasp) {
   world.controller().SetGrasp(grasp);
   planner.servo().SetGrasp(grasp);
+}
+
+// The yaw a hand keeps once it holds the body it squared itself to. Following the body's faces
+// instead, the hand turned with it when it slipped, and then turned further (T2 seed 2: 0.8 rad
+// over 240 control steps, until the hand jammed across the cabinet's opening). With a preferred
+// yaw (the fingers closing along the way the object goes), the hand turns the held object to it:
+// fixed at the face it closed on, up to 45 degrees off, the 20 cm hand jammed in the opening
+// instead (T2 seed 0). Else it keeps the face it closed on. Modulo the hand's half turn, the
+// one nearest the palm's yaw now.
+double HeldYaw(World& world, const HandMode& hand) {
+  const mjData* d = world.data();
+  if (!hand.has_preferred_yaw) return world.controller().TopDownYaw(d, 0);
+  const double now = world.controller().CurrentAction(d)[3];
+  return hand.preferred_yaw + M_PI * std::round((now - hand.preferred_yaw) / M_PI);
 }
 
 }  // namespace
@@ -162,6 +178,7 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
   // The planner plans on the scene's model: the World's hidden mechanisms are not in it.
   PredictiveSampling planner(world.scene().model(), world.controller(), s.sampling);
   HandMode hand = cost.grasp(d);
+  const int reach_body = hand.descend_body;  // the floor is for the open hand only
   SetGrasp(world, planner, hand);
   planner.SetCost(&cost);
   world.ClearStatistics();
@@ -185,9 +202,8 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
       HandMode next = hand;
       next.gripper = stager.Update(world);
       next.has_fixed_yaw = hand.align_body >= 0 && stager.holding();
-      if (next.has_fixed_yaw) {
-        next.fixed_yaw = hand.has_fixed_yaw ? hand.fixed_yaw : world.controller().TopDownYaw(d, 0);
-      }
+      if (next.has_fixed_yaw && !hand.has_fixed_yaw) next.fixed_yaw = HeldYaw(world, hand);
+      next.descend_body = stager.reaching() ? reach_body : -1;
       if (!(next == hand)) {
         hand = next;
         SetGrasp(world, planner, hand);
