@@ -29,7 +29,7 @@ struct HandMode {
   bool has_preferred_yaw = false;
   double preferred_yaw = 0;
   // Top-down at this yaw (rad) instead of the action's or align_body's: a hand holding the body
-  // it aligns to keeps the yaw it closed on.
+  // it aligns to keeps a fixed yaw (see MotionController).
   bool has_fixed_yaw = false;
   double fixed_yaw = 0;
   // While the palm is off this body's origin by more than descend_within_y_m along its y axis
