@@ -402,7 +402,9 @@ HandMode Cost::grasp(const mjData* d) const {
     const CostTerm& reach = terms_[carry_.reach_term];
     g.descend_body = o.body_id;
     g.descend_height_m = reach.target;
-    g.descend_within_y_m = 0.7 * reach.far_m;
+    // Within 0.7 of the clearance (7 mm for a 6 cm cube), T7 seed 0's palm came down 9 mm off,
+    // a pad caught the cube's top edge and the cube was shoved over; 0.4 of it leaves 6 mm.
+    g.descend_within_y_m = reach.near_m;
     g.descend_within_x_m = kReachAlongFingers[0] + 0.005;
   }
   return g;
