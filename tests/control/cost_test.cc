@@ -174,28 +174,15 @@ TEST_F(CostOnCabinet, ThePalmComesToACubeFromAbove) {
   mjData* d = world_->data();
   mjtNum* palm = d->site_xpos + 3 * scene_->robot().palm_site;
   const mjtNum* cube = Pos("yellow_cube");
-  auto cost_with_palm_at = [&](double dx, double dz, double dy = 0) {
-    palm[0] = cube[0] + dx, palm[1] = cube[1] + dy, palm[2] = cube[2] + dz;
+  auto cost_with_palm_at = [&](double dx, double dz) {
+    palm[0] = cube[0] + dx, palm[1] = cube[1], palm[2] = cube[2] + dz;
     return place.UnweightedTermCost(d, reach);
   };
   // Level with the 6 cm cube and 8 cm beside it: its height under 3 + 1.5 + 1.5 cm above it.
   EXPECT_NEAR(cost_with_palm_at(0.08, 0), Smooth(0.06, 0.01), 1e-9);
   // High enough beside it, or right over it at any height: nothing.
   EXPECT_EQ(cost_with_palm_at(0.08, 0.07), 0);
-  EXPECT_EQ(cost_with_palm_at(0.003, 0), 0);
-  // The open fingers clear the faces they close on by 1 cm: 2.5 cm off across the closing axis
-  // (the palm's y) a finger would land on the cube; 2.5 cm off along the fingers' width (the
-  // palm's x) they still come down beside it, only not quite centred.
-  const mjtNum* rot = d->site_xmat + 9 * scene_->robot().palm_site;
-  EXPECT_NEAR(cost_with_palm_at(0.025 * rot[1], 0, 0.025 * rot[4]), Smooth(0.06, 0.01), 1e-9);
-  EXPECT_LT(cost_with_palm_at(0.025 * rot[0], 0, 0.025 * rot[3]), Smooth(0.06, 0.01));
-  EXPECT_EQ(cost_with_palm_at(0.01 * rot[0], 0, 0.01 * rot[3]), 0);
-  // The servo holds the open hand up too, over the same reach.
-  const HandMode hand = place.grasp(d);
-  EXPECT_EQ(hand.descend_body, scene_->FindObject("yellow_cube")->body_id);
-  EXPECT_NEAR(hand.descend_height_m, 0.06, 1e-9);
-  EXPECT_GT(hand.descend_within_y_m, 0.002);
-  EXPECT_LT(hand.descend_within_y_m, 0.01);
+  EXPECT_EQ(cost_with_palm_at(0.01, 0), 0);
   // A part reached along its frame (a block's end from the side) gets no such term.
   Cost remove = Compile(R"(minimize_l2_distance_reward("palm", "red_block_right_side")
 maximize_l2_distance_reward("red_block_right_side", "wooden_cabinet_right_handle", distance=0.45, primary_reward=True))");

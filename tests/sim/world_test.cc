@@ -197,35 +197,6 @@ TEST_F(CabinetWorld, APreferredYawPicksWhichOfTheBodysFacesThePalmSquaresTo) {
   EXPECT_NEAR(std::remainder(yaw - nearest, M_PI), 0.0, 0.05);
 }
 
-TEST_F(CabinetWorld, AnOpenHandComesDownOnABoxOnlyOverIt) {
-  World world(*scene_);
-  const SceneObject& cube = *scene_->FindObject("yellow_cube");
-  HandMode grasp;
-  grasp.descend_body = cube.body_id;
-  grasp.descend_height_m = 0.06;
-  grasp.descend_within_x_m = 0.02;
-  grasp.descend_within_y_m = 0.007;
-  world.controller().SetGrasp(grasp);
-  const mjtNum* c = world.data()->xpos + 3 * cube.body_id;
-  const mjtNum* palm = world.data()->site_xpos + 3 * scene_->robot().palm_site;
-  const mjtNum* rot = world.data()->site_xmat + 9 * scene_->robot().palm_site;
-  // Sent beside the cube, 3 cm off along the fingers' closing axis (the palm's y) and level
-  // with its middle, where an open finger would stand on the cube: the palm stays up.
-  Action a = world.controller().CurrentAction(world.data());
-  a[0] = c[0] + 0.03 * rot[1], a[1] = c[1] + 0.03 * rot[4], a[2] = c[2];
-  double lowest = palm[2];
-  for (int i = 0; i < 700; ++i) {
-    world.Step(a);
-    lowest = std::min(lowest, palm[2]);
-  }
-  EXPECT_GT(lowest, c[2] + 0.06 - 0.005);
-  // Sent to the cube's middle: it comes down over it.
-  a[0] = c[0], a[1] = c[1];
-  world.Step(a, 700);
-  EXPECT_LT(palm[2], c[2] + 0.02);
-  EXPECT_LT(std::hypot(palm[0] - c[0], palm[1] - c[1]), 0.007);
-}
-
 TEST_F(CabinetWorld, AFixedGripperOpeningOverridesTheActions) {
   World world(*scene_);
   const int finger = scene_->robot().finger_qpos_adr[0];
@@ -311,36 +282,26 @@ TEST_F(CabinetWorld, AShutHandSqueezesAtTheGrippersForceLimitWithoutSinkingIn) {
   EXPECT_GT(gap, 2 * cube.half_extents[1] - 0.002);
 }
 
-// Raises the hand clear of the counter and hangs the kettle from it by its bar, the fingers shut
-// under `grasp`. Returns the action that holds the hand there.
-Action HangTheKettleAtTheHand(World& world, HandMode grasp) {
-  const Scene& scene = world.scene();
+TEST(KitchenWorld, AKettleHeldByItsHandleDoesNotTurnInTheHand) {
+  std::unique_ptr<Scene> scene = Scene::Load("kitchen");
+  World world(*scene);
+  // Raise the hand clear of the counter, the kettle hanging from it by its bar.
   Action up = world.controller().CurrentAction(world.data());
   up[2] += 0.15;
   world.Step(up, 300);
-  const SceneObject& kettle = *scene.FindObject("blue_kettle");
+  const SceneObject& kettle = *scene->FindObject("blue_kettle");
   const int handle = mj_name2id(world.model(), mjOBJ_SITE, "blue_kettle_handle");
-  if (handle < 0) {
-    ADD_FAILURE() << "kitchen: no site blue_kettle_handle";
-    return up;
-  }
-  const mjtNum* palm = world.data()->site_xpos + 3 * scene.robot().palm_site;
+  ASSERT_GE(handle, 0);
+  const mjtNum* palm = world.data()->site_xpos + 3 * scene->robot().palm_site;
   const mjtNum* site = world.data()->site_xpos + 3 * handle;
   PutUnderPalm(world, kettle, palm);
   const mjtNum below[3] = {2 * palm[0] - site[0], 2 * palm[1] - site[1], 2 * palm[2] - site[2]};
   PutUnderPalm(world, kettle, below);  // now the handle is at the palm
-  grasp.gripper = 0;
-  world.controller().SetGrasp(grasp);
+  HandMode shut;
+  shut.gripper = 0;
+  world.controller().SetGrasp(shut);
   world.Step(up, 200);
-  EXPECT_TRUE(world.Holding(static_cast<int>(&kettle - scene.objects().data())));
-  return up;
-}
-
-TEST(KitchenWorld, AKettleHeldByItsHandleDoesNotTurnInTheHand) {
-  std::unique_ptr<Scene> scene = Scene::Load("kitchen");
-  World world(*scene);
-  const Action up = HangTheKettleAtTheHand(world, {});
-  const SceneObject& kettle = *scene->FindObject("blue_kettle");
+  ASSERT_TRUE(world.Holding(static_cast<int>(&kettle - scene->objects().data())));
   // 0.7 N m about the bar (the palm's x axis): what dragging the 0.7 kg kettle's base along
   // the counter asks, 19 cm below the bar.
   const mjtNum* rot = world.data()->site_xmat + 9 * scene->robot().palm_site;
@@ -349,30 +310,6 @@ TEST(KitchenWorld, AKettleHeldByItsHandleDoesNotTurnInTheHand) {
   world.Step(up, 300);
   const mjtNum* k = world.data()->xmat + 9 * kettle.body_id;
   EXPECT_LT(std::acos(std::clamp(k[8], -1.0, 1.0)), 0.1);  // its axis stays within 6 degrees
-}
-
-TEST(KitchenWorld, AFixedYawHoldsAgainstAHeldBodysTwist) {
-  // A hand that squares itself to a body's faces turns with that body once it holds it: a held
-  // object slipping in the fingers would turn the hand further, and so on. Holding, the hand
-  // keeps a fixed yaw instead.
-  std::unique_ptr<Scene> scene = Scene::Load("kitchen");
-  World world(*scene);
-  const SceneObject& kettle = *scene->FindObject("blue_kettle");
-  HandMode grasp;
-  grasp.has_fixed_yaw = true;
-  grasp.fixed_yaw = world.controller().CurrentAction(world.data())[3];
-  grasp.align_body = kettle.body_id;  // overridden by the fixed yaw
-  grasp.yaw_period = M_PI;
-  const Action up = HangTheKettleAtTheHand(world, grasp);
-  EXPECT_NEAR(world.controller().TopDownYaw(world.data(), 0), grasp.fixed_yaw, 1e-12);
-  mj_kinematics(world.model(), world.data());
-  const double start = world.controller().CurrentAction(world.data())[3];
-  // Half a newton metre about the vertical for 1.8 s, as a slipping, swinging load might.
-  world.data()->xfrc_applied[6 * kettle.body_id + 5] = 0.5;
-  world.Step(up, 900);
-  mj_kinematics(world.model(), world.data());
-  const double yaw = world.controller().CurrentAction(world.data())[3];
-  EXPECT_LT(std::abs(std::remainder(yaw - start, 2 * M_PI)), 0.05);
 }
 
 TEST_F(CabinetWorld, HooksRunAfterEveryStep) {

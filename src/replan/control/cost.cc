@@ -6,7 +6,6 @@
 
 #include "replan/sim/contacts.h"
 #include "replan/sim/frames.h"
-#include "replan/sim/robot.h"
 
 namespace replan {
 namespace {
@@ -124,9 +123,6 @@ namespace {
 
 // How far the fingertips reach below the palm site (m).
 constexpr double kFingertipBelowPalm = 0.015;
-// Along the fingers' width a palm this far off a box it reaches from above (m) still brings them
-// down beside its faces: fully from the first, not at all from the second.
-constexpr double kReachAlongFingers[2] = {0.015, 0.04};
 // A finger's thickness across its pad, from the pad's face to the finger's outside (m).
 constexpr double kFingerThickness = 0.014;
 // The room beside the two pairs of a box's faces must differ by this much (m) for the grasp to
@@ -181,13 +177,14 @@ double SideRoom(const Scene& scene, const mjData* d, const SceneObject& o, int a
   const mjModel* m = scene.model();
   const mjtNum* c = d->xpos + 3 * o.body_id;
   const mjtNum* rot = d->xmat + 9 * o.body_id;
+  const mjtByte scene_groups[mjNGROUP] = {1, 0, 1, 1, 1, 1};  // robot geoms are group 1
   double room = std::numeric_limits<double>::infinity();
   for (double down : {0.0, 0.5 * o.half_extents[2]}) {
     const mjtNum from[3] = {c[0] - down * rot[2], c[1] - down * rot[5], c[2] - down * rot[8]};
     for (double side : {-1.0, 1.0}) {
       const mjtNum dir[3] = {side * rot[axis], side * rot[3 + axis], side * rot[6 + axis]};
       int geom = -1;
-      const mjtNum distance = mj_ray(m, d, from, dir, kSceneGeomGroups, 1, o.body_id, &geom);
+      const mjtNum distance = mj_ray(m, d, from, dir, scene_groups, 1, o.body_id, &geom);
       if (distance >= 0) room = std::min(room, distance - o.half_extents[axis]);
     }
   }
@@ -251,15 +248,8 @@ bool Cost::AddCarryShaping(const Scene& scene, const mjData* start, double clear
     reach.b = is_palm(palm.a) ? palm.b : palm.a;
     // The fingertips reach 1.5 cm below the palm: they clear the top by 1.5 cm more.
     reach.target = object.half_extents[2] + kFingertipBelowPalm + 0.015;
-    // Across the fingers' closing axis the open fingers clear the faces by only the opening
-    // less the half size (1 cm for a 6 cm cube): the hand comes down when it is that near.
-    // Allowed down from 4 cm off, a finger landed on the edge of T7's cube in its crate (seed
-    // 4), tipped it against the wall and the fingers never shut.
-    const int fits = FitsBetweenFingers(scene, object);
-    const double half =
-        std::max(fits & 1 ? object.half_extents[0] : 0.0, fits & 2 ? object.half_extents[1] : 0.0);
-    reach.far_m = scene.robot().finger_open_m - half;
-    reach.near_m = 0.4 * reach.far_m;
+    reach.near_m = 0.015;
+    reach.far_m = 0.04;
     carry_.reach_term = AddTerm(reach);
   }
   // A copy: AddTerm below grows terms_ and would leave a reference dangling.
@@ -395,18 +385,6 @@ HandMode Cost::grasp(const mjData* d) const {
       g.preferred_yaw = FloorYaw(d->xmat + 9 * o.body_id) + (short_x < short_y ? M_PI / 2 : 0);
     }
   }
-  if (carry_.reach_term >= 0) {
-    // The servo keeps the open hand up until it is over the box, nearer than the reach term
-    // fades: a cost alone let the planner cut the corner (T7 seed 4: even weighted 4 times, the
-    // palm came down 2.8 cm off along the closing axis and a finger landed on the cube).
-    const CostTerm& reach = terms_[carry_.reach_term];
-    g.descend_body = o.body_id;
-    g.descend_height_m = reach.target;
-    // Within 0.7 of the clearance (7 mm for a 6 cm cube), T7 seed 0's palm came down 9 mm off,
-    // a pad caught the cube's top edge and the cube was shoved over; 0.4 of it leaves 6 mm.
-    g.descend_within_y_m = reach.near_m;
-    g.descend_within_x_m = kReachAlongFingers[0] + 0.005;
-  }
   return g;
 }
 
@@ -439,16 +417,9 @@ double Cost::UnweightedTermCost(const mjData* d, int index) const {
     return SmoothL2(r, 1, t.smoothing);
   }
   if (t.shaping == Shaping::kReachFromAbove) {
-    // The palm's height under `target` above the object, while it is horizontally away from it:
-    // across the fingers' closing axis (the palm's y) by more than near_m..far_m, or along the
-    // fingers' width (the palm's x) by more than kReachAlongFingers.
+    // The palm's height under `target` above the object, while it is horizontally away from it.
     const mjtNum *pa = PointPosition(d, t.a), *pb = PointPosition(d, t.b);
-    const mjtNum* rot = d->site_xmat + 9 * scene_->robot().palm_site;
-    const double dx = pa[0] - pb[0], dy = pa[1] - pb[1];
-    const double off_x = std::abs(dx * rot[0] + dy * rot[3]);  // along the palm's x axis
-    const double off_y = std::abs(dx * rot[1] + dy * rot[4]);  // along its y axis
-    const double away = 1 - Fade(off_y, t.near_m, t.far_m) *
-                                Fade(off_x, kReachAlongFingers[0], kReachAlongFingers[1]);
+    const double away = 1 - Fade(std::hypot(pa[0] - pb[0], pa[1] - pb[1]), t.near_m, t.far_m);
     r[0] = away * std::max(0.0, pb[2] + t.target - pa[2]);
     return SmoothL2(r, 1, t.smoothing);
   }

@@ -4,8 +4,6 @@
 #include <cmath>
 #include <limits>
 
-#include "replan/sim/robot.h"
-
 namespace replan {
 namespace {
 
@@ -62,7 +60,6 @@ class CarryStager {
     const double palm_distance = mju_dist3(palm_a, palm_b);
     const int touching = world.FingersTouching(c.object);
     const bool holding = touching == 2;
-    holding_ = holding;
     terms[c.carry_term].weight = holding ? base_weights_[c.carry_term] : 0;
     if (c.clearance_term >= 0) terms[c.clearance_term].weight = holding ? 1.0 : 0;
     if (c.lift_term >= 0) terms[c.lift_term].weight = holding ? settings_.carry_lift_weight : 0;
@@ -99,17 +96,11 @@ class CarryStager {
     return closing_ ? grip_ : 1;
   }
 
-  // Both fingers held the carried object at the last Update.
-  bool holding() const { return holding_; }
-  // Neither holding nor closing at the last Update: the open hand is on its way to the object.
-  bool reaching() const { return !holding_ && !closing_; }
-
  private:
   Cost& cost_;
   const MotionSettings& settings_;
   bool active_;
   bool closing_ = false;
-  bool holding_ = false;
   bool close_on_touch_ = false;
   double grip_ = 0;  // the opening commanded while closing
   std::vector<double> base_weights_;
@@ -119,20 +110,6 @@ class CarryStager {
 void SetGrasp(World& world, PredictiveSampling& planner, const HandMode& grasp) {
   world.controller().SetGrasp(grasp);
   planner.servo().SetGrasp(grasp);
-}
-
-// The yaw a hand keeps once it holds the body it squared itself to. Following the body's faces
-// instead, the hand turned with it when it slipped, and then turned further (T2 seed 2: 0.8 rad
-// over 240 control steps, until the hand jammed across the cabinet's opening). With a preferred
-// yaw (the fingers closing along the way the object goes), the hand turns the held object to it:
-// fixed at the face it closed on, up to 45 degrees off, the 20 cm hand jammed in the opening
-// instead (T2 seed 0). Else it keeps the face it closed on. Modulo the hand's half turn, the
-// one nearest the palm's yaw now.
-double HeldYaw(World& world, const HandMode& hand) {
-  const mjData* d = world.data();
-  if (!hand.has_preferred_yaw) return world.controller().TopDownYaw(d, 0);
-  const double now = world.controller().CurrentAction(d)[3];
-  return hand.preferred_yaw + M_PI * std::round((now - hand.preferred_yaw) / M_PI);
 }
 
 }  // namespace
@@ -180,7 +157,6 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
   // The planner plans on the scene's model: the World's hidden mechanisms are not in it.
   PredictiveSampling planner(world.scene().model(), world.controller(), s.sampling);
   HandMode hand = cost.grasp(d);
-  const int reach_body = hand.descend_body;  // the floor is for the open hand only
   SetGrasp(world, planner, hand);
   planner.SetCost(&cost);
   world.ClearStatistics();
@@ -201,13 +177,9 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
     const auto attempt_wall = Clock::now();
     const double attempt_sim = d->time;
     for (int step = 0; step < max_steps; ++step) {
-      HandMode next = hand;
-      next.gripper = stager.Update(world);
-      next.has_fixed_yaw = hand.align_body >= 0 && stager.holding();
-      if (next.has_fixed_yaw && !hand.has_fixed_yaw) next.fixed_yaw = HeldYaw(world, hand);
-      next.descend_body = stager.reaching() ? reach_body : -1;
-      if (!(next == hand)) {
-        hand = next;
+      const double gripper = stager.Update(world);
+      if (gripper != hand.gripper) {
+        hand.gripper = gripper;
         SetGrasp(world, planner, hand);
       }
       planner.Optimize(d);
@@ -312,12 +284,13 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
   // outside the 5 cm of its target that the task asks for).
   const std::array<double, 3> here = {palm[0], palm[1], palm[2]};
   std::vector<std::array<double, 3>> waypoints = {here, back};
-  const size_t legs_as_held = waypoints.size();  // then the hand points down
+  const size_t legs_as_held = waypoints.size();               // then the hand points down
+  const mjtByte scene_groups[mjNGROUP] = {1, 0, 1, 1, 1, 1};  // robot geoms are group 1
   const mjtNum up[3] = {0, 0, 1};
   int hit = -1;
   const double room = s.retract_clear_height_m - back[2];
   if (room > 0) {
-    const mjtNum distance = mj_ray(m, d, back.data(), up, kSceneGeomGroups, 1, -1, &hit);
+    const mjtNum distance = mj_ray(m, d, back.data(), up, scene_groups, 1, -1, &hit);
     if (distance < 0 || distance > room + 0.05) {
       // Up, across at that height, then down onto the pose: going down and across at once
       // swept the hand through a swung-open door's top edge and pushed the door half shut.

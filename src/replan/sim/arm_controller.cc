@@ -119,36 +119,14 @@ Action ArmController::CurrentAction(const mjData* d) const {
   return {p[0], p[1], p[2], yaw, opening};
 }
 
-double ArmController::TopDownYaw(const mjData* d, double action_yaw) const {
-  if (grasp_.has_fixed_yaw) return grasp_.fixed_yaw;
-  if (grasp_.align_body < 0) return action_yaw;
-  // The body's face direction nearest to the preferred yaw, or to the palm's current one.
-  const double face = FloorYaw(d->xmat + 9 * grasp_.align_body) + grasp_.yaw_offset;
-  const double ref = grasp_.has_preferred_yaw ? grasp_.preferred_yaw
-                                              : FloorYaw(d->site_xmat + 9 * robot_.palm_site);
-  return face + grasp_.yaw_period * std::round((ref - face) / grasp_.yaw_period);
-}
-
 void ArmController::Compute(const mjModel* m, mjData* d, const Action& action,
                             ArmControllerWorkspace& ws) const {
   const ArmControllerSettings& s = settings_;
   const int palm = robot_.palm_site;
 
   // Position error -> linear velocity.
-  const mjtNum* p = d->site_xpos + 3 * palm;
-  mjtNum target[3] = {action[0], action[1], action[2]};
-  if (grasp_.descend_body >= 0) {
-    const mjtNum* b = d->xpos + 3 * grasp_.descend_body;
-    const mjtNum* rot = d->site_xmat + 9 * palm;
-    const double dx = p[0] - b[0], dy = p[1] - b[1];
-    const double off_x = std::abs(dx * rot[0] + dy * rot[3]);  // along the palm's x axis
-    const double off_y = std::abs(dx * rot[1] + dy * rot[4]);  // along its y axis
-    if (off_x > grasp_.descend_within_x_m || off_y > grasp_.descend_within_y_m) {
-      target[2] = std::max(target[2], b[2] + grasp_.descend_height_m);
-    }
-  }
   mjtNum twist[6];
-  for (int i = 0; i < 3; ++i) twist[i] = target[i] - p[i];
+  for (int i = 0; i < 3; ++i) twist[i] = action[i] - d->site_xpos[3 * palm + i];
   ClipNorm(twist, 3, s.position_error_clip_m);
   mju_scl3(twist, twist, s.position_gain);
   ClipNorm(twist, 3, s.max_linear_speed);
@@ -160,7 +138,14 @@ void ArmController::Compute(const mjModel* m, mjData* d, const Action& action,
   if (grasp_.frame_site >= 0) {
     Axes(d->site_xmat + 9 * grasp_.frame_site, xd, yd, zd);
   } else {
-    const double yaw = TopDownYaw(d, action[3]);
+    double yaw = action[3];
+    if (grasp_.align_body >= 0) {
+      // The body's face direction nearest to the preferred yaw, or to the palm's current one.
+      const mjtNum* bm = d->xmat + 9 * grasp_.align_body;
+      const double face = FloorYaw(bm) + grasp_.yaw_offset;
+      const double ref = grasp_.has_preferred_yaw ? grasp_.preferred_yaw : std::atan2(x[1], x[0]);
+      yaw = face + grasp_.yaw_period * std::round((ref - face) / grasp_.yaw_period);
+    }
     const double c = std::cos(yaw), sn = std::sin(yaw);
     xd[0] = c, xd[1] = sn, xd[2] = 0;
     yd[0] = sn, yd[1] = -c, yd[2] = 0;
