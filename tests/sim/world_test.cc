@@ -282,26 +282,36 @@ TEST_F(CabinetWorld, AShutHandSqueezesAtTheGrippersForceLimitWithoutSinkingIn) {
   EXPECT_GT(gap, 2 * cube.half_extents[1] - 0.002);
 }
 
-TEST(KitchenWorld, AKettleHeldByItsHandleDoesNotTurnInTheHand) {
-  std::unique_ptr<Scene> scene = Scene::Load("kitchen");
-  World world(*scene);
-  // Raise the hand clear of the counter, the kettle hanging from it by its bar.
+// Raises the hand clear of the counter and hangs the kettle from it by its bar, the fingers shut
+// under `grasp`. Returns the action that holds the hand there.
+Action HangTheKettleAtTheHand(World& world, HandMode grasp) {
+  const Scene& scene = world.scene();
   Action up = world.controller().CurrentAction(world.data());
   up[2] += 0.15;
   world.Step(up, 300);
-  const SceneObject& kettle = *scene->FindObject("blue_kettle");
+  const SceneObject& kettle = *scene.FindObject("blue_kettle");
   const int handle = mj_name2id(world.model(), mjOBJ_SITE, "blue_kettle_handle");
-  ASSERT_GE(handle, 0);
-  const mjtNum* palm = world.data()->site_xpos + 3 * scene->robot().palm_site;
+  if (handle < 0) {
+    ADD_FAILURE() << "kitchen: no site blue_kettle_handle";
+    return up;
+  }
+  const mjtNum* palm = world.data()->site_xpos + 3 * scene.robot().palm_site;
   const mjtNum* site = world.data()->site_xpos + 3 * handle;
   PutUnderPalm(world, kettle, palm);
   const mjtNum below[3] = {2 * palm[0] - site[0], 2 * palm[1] - site[1], 2 * palm[2] - site[2]};
   PutUnderPalm(world, kettle, below);  // now the handle is at the palm
-  HandMode shut;
-  shut.gripper = 0;
-  world.controller().SetGrasp(shut);
+  grasp.gripper = 0;
+  world.controller().SetGrasp(grasp);
   world.Step(up, 200);
-  ASSERT_TRUE(world.Holding(static_cast<int>(&kettle - scene->objects().data())));
+  EXPECT_TRUE(world.Holding(static_cast<int>(&kettle - scene.objects().data())));
+  return up;
+}
+
+TEST(KitchenWorld, AKettleHeldByItsHandleDoesNotTurnInTheHand) {
+  std::unique_ptr<Scene> scene = Scene::Load("kitchen");
+  World world(*scene);
+  const Action up = HangTheKettleAtTheHand(world, {});
+  const SceneObject& kettle = *scene->FindObject("blue_kettle");
   // 0.7 N m about the bar (the palm's x axis): what dragging the 0.7 kg kettle's base along
   // the counter asks, 19 cm below the bar.
   const mjtNum* rot = world.data()->site_xmat + 9 * scene->robot().palm_site;
@@ -310,6 +320,30 @@ TEST(KitchenWorld, AKettleHeldByItsHandleDoesNotTurnInTheHand) {
   world.Step(up, 300);
   const mjtNum* k = world.data()->xmat + 9 * kettle.body_id;
   EXPECT_LT(std::acos(std::clamp(k[8], -1.0, 1.0)), 0.1);  // its axis stays within 6 degrees
+}
+
+TEST(KitchenWorld, AHandHoldingTheBodyItAlignsToKeepsTheYawItClosedOn) {
+  // A hand that squares itself to a body's faces turns with that body once it holds it: a held
+  // object slipping in the fingers would turn the hand further, and so on. Holding, the hand
+  // keeps a fixed yaw instead.
+  std::unique_ptr<Scene> scene = Scene::Load("kitchen");
+  World world(*scene);
+  const SceneObject& kettle = *scene->FindObject("blue_kettle");
+  HandMode grasp;
+  grasp.has_fixed_yaw = true;
+  grasp.fixed_yaw = world.controller().CurrentAction(world.data())[3];
+  grasp.align_body = kettle.body_id;  // overridden by the fixed yaw
+  grasp.yaw_period = M_PI;
+  const Action up = HangTheKettleAtTheHand(world, grasp);
+  EXPECT_NEAR(world.controller().TopDownYaw(world.data(), 0), grasp.fixed_yaw, 1e-12);
+  mj_kinematics(world.model(), world.data());
+  const double start = world.controller().CurrentAction(world.data())[3];
+  // Half a newton metre about the vertical for 1.8 s, as a slipping, swinging load might.
+  world.data()->xfrc_applied[6 * kettle.body_id + 5] = 0.5;
+  world.Step(up, 900);
+  mj_kinematics(world.model(), world.data());
+  const double yaw = world.controller().CurrentAction(world.data())[3];
+  EXPECT_LT(std::abs(std::remainder(yaw - start, 2 * M_PI)), 0.05);
 }
 
 TEST_F(CabinetWorld, HooksRunAfterEveryStep) {

@@ -60,6 +60,7 @@ class CarryStager {
     const double palm_distance = mju_dist3(palm_a, palm_b);
     const int touching = world.FingersTouching(c.object);
     const bool holding = touching == 2;
+    holding_ = holding;
     terms[c.carry_term].weight = holding ? base_weights_[c.carry_term] : 0;
     if (c.clearance_term >= 0) terms[c.clearance_term].weight = holding ? 1.0 : 0;
     if (c.lift_term >= 0) terms[c.lift_term].weight = holding ? settings_.carry_lift_weight : 0;
@@ -96,11 +97,15 @@ class CarryStager {
     return closing_ ? grip_ : 1;
   }
 
+  // Both fingers held the carried object at the last Update.
+  bool holding() const { return holding_; }
+
  private:
   Cost& cost_;
   const MotionSettings& settings_;
   bool active_;
   bool closing_ = false;
+  bool holding_ = false;
   bool close_on_touch_ = false;
   double grip_ = 0;  // the opening commanded while closing
   std::vector<double> base_weights_;
@@ -177,9 +182,14 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
     const auto attempt_wall = Clock::now();
     const double attempt_sim = d->time;
     for (int step = 0; step < max_steps; ++step) {
-      const double gripper = stager.Update(world);
-      if (gripper != hand.gripper) {
-        hand.gripper = gripper;
+      HandMode next = hand;
+      next.gripper = stager.Update(world);
+      next.has_fixed_yaw = hand.align_body >= 0 && stager.holding();
+      if (next.has_fixed_yaw) {
+        next.fixed_yaw = hand.has_fixed_yaw ? hand.fixed_yaw : world.controller().TopDownYaw(d, 0);
+      }
+      if (!(next == hand)) {
+        hand = next;
         SetGrasp(world, planner, hand);
       }
       planner.Optimize(d);

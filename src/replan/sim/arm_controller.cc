@@ -119,6 +119,16 @@ Action ArmController::CurrentAction(const mjData* d) const {
   return {p[0], p[1], p[2], yaw, opening};
 }
 
+double ArmController::TopDownYaw(const mjData* d, double action_yaw) const {
+  if (grasp_.has_fixed_yaw) return grasp_.fixed_yaw;
+  if (grasp_.align_body < 0) return action_yaw;
+  // The body's face direction nearest to the preferred yaw, or to the palm's current one.
+  const double face = FloorYaw(d->xmat + 9 * grasp_.align_body) + grasp_.yaw_offset;
+  const double ref = grasp_.has_preferred_yaw ? grasp_.preferred_yaw
+                                              : FloorYaw(d->site_xmat + 9 * robot_.palm_site);
+  return face + grasp_.yaw_period * std::round((ref - face) / grasp_.yaw_period);
+}
+
 void ArmController::Compute(const mjModel* m, mjData* d, const Action& action,
                             ArmControllerWorkspace& ws) const {
   const ArmControllerSettings& s = settings_;
@@ -138,14 +148,7 @@ void ArmController::Compute(const mjModel* m, mjData* d, const Action& action,
   if (grasp_.frame_site >= 0) {
     Axes(d->site_xmat + 9 * grasp_.frame_site, xd, yd, zd);
   } else {
-    double yaw = action[3];
-    if (grasp_.align_body >= 0) {
-      // The body's face direction nearest to the preferred yaw, or to the palm's current one.
-      const mjtNum* bm = d->xmat + 9 * grasp_.align_body;
-      const double face = FloorYaw(bm) + grasp_.yaw_offset;
-      const double ref = grasp_.has_preferred_yaw ? grasp_.preferred_yaw : std::atan2(x[1], x[0]);
-      yaw = face + grasp_.yaw_period * std::round((ref - face) / grasp_.yaw_period);
-    }
+    const double yaw = TopDownYaw(d, action[3]);
     const double c = std::cos(yaw), sn = std::sin(yaw);
     xd[0] = c, xd[1] = sn, xd[2] = 0;
     yd[0] = sn, yd[1] = -c, yd[2] = 0;

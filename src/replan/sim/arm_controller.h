@@ -61,6 +61,10 @@ class ArmController : public Servo {
   void SetGrasp(const HandMode& grasp) override { grasp_ = grasp; }
   HandMode grasp() const override { return grasp_; }
 
+  // The yaw a top-down hand turns to under the current grasp at the state `d`: the fixed yaw,
+  // the aligned body's face nearest to the preferred or the palm's yaw, or else `action_yaw`.
+  double TopDownYaw(const mjData* d, double action_yaw) const;
+
   // Writes arm torques and the gripper command into d->ctrl. Needs mj_step1-level data.
   void Compute(const mjModel* m, mjData* d, const Action& action, ArmControllerWorkspace& ws) const;
 
