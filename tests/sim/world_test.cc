@@ -322,7 +322,7 @@ TEST(KitchenWorld, AKettleHeldByItsHandleDoesNotTurnInTheHand) {
   EXPECT_LT(std::acos(std::clamp(k[8], -1.0, 1.0)), 0.1);  // its axis stays within 6 degrees
 }
 
-TEST(KitchenWorld, AHandHoldingTheBodyItAlignsToKeepsTheYawItClosedOn) {
+TEST(KitchenWorld, AFixedYawHoldsAgainstAHeldBodysTwist) {
   // A hand that squares itself to a body's faces turns with that body once it holds it: a held
   // object slipping in the fingers would turn the hand further, and so on. Holding, the hand
   // keeps a fixed yaw instead.

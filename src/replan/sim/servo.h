@@ -29,7 +29,7 @@ struct HandMode {
   bool has_preferred_yaw = false;
   double preferred_yaw = 0;
   // Top-down at this yaw (rad) instead of the action's or align_body's: a hand holding the body
-  // it aligns to keeps the yaw it closed on.
+  // it aligns to keeps a fixed yaw (see MotionController).
   bool has_fixed_yaw = false;
   double fixed_yaw = 0;
   // A fixed gripper opening, 0 (closed) .. 1 (open), instead of the action's; -1: the action's.
