@@ -6,6 +6,7 @@
 
 #include "replan/sim/contacts.h"
 #include "replan/sim/frames.h"
+#include "replan/sim/robot.h"
 
 namespace replan {
 namespace {
@@ -177,14 +178,13 @@ double SideRoom(const Scene& scene, const mjData* d, const SceneObject& o, int a
   const mjModel* m = scene.model();
   const mjtNum* c = d->xpos + 3 * o.body_id;
   const mjtNum* rot = d->xmat + 9 * o.body_id;
-  const mjtByte scene_groups[mjNGROUP] = {1, 0, 1, 1, 1, 1};  // robot geoms are group 1
   double room = std::numeric_limits<double>::infinity();
   for (double down : {0.0, 0.5 * o.half_extents[2]}) {
     const mjtNum from[3] = {c[0] - down * rot[2], c[1] - down * rot[5], c[2] - down * rot[8]};
     for (double side : {-1.0, 1.0}) {
       const mjtNum dir[3] = {side * rot[axis], side * rot[3 + axis], side * rot[6 + axis]};
       int geom = -1;
-      const mjtNum distance = mj_ray(m, d, from, dir, scene_groups, 1, o.body_id, &geom);
+      const mjtNum distance = mj_ray(m, d, from, dir, kSceneGeomGroups, 1, o.body_id, &geom);
       if (distance >= 0) room = std::min(room, distance - o.half_extents[axis]);
     }
   }

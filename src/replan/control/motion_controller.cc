@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "replan/sim/robot.h"
+
 namespace replan {
 namespace {
 
@@ -294,13 +296,12 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
   // outside the 5 cm of its target that the task asks for).
   const std::array<double, 3> here = {palm[0], palm[1], palm[2]};
   std::vector<std::array<double, 3>> waypoints = {here, back};
-  const size_t legs_as_held = waypoints.size();               // then the hand points down
-  const mjtByte scene_groups[mjNGROUP] = {1, 0, 1, 1, 1, 1};  // robot geoms are group 1
+  const size_t legs_as_held = waypoints.size();  // then the hand points down
   const mjtNum up[3] = {0, 0, 1};
   int hit = -1;
   const double room = s.retract_clear_height_m - back[2];
   if (room > 0) {
-    const mjtNum distance = mj_ray(m, d, back.data(), up, scene_groups, 1, -1, &hit);
+    const mjtNum distance = mj_ray(m, d, back.data(), up, kSceneGeomGroups, 1, -1, &hit);
     if (distance < 0 || distance > room + 0.05) {
       // Up, across at that height, then down onto the pose: going down and across at once
       // swept the hand through a swung-open door's top edge and pushed the door half shut.

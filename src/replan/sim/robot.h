@@ -10,6 +10,10 @@ namespace replan {
 
 inline constexpr int kArmDof = 7;
 
+// mj_ray's geom-group filter that sees the scene but not the robot: the robot's geoms are in
+// group 1 (robot/panda.xml's default class).
+inline constexpr mjtByte kSceneGeomGroups[mjNGROUP] = {1, 0, 1, 1, 1, 1};
+
 struct Robot {
   std::array<int, kArmDof> joint_id{};      // joint1..joint7
   std::array<int, kArmDof> qpos_adr{};
