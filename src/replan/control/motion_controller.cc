@@ -119,6 +119,20 @@ void SetGrasp(World& world, PredictiveSampling& planner, const HandMode& grasp) 
   planner.servo().SetGrasp(grasp);
 }
 
+// The yaw a hand keeps once it holds the body it squared itself to. Following the body's faces
+// instead, the hand turned with it when it slipped, and then turned further (T2 seed 2: 0.8 rad
+// over 240 control steps, until the hand jammed across the cabinet's opening). With a preferred
+// yaw (the fingers closing along the way the object goes), the hand turns the held object to it:
+// fixed at the face it closed on, up to 45 degrees off, the 20 cm hand jammed in the opening
+// instead (T2 seed 0). Else it keeps the face it closed on. Modulo the hand's half turn, the
+// one nearest the palm's yaw now.
+double HeldYaw(World& world, const HandMode& hand) {
+  const mjData* d = world.data();
+  if (!hand.has_preferred_yaw) return world.controller().TopDownYaw(d, 0);
+  const double now = world.controller().CurrentAction(d)[3];
+  return hand.preferred_yaw + M_PI * std::round((now - hand.preferred_yaw) / M_PI);
+}
+
 }  // namespace
 
 const char* MotionReasonName(MotionReason reason) {
@@ -187,9 +201,7 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
       HandMode next = hand;
       next.gripper = stager.Update(world);
       next.has_fixed_yaw = hand.align_body >= 0 && stager.holding();
-      if (next.has_fixed_yaw) {
-        next.fixed_yaw = hand.has_fixed_yaw ? hand.fixed_yaw : world.controller().TopDownYaw(d, 0);
-      }
+      if (next.has_fixed_yaw && !hand.has_fixed_yaw) next.fixed_yaw = HeldYaw(world, hand);
       if (!(next == hand)) {
         hand = next;
         SetGrasp(world, planner, hand);
