@@ -183,6 +183,9 @@ TEST_F(CostOnCabinet, ThePalmComesToACubeFromAbove) {
   // High enough beside it, or right over it at any height: nothing.
   EXPECT_EQ(cost_with_palm_at(0.08, 0.07), 0);
   EXPECT_EQ(cost_with_palm_at(0.01, 0), 0);
+  // On open ground the servo lets the hand come down anywhere: the cost alone shapes it.
+  EXPECT_FALSE(place.carry().walled);
+  EXPECT_EQ(place.grasp(d).descend_body, -1);
   // A part reached along its frame (a block's end from the side) gets no such term.
   Cost remove = Compile(R"(minimize_l2_distance_reward("palm", "red_block_right_side")
 maximize_l2_distance_reward("red_block_right_side", "wooden_cabinet_right_handle", distance=0.45, primary_reward=True))");
@@ -250,6 +253,58 @@ maximize_l2_distance_reward("red_cube", "crate", distance=0.25, primary_reward=T
   const HandMode off_x = take_out_from(0);
   ASSERT_TRUE(off_x.has_preferred_yaw);
   EXPECT_EQ(ClosingAxis(off_x, d, cube.body_id), 1);
+}
+
+TEST(CostOnCubesCrate, TheOpenHandComesDownOnACubeInTheCrateOnlyOverIt) {
+  auto scene = Scene::Load("cubes_crate");
+  World world(*scene);
+  mjData* d = world.data();
+  const SceneObject& cube = *scene->FindObject("red_cube");
+  const SceneObject& crate = *scene->FindObject("crate");
+  const int inside = mj_name2id(scene->model(), mjOBJ_SITE, "crate_inside");
+  auto take_out = [&]() {
+    ParseResult parsed = ParseRewardProgram(R"(minimize_l2_distance_reward("palm", "red_cube")
+maximize_l2_distance_reward("red_cube", "crate", distance=0.25, primary_reward=True))",
+                                            NamesOf(*scene));
+    EXPECT_TRUE(parsed.ok()) << FormatProgramErrors(parsed.errors());
+    Cost cost = Cost::Compile(parsed.program(), *scene, d);
+    EXPECT_TRUE(cost.AddCarryShaping(*scene, d));
+    return cost;
+  };
+  // Where the cube starts, out of the crate: no walls, no floor under the hand.
+  mj_forward(scene->model(), d);
+  EXPECT_FALSE(take_out().carry().walled);
+  // In the middle of the crate.
+  const mjtNum* at = d->site_xpos + 3 * inside;
+  mjtNum* q = d->qpos + cube.free_qpos_adr;
+  for (int i = 0; i < 3; ++i) q[i] = at[i];
+  for (int i = 0; i < 4; ++i) q[3 + i] = d->qpos[crate.free_qpos_adr + 3 + i];
+  mj_forward(scene->model(), d);
+  const Cost cost = take_out();
+  ASSERT_TRUE(cost.carry().walled);
+  const HandMode hand = cost.grasp(d);
+  EXPECT_EQ(hand.descend_body, cube.body_id);
+  EXPECT_NEAR(hand.descend_height_m, 0.06, 1e-9);  // half its 6 cm, fingertips 1.5, 1.5 clear
+  EXPECT_GT(hand.descend_within_y_m, 0.002);       // the fingers clear its faces by 1 cm
+  EXPECT_LT(hand.descend_within_y_m, 0.01);
+  // The reach term is measured along the palm's axes there: 2.5 cm off across the closing axis
+  // (the palm's y) a finger would land on the cube, and that costs the full deficit; 2.5 cm off
+  // along the fingers' width (the palm's x) they still come down beside it, for less.
+  const int reach = cost.carry().reach_term;
+  ASSERT_GE(reach, 0);
+  mjtNum* palm = d->site_xpos + 3 * scene->robot().palm_site;
+  const mjtNum* rot = d->site_xmat + 9 * scene->robot().palm_site;
+  const mjtNum* c = d->xpos + 3 * cube.body_id;
+  auto cost_with_palm_off = [&](double along_x, double along_y) {
+    for (int i = 0; i < 2; ++i) palm[i] = c[i] + along_x * rot[3 * i] + along_y * rot[3 * i + 1];
+    palm[2] = c[2];
+    return cost.UnweightedTermCost(d, reach);
+  };
+  const double full = cost_with_palm_off(0.08, 0);
+  EXPECT_GT(full, 0);
+  EXPECT_NEAR(cost_with_palm_off(0, 0.025), full, 1e-9);
+  EXPECT_LT(cost_with_palm_off(0.025, 0), full);
+  EXPECT_EQ(cost_with_palm_off(0.01, 0.003), 0);
 }
 
 TEST(CostOnKitchen, ACarriedObjectsTopDownHandleKeepsTheHandPointingDown) {

@@ -197,6 +197,35 @@ TEST_F(CabinetWorld, APreferredYawPicksWhichOfTheBodysFacesThePalmSquaresTo) {
   EXPECT_NEAR(std::remainder(yaw - nearest, M_PI), 0.0, 0.05);
 }
 
+TEST_F(CabinetWorld, AnOpenHandComesDownOnABoxOnlyOverIt) {
+  World world(*scene_);
+  const SceneObject& cube = *scene_->FindObject("yellow_cube");
+  HandMode grasp;
+  grasp.descend_body = cube.body_id;
+  grasp.descend_height_m = 0.06;
+  grasp.descend_within_x_m = 0.02;
+  grasp.descend_within_y_m = 0.007;
+  world.controller().SetGrasp(grasp);
+  const mjtNum* c = world.data()->xpos + 3 * cube.body_id;
+  const mjtNum* palm = world.data()->site_xpos + 3 * scene_->robot().palm_site;
+  const mjtNum* rot = world.data()->site_xmat + 9 * scene_->robot().palm_site;
+  // Sent beside the cube, 3 cm off along the fingers' closing axis (the palm's y) and level
+  // with its middle, where an open finger would stand on the cube: the palm stays up.
+  Action a = world.controller().CurrentAction(world.data());
+  a[0] = c[0] + 0.03 * rot[1], a[1] = c[1] + 0.03 * rot[4], a[2] = c[2];
+  double lowest = palm[2];
+  for (int i = 0; i < 700; ++i) {
+    world.Step(a);
+    lowest = std::min(lowest, palm[2]);
+  }
+  EXPECT_GT(lowest, c[2] + 0.06 - 0.005);
+  // Sent to the cube's middle: it comes down over it.
+  a[0] = c[0], a[1] = c[1];
+  world.Step(a, 700);
+  EXPECT_LT(palm[2], c[2] + 0.02);
+  EXPECT_LT(std::hypot(palm[0] - c[0], palm[1] - c[1]), 0.007);
+}
+
 TEST_F(CabinetWorld, AFixedGripperOpeningOverridesTheActions) {
   World world(*scene_);
   const int finger = scene_->robot().finger_qpos_adr[0];

@@ -124,6 +124,18 @@ namespace {
 
 // How far the fingertips reach below the palm site (m).
 constexpr double kFingertipBelowPalm = 0.015;
+// Along the fingers' width a palm this far off a box it reaches from above (m) still brings them
+// down beside its faces: fully from the first, not at all from the second.
+constexpr double kReachAlongFingers[2] = {0.015, 0.04};
+// Along the fingers' width the palm comes down onto a box only this near its middle (m): as near
+// as the fingers close on it from above (MotionSettings::carry_grasp_distance_m).
+constexpr double kCloseAlongFingers = 0.012;
+// A box with less room than this (m) beside both pairs of its faces stands between walls (T7's
+// cube in its 11 cm crate: at most 5 cm; T8's weight in its cabinet: 10 cm; a cube on the floor:
+// nothing beside it).
+constexpr double kWalledRoom = 0.05;
+// How far the pads must reach down a box's faces for the fingers to close on it from above (m).
+constexpr double kGripDepth = 0.02;
 // A finger's thickness across its pad, from the pad's face to the finger's outside (m).
 constexpr double kFingerThickness = 0.014;
 // The room beside the two pairs of a box's faces must differ by this much (m) for the grasp to
@@ -248,8 +260,25 @@ bool Cost::AddCarryShaping(const Scene& scene, const mjData* start, double clear
     reach.b = is_palm(palm.a) ? palm.b : palm.a;
     // The fingertips reach 1.5 cm below the palm: they clear the top by 1.5 cm more.
     reach.target = object.half_extents[2] + kFingertipBelowPalm + 0.015;
+    // Within 1.5-4 cm of it horizontally. But between walls the hand cannot slide off a face
+    // a finger lands on: there, across the fingers' closing axis, it comes down only as near
+    // as the open fingers clear the faces (the opening less the half size, 1 cm for a 6 cm
+    // cube). Allowed down from 4 cm off, a finger landed on the edge of T7's cube in its crate
+    // (seed 4), tipped it against the wall and the fingers never shut. On open ground the same
+    // rule (and the servo's floor, see grasp) kept open pads beside cubes they never closed
+    // on: T2's place timed out on 2 of 10 seeds and the cabinet's push test on 3 of 10.
     reach.near_m = 0.015;
     reach.far_m = 0.04;
+    carry_.walled = start != nullptr && SideRoom(scene, start, object, 0) < kWalledRoom &&
+                    SideRoom(scene, start, object, 1) < kWalledRoom;
+    if (carry_.walled) {
+      const int fits = FitsBetweenFingers(scene, object);
+      const double half = std::max(fits & 1 ? object.half_extents[0] : 0.0,
+                                   fits & 2 ? object.half_extents[1] : 0.0);
+      reach.far_m = scene.robot().finger_open_m - half;
+      reach.near_m = 0.4 * reach.far_m;
+      carry_.grip_height_m = object.half_extents[2] + kFingertipBelowPalm - kGripDepth;
+    }
     carry_.reach_term = AddTerm(reach);
   }
   // A copy: AddTerm below grows terms_ and would leave a reference dangling.
@@ -385,6 +414,21 @@ HandMode Cost::grasp(const mjData* d) const {
       g.preferred_yaw = FloorYaw(d->xmat + 9 * o.body_id) + (short_x < short_y ? M_PI / 2 : 0);
     }
   }
+  if (carry_.reach_term >= 0 && carry_.walled) {
+    // Between walls the servo keeps the open hand up until it is over the box, nearer than the
+    // reach term fades: a cost alone let the planner cut the corner (T7 seed 4: even weighted 4
+    // times, the palm came down 2.8 cm off along the closing axis and a finger landed on the cube).
+    const CostTerm& reach = terms_[carry_.reach_term];
+    g.descend_body = o.body_id;
+    g.descend_height_m = reach.target;
+    // Within 0.7 of the clearance (7 mm for a 6 cm cube), T7 seed 0's palm came down 9 mm off,
+    // a pad caught the cube's top edge and the cube was shoved over; 0.4 of it leaves 6 mm.
+    g.descend_within_y_m = reach.near_m;
+    // Along the fingers' width only as far as the fingers still close (the motion controller's
+    // carry_grasp_distance_m, 1.2 cm): let down 2 cm off that way, T2 seed 5's open pads stood
+    // beside the cube, never closed, and dragged it over when the floor lifted them again.
+    g.descend_within_x_m = kCloseAlongFingers;
+  }
   return g;
 }
 
@@ -417,10 +461,21 @@ double Cost::UnweightedTermCost(const mjData* d, int index) const {
     return SmoothL2(r, 1, t.smoothing);
   }
   if (t.shaping == Shaping::kReachFromAbove) {
-    // The palm's height under `target` above the object, while it is horizontally away from it.
+    // The palm's height under `target` above the object, while it is horizontally away from it
+    // by more than near_m..far_m. Between walls (carry_.walled) the offset is measured along
+    // the palm's axes: across the fingers' closing axis (the palm's y) against near_m..far_m,
+    // along the fingers' width (the palm's x) against kReachAlongFingers.
     const mjtNum *pa = PointPosition(d, t.a), *pb = PointPosition(d, t.b);
-    const double away = 1 - Fade(std::hypot(pa[0] - pb[0], pa[1] - pb[1]), t.near_m, t.far_m);
-    r[0] = away * std::max(0.0, pb[2] + t.target - pa[2]);
+    const double dx = pa[0] - pb[0], dy = pa[1] - pb[1];
+    double over = Fade(std::hypot(dx, dy), t.near_m, t.far_m);
+    if (index == carry_.reach_term && carry_.walled) {
+      const mjtNum* rot = d->site_xmat + 9 * scene_->robot().palm_site;
+      const double off_x = std::abs(dx * rot[0] + dy * rot[3]);  // along the palm's x axis
+      const double off_y = std::abs(dx * rot[1] + dy * rot[4]);  // along its y axis
+      over = Fade(off_y, t.near_m, t.far_m) *
+             Fade(off_x, kReachAlongFingers[0], kReachAlongFingers[1]);
+    }
+    r[0] = (1 - over) * std::max(0.0, pb[2] + t.target - pa[2]);
     return SmoothL2(r, 1, t.smoothing);
   }
   if (t.shaping == Shaping::kCarryOverSupport) {

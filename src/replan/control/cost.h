@@ -40,6 +40,12 @@ struct Carry {
   int lift_term = -1;       // kCarryLift; -1 unless the object is taken away, grasped from above
   int support_term = -1;    // kCarryOverSupport; as lift_term, and it stood on a box that is not
                             // what it is taken away from
+  // With a reach term: the box stood between walls at the start (scene geoms near both pairs of
+  // its faces), so the open hand comes down on it only over it (see Cost::grasp).
+  bool walled = false;
+  // When walled: the palm's height above the box's origin (m) below which the open pads overlap
+  // its faces by kGripDepth; 0 otherwise.
+  double grip_height_m = 0;
 };
 
 // Which of the object's horizontal box extents fit between the open fingers with 1 cm to spare:

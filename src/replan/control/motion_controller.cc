@@ -90,7 +90,20 @@ class CarryStager {
     const bool beside = close_on_touch_ && touching > 0 &&
                         below < settings_.carry_grasp_distance_m &&
                         across < settings_.carry_grasp_distance_m;
-    if (holding || palm_distance < settings_.carry_grasp_distance_m ||
+    // And once the palm is over a box between walls and low enough that the pads reach 2 cm
+    // down its faces: in a crate the hand came no nearer than 2.1 cm above the cube's centre, and
+    // T7 seed 8's palm stood centred there, the fingers open around the cube, for 400 control
+    // steps, until it drifted and knocked the cube over.
+    bool around = false;
+    if (c.reach_term >= 0 && c.walled) {
+      const CostTerm& reach = terms[c.reach_term];  // from the palm (a) to the box (b)
+      const mjtNum *hand = PointPosition(d, reach.a), *box = PointPosition(d, reach.b);
+      const double off_y = std::abs((box[0] - hand[0]) * palm_x[1] +
+                                    (box[1] - hand[1]) * palm_x[4]);  // along the palm's y axis
+      around = off_y < reach.near_m && across < settings_.carry_grasp_distance_m &&
+               hand[2] - box[2] < c.grip_height_m;
+    }
+    if (holding || palm_distance < settings_.carry_grasp_distance_m || around ||
         (beside && palm_distance < near)) {
       closing_ = true;
     } else if (palm_distance > near) {
@@ -101,6 +114,8 @@ class CarryStager {
 
   // Both fingers held the carried object at the last Update.
   bool holding() const { return holding_; }
+  // Neither holding nor closing at the last Update: the open hand is on its way to the object.
+  bool reaching() const { return !holding_ && !closing_; }
 
  private:
   Cost& cost_;
@@ -178,6 +193,7 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
   // The planner plans on the scene's model: the World's hidden mechanisms are not in it.
   PredictiveSampling planner(world.scene().model(), world.controller(), s.sampling);
   HandMode hand = cost.grasp(d);
+  const int reach_body = hand.descend_body;  // the floor is for the open hand only
   SetGrasp(world, planner, hand);
   planner.SetCost(&cost);
   world.ClearStatistics();
@@ -202,6 +218,7 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
       next.gripper = stager.Update(world);
       next.has_fixed_yaw = hand.align_body >= 0 && stager.holding();
       if (next.has_fixed_yaw && !hand.has_fixed_yaw) next.fixed_yaw = HeldYaw(world, hand);
+      next.descend_body = stager.reaching() ? reach_body : -1;
       if (!(next == hand)) {
         hand = next;
         SetGrasp(world, planner, hand);

@@ -135,8 +135,20 @@ void ArmController::Compute(const mjModel* m, mjData* d, const Action& action,
   const int palm = robot_.palm_site;
 
   // Position error -> linear velocity.
+  const mjtNum* p = d->site_xpos + 3 * palm;
+  mjtNum target[3] = {action[0], action[1], action[2]};
+  if (grasp_.descend_body >= 0) {
+    const mjtNum* b = d->xpos + 3 * grasp_.descend_body;
+    const mjtNum* rot = d->site_xmat + 9 * palm;
+    const double dx = p[0] - b[0], dy = p[1] - b[1];
+    const double off_x = std::abs(dx * rot[0] + dy * rot[3]);  // along the palm's x axis
+    const double off_y = std::abs(dx * rot[1] + dy * rot[4]);  // along its y axis
+    if (off_x > grasp_.descend_within_x_m || off_y > grasp_.descend_within_y_m) {
+      target[2] = std::max(target[2], b[2] + grasp_.descend_height_m);
+    }
+  }
   mjtNum twist[6];
-  for (int i = 0; i < 3; ++i) twist[i] = action[i] - d->site_xpos[3 * palm + i];
+  for (int i = 0; i < 3; ++i) twist[i] = target[i] - p[i];
   ClipNorm(twist, 3, s.position_error_clip_m);
   mju_scl3(twist, twist, s.position_gain);
   ClipNorm(twist, 3, s.max_linear_speed);

@@ -32,6 +32,12 @@ struct HandMode {
   // it aligns to keeps a fixed yaw (see MotionController).
   bool has_fixed_yaw = false;
   double fixed_yaw = 0;
+  // While the palm is off this body's origin by more than descend_within_y_m along its y axis
+  // (the fingers' closing axis) or descend_within_x_m along its x axis (the fingers' width), its
+  // target stays at least descend_height_m above that origin: open fingers come down on a box
+  // only over it, as a real grasp comes down from a pre-grasp pose. -1: no such floor.
+  int descend_body = -1;
+  double descend_height_m = 0, descend_within_x_m = 0, descend_within_y_m = 0;
   // A fixed gripper opening, 0 (closed) .. 1 (open), instead of the action's; -1: the action's.
   double gripper = -1;
 
