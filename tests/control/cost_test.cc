@@ -221,69 +221,73 @@ int ClosingAxis(const HandMode& g, const mjData* d, int body) {
   return across_x < M_PI / 4 ? 0 : 1;
 }
 
-TEST(CostOnCubesCrate, ACubeAgainstACratesWallIsGraspedAcrossTheFacesWithRoom) {
-  auto scene = Scene::Load("cubes_crate");
-  World world(*scene);
-  mjData* d = world.data();
-  const SceneObject& cube = *scene->FindObject("red_cube");
-  const SceneObject& crate = *scene->FindObject("crate");
-  const int inside = mj_name2id(scene->model(), mjOBJ_SITE, "crate_inside");
-  // The cube in the crate, 2.4 cm off its middle along `axis` of the crate (and the cube).
-  auto take_out_from = [&](int axis) {
-    mj_kinematics(scene->model(), d);
+// The red cube and the crate, and the take-out program that lifts the cube out of it.
+class CostOnCubesCrate : public ::testing::Test {
+ protected:
+  CostOnCubesCrate()
+      : scene_(Scene::Load("cubes_crate")),
+        world_(*scene_),
+        cube_(*scene_->FindObject("red_cube")),
+        crate_(*scene_->FindObject("crate")) {}
+
+  // Puts the cube in the crate, `offset` (m) off its middle along the crate's axis `axis`, at
+  // the crate's yaw.
+  void PutTheCubeInTheCrate(double offset, int axis) {
+    mjData* d = world_.data();
+    mj_kinematics(scene_->model(), d);
+    const int inside = mj_name2id(scene_->model(), mjOBJ_SITE, "crate_inside");
     const mjtNum* at = d->site_xpos + 3 * inside;
-    const mjtNum* rot = d->xmat + 9 * crate.body_id;
-    mjtNum* q = d->qpos + cube.free_qpos_adr;
-    for (int i = 0; i < 3; ++i) q[i] = at[i] + 0.024 * rot[3 * i + axis];
-    for (int i = 0; i < 4; ++i) q[3 + i] = d->qpos[crate.free_qpos_adr + 3 + i];  // its yaw
-    mj_forward(scene->model(), d);
+    const mjtNum* rot = d->xmat + 9 * crate_.body_id;
+    mjtNum* q = d->qpos + cube_.free_qpos_adr;
+    for (int i = 0; i < 3; ++i) q[i] = at[i] + offset * rot[3 * i + axis];
+    for (int i = 0; i < 4; ++i) q[3 + i] = d->qpos[crate_.free_qpos_adr + 3 + i];
+    mj_forward(scene_->model(), d);
+  }
+
+  Cost CompileTakeOut() {
     ParseResult parsed = ParseRewardProgram(R"(minimize_l2_distance_reward("palm", "red_cube")
 maximize_l2_distance_reward("red_cube", "crate", distance=0.25, primary_reward=True))",
-                                            NamesOf(*scene));
+                                            NamesOf(*scene_));
     EXPECT_TRUE(parsed.ok()) << FormatProgramErrors(parsed.errors());
-    Cost cost = Cost::Compile(parsed.program(), *scene, d);
-    EXPECT_TRUE(cost.AddCarryShaping(*scene, d));
-    return cost.grasp(d);
+    Cost cost = Cost::Compile(parsed.program(), *scene_, world_.data());
+    EXPECT_TRUE(cost.AddCarryShaping(*scene_, world_.data()));
+    return cost;
+  }
+
+  std::unique_ptr<Scene> scene_;
+  World world_;
+  const SceneObject& cube_;
+  const SceneObject& crate_;
+};
+
+TEST_F(CostOnCubesCrate, ACubeAgainstACratesWallIsGraspedAcrossTheFacesWithRoom) {
+  const mjData* d = world_.data();
+  // The cube in the crate, 2.4 cm off its middle along `axis` of the crate (and the cube).
+  auto take_out_from = [&](int axis) {
+    PutTheCubeInTheCrate(0.024, axis);
+    return CompileTakeOut().grasp(d);
   };
   // Between the cube and the near wall is 1 mm; an open finger's outside stands 2.4 cm beyond
   // the cube's face. The fingers close along the other axis, whatever the way out.
   const HandMode off_y = take_out_from(1);
   ASSERT_TRUE(off_y.has_preferred_yaw);
-  EXPECT_EQ(ClosingAxis(off_y, d, cube.body_id), 0);
+  EXPECT_EQ(ClosingAxis(off_y, d, cube_.body_id), 0);
   const HandMode off_x = take_out_from(0);
   ASSERT_TRUE(off_x.has_preferred_yaw);
-  EXPECT_EQ(ClosingAxis(off_x, d, cube.body_id), 1);
+  EXPECT_EQ(ClosingAxis(off_x, d, cube_.body_id), 1);
 }
 
-TEST(CostOnCubesCrate, TheOpenHandComesDownOnACubeInTheCrateOnlyOverIt) {
-  auto scene = Scene::Load("cubes_crate");
-  World world(*scene);
-  mjData* d = world.data();
-  const SceneObject& cube = *scene->FindObject("red_cube");
-  const SceneObject& crate = *scene->FindObject("crate");
-  const int inside = mj_name2id(scene->model(), mjOBJ_SITE, "crate_inside");
-  auto take_out = [&]() {
-    ParseResult parsed = ParseRewardProgram(R"(minimize_l2_distance_reward("palm", "red_cube")
-maximize_l2_distance_reward("red_cube", "crate", distance=0.25, primary_reward=True))",
-                                            NamesOf(*scene));
-    EXPECT_TRUE(parsed.ok()) << FormatProgramErrors(parsed.errors());
-    Cost cost = Cost::Compile(parsed.program(), *scene, d);
-    EXPECT_TRUE(cost.AddCarryShaping(*scene, d));
-    return cost;
-  };
+TEST_F(CostOnCubesCrate, TheOpenHandComesDownOnACubeInTheCrateOnlyOverIt) {
+  mjData* d = world_.data();
   // Where the cube starts, out of the crate: no walls, no floor under the hand.
-  mj_forward(scene->model(), d);
-  EXPECT_FALSE(take_out().carry().walled);
+  mj_forward(scene_->model(), d);
+  EXPECT_FALSE(CompileTakeOut().carry().walled);
   // In the middle of the crate.
-  const mjtNum* at = d->site_xpos + 3 * inside;
-  mjtNum* q = d->qpos + cube.free_qpos_adr;
-  for (int i = 0; i < 3; ++i) q[i] = at[i];
-  for (int i = 0; i < 4; ++i) q[3 + i] = d->qpos[crate.free_qpos_adr + 3 + i];
-  mj_forward(scene->model(), d);
-  const Cost cost = take_out();
+  PutTheCubeInTheCrate(0, 0);
+  const Cost cost = CompileTakeOut();
   ASSERT_TRUE(cost.carry().walled);
   const HandMode hand = cost.grasp(d);
-  EXPECT_EQ(hand.descend_body, cube.body_id);
+  EXPECT_EQ(hand.descend_body, cube_.body_id);
   EXPECT_NEAR(hand.descend_height_m, 0.06, 1e-9);  // half its 6 cm, fingertips 1.5, 1.5 clear
   EXPECT_GT(hand.descend_within_y_m, 0.002);       // the fingers clear its faces by 1 cm
   EXPECT_LT(hand.descend_within_y_m, 0.01);
@@ -292,9 +296,9 @@ maximize_l2_distance_reward("red_cube", "crate", distance=0.25, primary_reward=T
   // along the fingers' width (the palm's x) they still come down beside it, for less.
   const int reach = cost.carry().reach_term;
   ASSERT_GE(reach, 0);
-  mjtNum* palm = d->site_xpos + 3 * scene->robot().palm_site;
-  const mjtNum* rot = d->site_xmat + 9 * scene->robot().palm_site;
-  const mjtNum* c = d->xpos + 3 * cube.body_id;
+  mjtNum* palm = d->site_xpos + 3 * scene_->robot().palm_site;
+  const mjtNum* rot = d->site_xmat + 9 * scene_->robot().palm_site;
+  const mjtNum* c = d->xpos + 3 * cube_.body_id;
   auto cost_with_palm_off = [&](double along_x, double along_y) {
     for (int i = 0; i < 2; ++i) palm[i] = c[i] + along_x * rot[3 * i] + along_y * rot[3 * i + 1];
     palm[2] = c[2];
