@@ -469,11 +469,10 @@ double Cost::UnweightedTermCost(const mjData* d, int index) const {
     const double dx = pa[0] - pb[0], dy = pa[1] - pb[1];
     double over = Fade(std::hypot(dx, dy), t.near_m, t.far_m);
     if (index == carry_.reach_term && carry_.walled) {
-      const mjtNum* rot = d->site_xmat + 9 * scene_->robot().palm_site;
-      const double off_x = std::abs(dx * rot[0] + dy * rot[3]);  // along the palm's x axis
-      const double off_y = std::abs(dx * rot[1] + dy * rot[4]);  // along its y axis
-      over = Fade(off_y, t.near_m, t.far_m) *
-             Fade(off_x, kReachAlongFingers[0], kReachAlongFingers[1]);
+      const AxesOffset off =
+          HorizontalOffsetAlongAxes(d->site_xmat + 9 * scene_->robot().palm_site, dx, dy);
+      over = Fade(off.y, t.near_m, t.far_m) *
+             Fade(off.x, kReachAlongFingers[0], kReachAlongFingers[1]);
     }
     r[0] = (1 - over) * std::max(0.0, pb[2] + t.target - pa[2]);
     return SmoothL2(r, 1, t.smoothing);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "replan/sim/frames.h"
 #include "replan/sim/robot.h"
 
 namespace replan {
@@ -98,9 +99,8 @@ class CarryStager {
     if (c.reach_term >= 0 && c.walled) {
       const CostTerm& reach = terms[c.reach_term];  // from the palm (a) to the box (b)
       const mjtNum *hand = PointPosition(d, reach.a), *box = PointPosition(d, reach.b);
-      const double off_y = std::abs((box[0] - hand[0]) * palm_x[1] +
-                                    (box[1] - hand[1]) * palm_x[4]);  // along the palm's y axis
-      around = off_y < reach.near_m && across < settings_.carry_grasp_distance_m &&
+      const AxesOffset off = HorizontalOffsetAlongAxes(palm_x, box[0] - hand[0], box[1] - hand[1]);
+      around = off.y < reach.near_m && across < settings_.carry_grasp_distance_m &&
                hand[2] - box[2] < c.grip_height_m;
     }
     if (holding || palm_distance < settings_.carry_grasp_distance_m || around ||

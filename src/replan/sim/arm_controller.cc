@@ -140,10 +140,8 @@ void ArmController::Compute(const mjModel* m, mjData* d, const Action& action,
   if (grasp_.descend_body >= 0) {
     const mjtNum* b = d->xpos + 3 * grasp_.descend_body;
     const mjtNum* rot = d->site_xmat + 9 * palm;
-    const double dx = p[0] - b[0], dy = p[1] - b[1];
-    const double off_x = std::abs(dx * rot[0] + dy * rot[3]);  // along the palm's x axis
-    const double off_y = std::abs(dx * rot[1] + dy * rot[4]);  // along its y axis
-    if (off_x > grasp_.descend_within_x_m || off_y > grasp_.descend_within_y_m) {
+    const AxesOffset off = HorizontalOffsetAlongAxes(rot, p[0] - b[0], p[1] - b[1]);
+    if (off.x > grasp_.descend_within_x_m || off.y > grasp_.descend_within_y_m) {
       target[2] = std::max(target[2], b[2] + grasp_.descend_height_m);
     }
   }
