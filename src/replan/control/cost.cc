@@ -127,9 +127,6 @@ constexpr double kFingertipBelowPalm = 0.015;
 // Along the fingers' width a palm this far off a box it reaches from above (m) still brings them
 // down beside its faces: fully from the first, not at all from the second.
 constexpr double kReachAlongFingers[2] = {0.015, 0.04};
-// Along the fingers' width the palm comes down onto a box only this near its middle (m): as near
-// as the fingers close on it from above (MotionSettings::carry_grasp_distance_m).
-constexpr double kCloseAlongFingers = 0.012;
 // A box with less room than this (m) beside both pairs of its faces stands between walls (T7's
 // cube in its 11 cm crate: at most 5 cm; T8's weight in its cabinet: 10 cm; a cube on the floor:
 // nothing beside it).
@@ -424,10 +421,11 @@ HandMode Cost::grasp(const mjData* d) const {
     // Within 0.7 of the clearance (7 mm for a 6 cm cube), T7 seed 0's palm came down 9 mm off,
     // a pad caught the cube's top edge and the cube was shoved over; 0.4 of it leaves 6 mm.
     g.descend_within_y_m = reach.near_m;
-    // Along the fingers' width only as far as the fingers still close (the motion controller's
-    // carry_grasp_distance_m, 1.2 cm): let down 2 cm off that way, T2 seed 5's open pads stood
-    // beside the cube, never closed, and dragged it over when the floor lifted them again.
-    g.descend_within_x_m = kCloseAlongFingers;
+    // Along the fingers' width only as far as the fingers still close (kGraspDistance, 1.2 cm;
+    // the motion controller's carry_grasp_distance_m): let down 2 cm off that way, T2 seed 5's
+    // open pads stood beside the cube, never closed, and dragged it over when the floor lifted
+    // them again.
+    g.descend_within_x_m = kGraspDistance;
   }
   return g;
 }

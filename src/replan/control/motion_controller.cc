@@ -193,6 +193,8 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
   // The planner plans on the scene's model: the World's hidden mechanisms are not in it.
   PredictiveSampling planner(world.scene().model(), world.controller(), s.sampling);
   HandMode hand = cost.grasp(d);
+  // The open hand comes down along the fingers' width only as near as they close.
+  if (hand.descend_body >= 0) hand.descend_within_x_m = s.carry_grasp_distance_m;
   const int reach_body = hand.descend_body;  // the floor is for the open hand only
   SetGrasp(world, planner, hand);
   planner.SetCost(&cost);
