@@ -25,8 +25,8 @@ struct MotionSettings {
   int max_steps_per_attempt = 1500;    // hard cap on control steps per attempt
   int max_attempts = 2;                // attempts, each from the state the previous left
   bool carry_shaping = true;           // stage programs that carry an object (reach, grasp, carry)
-  double carry_grasp_distance_m =
-      kGraspDistance;                     // m: the gripper closes once the palm is this close
+  // m: the gripper closes once the palm is this close
+  double carry_grasp_distance_m = kGraspDistance;
   double carry_grip_squeeze_m = 0.015;    // m: a box grasped by its body is gripped to its
                                           // width less this (the fingers' force comes from it)
   double carry_lift_weight = 5;           // an object taken away rises first (Cost's lift term)
