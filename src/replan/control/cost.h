@@ -26,14 +26,14 @@ enum class Shaping {
   kCarryOverSupport,  // an object taken away, held from above, stays over what it stood on
 };
 
-// A program term that brings a movable object to a point (or away from one) while another
-// sends the palm to the object or one of its parts: the motion controller stages it (reach,
-// grasp, carry) by re-weighting these terms and fixing the gripper's command.
 // How near the palm comes to a box's middle along the fingers' width before they close on it
 // from above (m): the default of MotionSettings::carry_grasp_distance_m, and of the open hand's
 // floor along that width (Cost::grasp), which the motion controller sets from the setting.
 inline constexpr double kGraspDistance = 0.012;
 
+// A program term that brings a movable object to a point (or away from one) while another
+// sends the palm to the object or one of its parts: the motion controller stages it (reach,
+// grasp, carry) by re-weighting these terms and fixing the gripper's command.
 struct Carry {
   int object = -1;          // index into Scene::objects()
   int palm_term = -1;       // palm -> object (or its part)
