@@ -51,10 +51,10 @@ class ArmController : public Servo {
   Action CurrentAction(const mjData* d) const override;
   const Action& lower() const override { return ActionLower(); }
   const Action& upper() const override { return ActionUpper(); }
-  // The yaw is fixed by the grasp while it follows a part's frame or a body's faces; the
-  // gripper while the grasp fixes its opening.
+  // The yaw is fixed by the grasp while it follows a part's frame or a body's faces or keeps a
+  // fixed yaw; the gripper while the grasp fixes its opening.
   bool active(int i) const override {
-    if (i == 3) return grasp_.frame_site < 0 && grasp_.align_body < 0;
+    if (i == 3) return grasp_.frame_site < 0 && grasp_.align_body < 0 && !grasp_.has_fixed_yaw;
     if (i == 4) return grasp_.gripper < 0;
     return true;
   }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "replan/common/error.h"
+#include "replan/sim/frames.h"
 
 namespace replan {
 namespace {
@@ -113,6 +114,12 @@ Robot Robot::FromModel(const mjModel* m, const std::string& file) {
   if (!r.OwnsBody(r.hand_body)) {
     throw InputError(fmt::format("{}: robot: body 'hand' is not a descendant of 'link0'", file));
   }
+  // The palm's yaw in the home posture: the hand turns back to it when the arm retracts.
+  mjData* d = mj_makeData(m);
+  for (int j = 0; j < kArmDof; ++j) d->qpos[r.qpos_adr[j]] = r.home[j];
+  mj_kinematics(m, d);
+  r.home_palm_yaw = FloorYaw(d->site_xmat + 9 * r.palm_site);
+  mj_deleteData(d);
   return r;
 }
 
