@@ -6,6 +6,7 @@
 #include <random>
 
 #include "replan/control/motion_controller.h"
+#include "replan/sim/frames.h"
 #include "replan/sim/world.h"
 
 namespace replan {
@@ -57,6 +58,20 @@ TEST_F(CabinetMotion, OpensTheRightDoorAndLetsGoOfItForAtLeastNineOfTenSeeds) {
     const double from_pose = mju_dist3(palm, MotionSettings{}.retract_position.data());
     const bool open = r.success && angle >= 1.4 && from_pose < 0.05;
     successes += open;
+    // ... ready for the next step: the hand at its home yaw (the gripper is symmetric under a
+    // half turn) and every joint clear of its limits.
+    if (open) {
+      const Robot& robot = scene_->robot();
+      const mjtNum* mat = world->data()->site_xmat + 9 * robot.palm_site;
+      const double turn = std::remainder(FloorYaw(mat) - robot.home_palm_yaw, M_PI);
+      EXPECT_LT(std::abs(turn), 0.15) << "seed " << seed;
+      for (int j = 0; j < kArmDof; ++j) {
+        const double q = world->data()->qpos[robot.qpos_adr[j]];
+        const double fraction = (q - robot.q_min[j]) / (robot.q_max[j] - robot.q_min[j]);
+        EXPECT_GT(fraction, 0.05) << "seed " << seed << " joint" << j + 1;
+        EXPECT_LT(fraction, 0.95) << "seed " << seed << " joint" << j + 1;
+      }
+    }
     // The door moved by contact with the robot, not by itself, and it stays open after retract.
     if (open) {
       EXPECT_NE(std::find(r.touched.begin(), r.touched.end(), "wooden_cabinet"), r.touched.end());
