@@ -7,7 +7,9 @@
 #include <cmath>
 #include <memory>
 
+#include "replan/common/error.h"
 #include "replan/sim/contacts.h"
+#include "replan/sim/frames.h"
 
 namespace replan {
 namespace {
@@ -224,6 +226,46 @@ TEST_F(CabinetWorld, AnOpenHandComesDownOnABoxOnlyOverIt) {
   world.Step(a, 700);
   EXPECT_LT(palm[2], c[2] + 0.02);
   EXPECT_LT(std::hypot(palm[0] - c[0], palm[1] - c[1]), 0.007);
+}
+
+TEST_F(CabinetWorld, ThePostureAtAPalmPoseHasThePalmThere) {
+  World world(*scene_);
+  const Robot& robot = scene_->robot();
+  const std::array<double, 3> at = {0.35, -0.15, 0.6};
+  const std::vector<double> q = world.controller().PostureAt(world.model(), at, 0.4);
+  ASSERT_EQ(q.size(), static_cast<size_t>(kArmDof));
+  mjData* d = world.data();
+  for (int j = 0; j < kArmDof; ++j) {
+    d->qpos[robot.qpos_adr[j]] = q[j];
+    EXPECT_GT(q[j], robot.q_min[j]);
+    EXPECT_LT(q[j], robot.q_max[j]);
+  }
+  mj_kinematics(world.model(), d);
+  const mjtNum* palm = d->site_xpos + 3 * robot.palm_site;
+  const mjtNum* mat = d->site_xmat + 9 * robot.palm_site;
+  EXPECT_LT(mju_dist3(palm, at.data()), 0.005);
+  EXPECT_LT(mat[8], -0.99);  // pointing down
+  EXPECT_NEAR(std::remainder(FloorYaw(mat) - 0.4, M_PI), 0.0, 0.05);
+  // Out of the arm's reach: no posture.
+  EXPECT_TRUE(world.controller().PostureAt(world.model(), {1.6, 0, 0.5}, 0).empty());
+}
+
+TEST_F(CabinetWorld, AJointTargetMovesTheJointsToItWhateverTheAction) {
+  World world(*scene_);
+  const Robot& robot = scene_->robot();
+  HandMode grasp;
+  grasp.joint_target = world.controller().PostureAt(world.model(), {0.3, 0.2, 0.7}, -0.3);
+  ASSERT_FALSE(grasp.joint_target.empty());
+  world.controller().SetGrasp(grasp);
+  Action a = world.controller().CurrentAction(world.data());  // holds the palm where it is
+  world.Step(a, 600);
+  for (int j = 0; j < kArmDof; ++j) {
+    EXPECT_NEAR(world.data()->qpos[robot.qpos_adr[j]], grasp.joint_target[j], 0.02) << j;
+  }
+  EXPECT_LE(world.max_speed_ratio(), 1.0);
+  // A target for another arm is refused.
+  grasp.joint_target.pop_back();
+  EXPECT_THROW(world.controller().SetGrasp(grasp), InputError);
 }
 
 TEST_F(CabinetWorld, AFixedGripperOpeningOverridesTheActions) {

@@ -354,7 +354,18 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
   int step = 0;
   // One leg towards `to`: `budget` control steps, each action the planner's or the straight line
   // `straight` the servo tracks, until the palm is within 3 cm of `to` (or, `until_open`, until
-  // the fingers are open). False when the World diverged.
+  // the fingers are open; with a joint target, until every joint is within 0.02 rad of it).
+  // False when the World diverged.
+  const Robot& robot = world.scene().robot();
+  auto arrived_at = [&](const std::array<double, 3>& to, int i, bool until_open) {
+    if (until_open) return d->qpos[robot.finger_qpos_adr[0]] >= 0.9 * robot.finger_open_m;
+    const std::vector<double>& joints = world.controller().grasp().joint_target;
+    if (joints.empty()) return i > 10 && mju_dist3(palm, to.data()) < 0.03;
+    for (int j = 0; j < kArmDof; ++j) {
+      if (std::abs(d->qpos[robot.qpos_adr[j]] - joints[j]) > 0.02) return false;
+    }
+    return true;
+  };
   auto leg = [&](const std::array<double, 3>& to, int budget, const Action* straight,
                  bool until_open) {
     retract.mutable_terms()[pose_term].fixed_b = to;
@@ -370,11 +381,7 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
         progress({0, step, retract.TermCost(d, pose_term), retract.Evaluate(d),
                   wall_s > 0 ? (d->time - sim) / wall_s : 0, true});
       }
-      const Robot& robot = world.scene().robot();
-      const bool arrived = until_open
-                               ? d->qpos[robot.finger_qpos_adr[0]] >= 0.9 * robot.finger_open_m
-                               : i > 10 && mju_dist3(palm, to.data()) < 0.03;
-      if (arrived) break;
+      if (arrived_at(to, i, until_open)) break;
     }
     return true;
   };
@@ -400,7 +407,20 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
   const Action current = world.controller().CurrentAction(d);
   const std::array<double, 3>& pose_at = waypoints.back();
   const Action straight = {pose_at[0], pose_at[1], pose_at[2], current[3], 1.0};
-  leg(pose_at, s.retract_steps, rose ? &straight : nullptr, false);
+  if (!leg(pose_at, s.retract_steps, rose ? &straight : nullptr, false)) return;
+
+  // Last, out of whatever it reached into, the joints go straight to the pose's posture nearest
+  // home: the palm-space legs can end with the arm rolled onto its joint limits (T3 seed 7: a
+  // door pulled open with the wrist's pitch joint at its limit, then base and shoulder at theirs
+  // 30 cm from the pose), a posture from which the next program's palm never reached its cube.
+  const std::vector<double> posture =
+      world.controller().PostureAt(m, s.retract_position, robot.home_palm_yaw);
+  if (posture.empty() || palm[2] < s.retract_position[2] - s.retract_joint_below_m) return;
+  HandMode joints = open_hand;
+  joints.joint_target = posture;
+  SetGrasp(world, planner, joints);
+  leg(pose_at, s.retract_joint_steps, &straight, false);
+  SetGrasp(world, planner, open_hand);
 }
 
 }  // namespace replan

@@ -33,6 +33,9 @@ struct MotionSettings {
   bool retract = true;                 // retract to a camera-clear pose afterwards
   int retract_steps = 120;             // control steps of the retract motion's last leg
   int retract_waypoint_steps = 50;     // control steps at most for each earlier leg
+  int retract_joint_steps = 150;       // control steps at most for the joint-space leg after it
+  double retract_joint_below_m = 0.05;  // m: ... which runs unless the palm ended this far below
+                                        // the pose (still inside what it reached into)
   double retract_back_off_m = 0.12;    // m: first leg, back along the gripper's approach axis
   double retract_clear_height_m = 0.9; // m: second leg rises to this height when the space above
                                        // the hand is free of scene geoms (a ray cast)

@@ -1,8 +1,11 @@
 #include "replan/sim/arm_controller.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
+#include "replan/common/error.h"
 #include "replan/sim/frames.h"
 
 namespace replan {
@@ -129,8 +132,56 @@ double ArmController::TopDownYaw(const mjData* d, double action_yaw) const {
   return face + grasp_.yaw_period * std::round((ref - face) / grasp_.yaw_period);
 }
 
-void ArmController::Compute(const mjModel* m, mjData* d, const Action& action,
-                            ArmControllerWorkspace& ws) const {
+void ArmController::SetGrasp(const HandMode& grasp) {
+  if (!grasp.joint_target.empty() && grasp.joint_target.size() != kArmDof) {
+    throw InputError(fmt::format("arm controller: a joint target needs {} positions, got {}",
+                                 kArmDof, grasp.joint_target.size()));
+  }
+  grasp_ = grasp;
+}
+
+std::vector<double> ArmController::PostureAt(const mjModel* m,
+                                             const std::array<double, 3>& position,
+                                             double yaw) const {
+  ArmController solver(m, robot_, settings_);
+  HandMode top_down;
+  top_down.has_fixed_yaw = true;
+  top_down.fixed_yaw = yaw;
+  solver.grasp_ = top_down;
+  const Action target = {position[0], position[1], position[2], yaw, 1};
+  ArmControllerWorkspace ws(m);
+  mjData* d = mj_makeData(m);
+  for (int j = 0; j < kArmDof; ++j) d->qpos[robot_.qpos_adr[j]] = robot_.home[j];
+  constexpr double kDt = 0.02;  // s per iteration of the joint velocities
+  for (int it = 0; it < 1000; ++it) {
+    // The posture term pulls against the damped solve and leaves millimetres: off at the end.
+    if (it == 700) solver.settings_.posture_gain = 0;
+    mj_kinematics(m, d);
+    mj_comPos(m, d);
+    mjtNum qd[kArmDof];
+    solver.PalmVelocity(m, d, target, ws, qd);
+    for (int j = 0; j < kArmDof; ++j) {
+      mjtNum& q = d->qpos[robot_.qpos_adr[j]];
+      q = std::clamp(q + kDt * qd[j], robot_.q_min[j] + settings_.joint_limit_margin,
+                     robot_.q_max[j] - settings_.joint_limit_margin);
+    }
+  }
+  mj_kinematics(m, d);
+  const mjtNum* p = d->site_xpos + 3 * robot_.palm_site;
+  const mjtNum* mat = d->site_xmat + 9 * robot_.palm_site;
+  const double down = -mat[8];  // the palm's z axis (third column) against world -z
+  const double turn = std::remainder(FloorYaw(mat) - yaw, M_PI);
+  std::vector<double> q;
+  if (mju_dist3(p, position.data()) < 0.005 && std::acos(std::min(1.0, down)) < 0.05 &&
+      std::abs(turn) < 0.05) {
+    for (int j = 0; j < kArmDof; ++j) q.push_back(d->qpos[robot_.qpos_adr[j]]);
+  }
+  mj_deleteData(d);
+  return q;
+}
+
+void ArmController::PalmVelocity(const mjModel* m, mjData* d, const Action& action,
+                                 ArmControllerWorkspace& ws, mjtNum qd[kArmDof]) const {
   const ArmControllerSettings& s = settings_;
   const int palm = robot_.palm_site;
 
@@ -187,7 +238,7 @@ void ArmController::Compute(const mjModel* m, mjData* d, const Action& action,
   mju_mulMatMatT(a, jac, jac, 6, kArmDof, 6);
   for (int i = 0; i < 6; ++i) a[7 * i] += s.damping * s.damping;
   mju_cholFactor(a, 6, 1e-9);
-  mjtNum tmp6[6], qd[kArmDof];
+  mjtNum tmp6[6];
   mju_cholSolve(tmp6, a, twist, 6);
   mju_mulMatTVec(qd, jac, tmp6, 6, kArmDof);
 
@@ -200,6 +251,19 @@ void ArmController::Compute(const mjModel* m, mjData* d, const Action& action,
   mju_cholSolve(tmp6, a, jz, 6);
   mju_mulMatTVec(back, jac, tmp6, 6, kArmDof);
   for (int j = 0; j < kArmDof; ++j) qd[j] += posture[j] - back[j];
+}
+
+void ArmController::Compute(const mjModel* m, mjData* d, const Action& action,
+                            ArmControllerWorkspace& ws) const {
+  const ArmControllerSettings& s = settings_;
+  mjtNum qd[kArmDof];
+  if (!grasp_.joint_target.empty()) {
+    for (int j = 0; j < kArmDof; ++j) {
+      qd[j] = s.joint_target_gain * (grasp_.joint_target[j] - d->qpos[robot_.qpos_adr[j]]);
+    }
+  } else {
+    PalmVelocity(m, d, action, ws, qd);
+  }
 
   // Stay off the joint limits, then scale uniformly under the speed limits.
   double scale = 1.0;

@@ -26,6 +26,7 @@ struct ArmControllerSettings {
   double max_angular_speed = 2.0;       // rad/s
   double damping = 0.05;                // damped-least-squares lambda
   double posture_gain = 1.5;            // 1/s: null-space pull towards the home posture
+  double joint_target_gain = 6.0;       // 1/s: joint speed per radian short of a joint target
   double joint_limit_margin = 0.05;     // rad: commanded motion into a limit stops this close to it
   double wrist_turn_margin = 0.15;      // rad: when the wrist cannot turn to the nearer of two
                                         // half-turn-equivalent frames, it turns to the other one
@@ -58,12 +59,19 @@ class ArmController : public Servo {
     if (i == 4) return grasp_.gripper < 0;
     return true;
   }
-  void SetGrasp(const HandMode& grasp) override { grasp_ = grasp; }
+  // Throws InputError when a joint target does not have one position per arm joint.
+  void SetGrasp(const HandMode& grasp) override;
   HandMode grasp() const override { return grasp_; }
 
   // The yaw a top-down hand turns to under the current grasp at the state `d`: the fixed yaw,
   // the aligned body's face nearest to the preferred or the palm's yaw, or else `action_yaw`.
   double TopDownYaw(const mjData* d, double action_yaw) const;
+
+  // The arm's joint positions with the palm at `position` pointing down at `yaw`, nearest the
+  // home posture: damped least squares from home on the kinematics alone (no contacts). Empty
+  // when the pose is out of reach (the residual stays above 5 mm or 0.05 rad).
+  std::vector<double> PostureAt(const mjModel* m, const std::array<double, 3>& position,
+                                double yaw) const;
 
   // Writes arm torques and the gripper command into d->ctrl. Needs mj_step1-level data.
   void Compute(const mjModel* m, mjData* d, const Action& action, ArmControllerWorkspace& ws) const;
@@ -77,6 +85,10 @@ class ArmController : public Servo {
   const ArmControllerSettings& settings() const { return settings_; }
 
  private:
+  // Joint velocities that send the palm to the action's target (damped least squares and the
+  // null-space posture term), before limits and scaling.
+  void PalmVelocity(const mjModel* m, mjData* d, const Action& action, ArmControllerWorkspace& ws,
+                    mjtNum qd[kArmDof]) const;
   // Picks (xd, yd) or its half turn as the target frame for a palm with x axis x; see the .cc.
   void ChooseHalfTurn(const mjData* d, const mjtNum x[3], mjtNum xd[3], mjtNum yd[3]) const;
 

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <memory>
+#include <vector>
 
 namespace replan {
 
@@ -40,6 +41,10 @@ struct HandMode {
   double descend_height_m = 0, descend_within_x_m = 0, descend_within_y_m = 0;
   // A fixed gripper opening, 0 (closed) .. 1 (open), instead of the action's; -1: the action's.
   double gripper = -1;
+  // The arm moves its joints straight to these positions (rad; as many as the servo's arm has)
+  // instead of sending the palm to the action's target: a retract that ends in one posture
+  // wherever the program left the arm. Empty: the action's palm target.
+  std::vector<double> joint_target;
 
   bool operator==(const HandMode&) const = default;
 };
