@@ -387,6 +387,7 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
   };
   auto start_leg = [&](size_t w) {
     if (w == legs_as_held && !(withdraw == open_hand)) {  // backed off: point down from here
+      open_hand.fixed_yaw = world.controller().CurrentAction(d)[3];
       SetGrasp(world, planner, open_hand);
       planner.ResetPolicy(world.controller().CurrentAction(d), d->time);
     }
