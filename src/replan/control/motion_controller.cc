@@ -308,14 +308,15 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
   // at it).
   HandMode withdraw = program_hand;
   withdraw.gripper = 1;
-  // Pointing down, the hand turns back to its home yaw rather than wander: left free (the pose
+  // Pointing down, the hand keeps the yaw it has then rather than wander: left free (the pose
   // term does not see it), the planner's sampled yaws swung the palm 2.3 rad while the wrist's
   // pitch joint sat at its limit, and the arm rolled its base and shoulder onto their limits on
   // the way to the pose (T3 seed 8, after the door opened; the place then never reached the cube).
+  // Turned to the home yaw at once, the hand swept T1 seed 5's open door half shut: the joint leg
+  // at the end turns it home.
   HandMode open_hand;
   open_hand.gripper = 1;
   open_hand.has_fixed_yaw = true;
-  open_hand.fixed_yaw = world.scene().robot().home_palm_yaw;
   SetGrasp(world, planner, withdraw);
   planner.ResetPolicy(world.controller().CurrentAction(d), d->time);
 
