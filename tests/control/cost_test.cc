@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "replan/sim/frames.h"
 #include "replan/sim/world.h"
@@ -183,9 +184,15 @@ TEST_F(CostOnCabinet, ThePalmComesToACubeFromAbove) {
   // High enough beside it, or right over it at any height: nothing.
   EXPECT_EQ(cost_with_palm_at(0.08, 0.07), 0);
   EXPECT_EQ(cost_with_palm_at(0.01, 0), 0);
-  // On open ground the servo lets the hand come down anywhere: the cost alone shapes it.
+  // On open ground the servo keeps the open hand up off the cube's middle (or turned from its
+  // faces) only until the fingertips are down past its top.
   EXPECT_FALSE(place.carry().walled);
-  EXPECT_EQ(place.grasp(d).descend_body, -1);
+  const HandMode hand = place.grasp(d);
+  EXPECT_EQ(hand.descend_body, scene_->FindObject("yellow_cube")->body_id);
+  EXPECT_NEAR(hand.descend_height_m, 0.06, 1e-9);
+  EXPECT_NEAR(hand.descend_above_m, 0.045, 1e-9);     // half its 6 cm, fingertips 1.5 cm down
+  EXPECT_NEAR(hand.descend_within_y_m, 0.004, 1e-9);  // 0.4 of the fingers' 1 cm clearance
+  EXPECT_NEAR(hand.descend_half_m[0], 0.03, 1e-9);
   // A part reached along its frame (a block's end from the side) gets no such term.
   Cost remove = Compile(R"(minimize_l2_distance_reward("palm", "red_block_right_side")
 maximize_l2_distance_reward("red_block_right_side", "wooden_cabinet_right_handle", distance=0.45, primary_reward=True))");
@@ -291,6 +298,8 @@ TEST_F(CostOnCubesCrate, TheOpenHandComesDownOnACubeInTheCrateOnlyOverIt) {
   EXPECT_NEAR(hand.descend_height_m, 0.06, 1e-9);  // half its 6 cm, fingertips 1.5, 1.5 clear
   EXPECT_GT(hand.descend_within_y_m, 0.002);       // the fingers clear its faces by 1 cm
   EXPECT_LT(hand.descend_within_y_m, 0.01);
+  // Between walls it holds at any height: the hand comes down there only over the cube.
+  EXPECT_EQ(hand.descend_above_m, std::numeric_limits<double>::lowest());
   // The reach term is measured along the palm's axes there: 2.5 cm off across the closing axis
   // (the palm's y) a finger would land on the cube, and that costs the full deficit; 2.5 cm off
   // along the fingers' width (the palm's x) they still come down beside it, for less.

@@ -228,6 +228,63 @@ TEST_F(CabinetWorld, AnOpenHandComesDownOnABoxOnlyOverIt) {
   EXPECT_LT(std::hypot(palm[0] - c[0], palm[1] - c[1]), 0.007);
 }
 
+TEST_F(CabinetWorld, AnOpenHandComesDownOnABoxOnlySquareToIt) {
+  World world(*scene_);
+  const SceneObject& cube = *scene_->FindObject("yellow_cube");
+  HandMode grasp;
+  grasp.descend_body = cube.body_id;
+  grasp.descend_height_m = 0.06;
+  grasp.descend_within_x_m = 0.012;
+  grasp.descend_within_y_m = 0.004;
+  grasp.descend_half_m = {cube.half_extents[0], cube.half_extents[1]};
+  world.controller().SetGrasp(grasp);
+  const mjtNum* c = world.data()->xpos + 3 * cube.body_id;
+  const mjtNum* palm = world.data()->site_xpos + 3 * scene_->robot().palm_site;
+  const double square = FloorYaw(world.data()->xmat + 9 * cube.body_id);
+  // Right over its middle but turned 0.3 rad from its faces, where a corner reaches past the
+  // open finger's pad: the palm stays up.
+  Action a = world.controller().CurrentAction(world.data());
+  a[0] = c[0], a[1] = c[1], a[2] = c[2], a[3] = square + 0.3;
+  double lowest = palm[2];
+  for (int i = 0; i < 700; ++i) {
+    world.Step(a);
+    lowest = std::min(lowest, palm[2]);
+  }
+  EXPECT_GT(lowest, c[2] + 0.06 - 0.005);
+  // Square to it (a quarter turn off is square too): it comes down.
+  a[3] = square + M_PI / 2;
+  world.Step(a, 700);
+  EXPECT_LT(palm[2], c[2] + 0.02);
+}
+
+TEST_F(CabinetWorld, AnOpenHandAlreadyDownBesideABoxIsNotLiftedByItsFloor) {
+  World world(*scene_);
+  const SceneObject& cube = *scene_->FindObject("yellow_cube");
+  const mjtNum* c = world.data()->xpos + 3 * cube.body_id;
+  const mjtNum* palm = world.data()->site_xpos + 3 * scene_->robot().palm_site;
+  const mjtNum* rot = world.data()->site_xmat + 9 * scene_->robot().palm_site;
+  // Down beside the cube, 8 cm off along the fingers' closing axis, fingertips below its top.
+  Action a = world.controller().CurrentAction(world.data());
+  a[0] = c[0] + 0.08 * rot[1], a[1] = c[1] + 0.08 * rot[4], a[2] = c[2] + 0.035;
+  world.Step(a, 700);
+  ASSERT_LT(palm[2], c[2] + 0.04);
+  HandMode grasp;
+  grasp.descend_body = cube.body_id;
+  grasp.descend_height_m = 0.06;
+  grasp.descend_within_x_m = 0.012;
+  grasp.descend_within_y_m = 0.004;
+  // Held only while the palm is above the fingertips' height at the cube's top: it stays down.
+  grasp.descend_above_m = cube.half_extents[2] + 0.015;
+  world.controller().SetGrasp(grasp);
+  world.Step(a, 300);
+  EXPECT_LT(palm[2], c[2] + 0.04);
+  // Without that bound the floor lifts it.
+  grasp.descend_above_m = std::numeric_limits<double>::lowest();
+  world.controller().SetGrasp(grasp);
+  world.Step(a, 300);
+  EXPECT_GT(palm[2], c[2] + 0.055);
+}
+
 TEST_F(CabinetWorld, ThePostureAtAPalmPoseHasThePalmThere) {
   World world(*scene_);
   const Robot& robot = scene_->robot();

@@ -133,11 +133,31 @@ constexpr double kReachAlongFingers[2] = {0.015, 0.04};
 constexpr double kWalledRoom = 0.05;
 // How far the pads must reach down a box's faces for the fingers to close on it from above (m).
 constexpr double kGripDepth = 0.02;
+// The open hand comes down on a box within this fraction of the open fingers' clearance of its
+// faces along their closing axis: within 0.7 of it (7 mm for a 6 cm cube), T7 seed 0's palm came
+// down 9 mm off, a pad caught the cube's top edge and the cube was shoved over.
+constexpr double kDescendWithin = 0.4;
+// On open ground the open hand's floor rises this much per metre the palm is off a box's middle
+// beyond what lets it down: held at one height, 2-4 cm off, a centred palm was only millimetres
+// nearer the cube, and T2 seed 4's planner hovered there for 500 control steps.
+constexpr double kDescendSlope = 1.0;
+// How far behind a grasp frame from the side the open palm waits while it turns to it (m): the
+// fingertips 1.5 cm ahead of it stay 4.5 cm off the part.
+constexpr double kFrameStandoff = 0.06;
 // A finger's thickness across its pad, from the pad's face to the finger's outside (m).
 constexpr double kFingerThickness = 0.014;
 // The room beside the two pairs of a box's faces must differ by this much (m) for the grasp to
 // pick the roomier pair over the way the object goes.
 constexpr double kRoomDifference = 0.005;
+
+// How far the open fingers' pads stand from a box's faces along their closing axis with the palm
+// over its middle (m): the opening less the larger half size that fits between them.
+double OpenFingerClearance(const Scene& scene, const SceneObject& o) {
+  const int fits = FitsBetweenFingers(scene, o);
+  const double half =
+      std::max(fits & 1 ? o.half_extents[0] : 0.0, fits & 2 ? o.half_extents[1] : 0.0);
+  return scene.robot().finger_open_m - half;
+}
 
 // An object this far (m) before a target part along its way in is through the opening.
 constexpr double kEntryThrough = 0.05;
@@ -269,11 +289,8 @@ bool Cost::AddCarryShaping(const Scene& scene, const mjData* start, double clear
     carry_.walled = start != nullptr && SideRoom(scene, start, object, 0) < kWalledRoom &&
                     SideRoom(scene, start, object, 1) < kWalledRoom;
     if (carry_.walled) {
-      const int fits = FitsBetweenFingers(scene, object);
-      const double half = std::max(fits & 1 ? object.half_extents[0] : 0.0,
-                                   fits & 2 ? object.half_extents[1] : 0.0);
-      reach.far_m = scene.robot().finger_open_m - half;
-      reach.near_m = 0.4 * reach.far_m;
+      reach.far_m = OpenFingerClearance(scene, object);
+      reach.near_m = kDescendWithin * reach.far_m;
       carry_.grip_height_m = object.half_extents[2] + kFingertipBelowPalm - kGripDepth;
     }
     carry_.reach_term = AddTerm(reach);
@@ -358,7 +375,13 @@ HandMode Cost::grasp(const mjData* d) const {
     mjtNum mat[9];
     mju_quat2Mat(mat, m->site_quat + 4 * g.frame_site);
     const double approach_z = mat[8];  // the site's z axis (its third column) along body z
-    if (approach_z > -0.9) return g;   // not a grasp from above
+    if (approach_z > -0.9) {
+      // Not a grasp from above: the open hand turns to the frame behind it (T3 seed 4: still
+      // 0.9 rad short of the block's end frame, the open fingers rammed the block's end, tilted
+      // it and closed on it askew; it ended on its side in its slot).
+      g.frame_standoff_m = kFrameStandoff;
+      return g;
+    }
     g.frame_site = -1;
     g.align_body = o.body_id;
     // The fingers close along the site's y axis (the second column): its angle from body y.
@@ -411,16 +434,25 @@ HandMode Cost::grasp(const mjData* d) const {
       g.preferred_yaw = FloorYaw(d->xmat + 9 * o.body_id) + (short_x < short_y ? M_PI / 2 : 0);
     }
   }
-  if (carry_.reach_term >= 0 && carry_.walled) {
-    // Between walls the servo keeps the open hand up until it is over the box, nearer than the
-    // reach term fades: a cost alone let the planner cut the corner (T7 seed 4: even weighted 4
-    // times, the palm came down 2.8 cm off along the closing axis and a finger landed on the cube).
+  if (carry_.reach_term >= 0) {
+    // The servo keeps the open hand up until it is over the box, square to it: a cost alone let
+    // the planner cut the corner (T7 seed 4: even weighted 4 times, the palm came down 2.8 cm
+    // off along the closing axis and a finger landed on the cube in its crate; T2 seed 4: the
+    // hand came down on a floor cube 1 cm off and still turning, 0.2 rad from square, a pad
+    // landed on its edge and it tipped over).
     const CostTerm& reach = terms_[carry_.reach_term];
     g.descend_body = o.body_id;
     g.descend_height_m = reach.target;
-    // Within 0.7 of the clearance (7 mm for a 6 cm cube), T7 seed 0's palm came down 9 mm off,
-    // a pad caught the cube's top edge and the cube was shoved over; 0.4 of it leaves 6 mm.
-    g.descend_within_y_m = reach.near_m;
+    g.descend_within_y_m = kDescendWithin * OpenFingerClearance(*scene_, o);
+    g.descend_half_m = {o.half_extents[0], o.half_extents[1]};
+    // On open ground only until the fingertips are down past its top: held up again whenever
+    // the palm left that small window, the open pads beside a cube rose and fell, were never
+    // low enough to close, and a finger pushed the cube over (the cabinet's push test, 2 of
+    // 10 seeds). Between walls the hand comes down only there.
+    if (!carry_.walled) {
+      g.descend_above_m = o.half_extents[2] + kFingertipBelowPalm;
+      g.descend_slope = kDescendSlope;
+    }
     // Along the fingers' width only as far as the fingers still close (kGraspDistance, 1.2 cm;
     // the motion controller's carry_grasp_distance_m): let down 2 cm off that way, T2 seed 5's
     // open pads stood beside the cube, never closed, and dragged it over when the floor lifted

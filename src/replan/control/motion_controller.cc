@@ -195,7 +195,9 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
   HandMode hand = cost.grasp(d);
   // The open hand comes down along the fingers' width only as near as they close.
   if (hand.descend_body >= 0) hand.descend_within_x_m = s.carry_grasp_distance_m;
-  const int reach_body = hand.descend_body;  // the floor is for the open hand only
+  // The floor and the stand-off are for the open hand only.
+  const int reach_body = hand.descend_body;
+  const double standoff = hand.frame_standoff_m;
   SetGrasp(world, planner, hand);
   planner.SetCost(&cost);
   world.ClearStatistics();
@@ -221,6 +223,7 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
       next.has_fixed_yaw = hand.align_body >= 0 && stager.holding();
       if (next.has_fixed_yaw && !hand.has_fixed_yaw) next.fixed_yaw = HeldYaw(world, hand);
       next.descend_body = stager.reaching() ? reach_body : -1;
+      next.frame_standoff_m = stager.reaching() ? standoff : 0;
       if (!(next == hand)) {
         hand = next;
         SetGrasp(world, planner, hand);

@@ -43,6 +43,19 @@ double AngleAbout(const mjtNum a[3], const mjtNum u[3], const mjtNum v[3]) {
   return std::atan2(mju_dot3(c, a), mju_dot3(up, vp));
 }
 
+// How much further a box with these horizontal half sizes reaches along the palm's y axis (the
+// fingers' closing axis; `palm` and `body` are rotation matrices) than it would squared to the
+// fingers on its nearer face pair.
+double TurnedExcess(const mjtNum* palm, const mjtNum* body, const std::array<double, 2>& half) {
+  const double ux = palm[1], uy = palm[4];
+  const double norm = std::hypot(ux, uy);
+  if (norm < 1e-9) return 0;
+  const double cx = std::abs(ux * body[0] + uy * body[3]) / norm;  // along the body's x
+  const double cy = std::abs(ux * body[1] + uy * body[4]) / norm;  // along its y
+  const double reach = half[0] * cx + half[1] * cy;
+  return std::max(0.0, reach - (cx >= cy ? half[0] : half[1]));
+}
+
 }  // namespace
 
 // Of the two frames a half turn apart about the approach axis, the nearer one, unless turning the
@@ -185,25 +198,8 @@ void ArmController::PalmVelocity(const mjModel* m, mjData* d, const Action& acti
   const ArmControllerSettings& s = settings_;
   const int palm = robot_.palm_site;
 
-  // Position error -> linear velocity.
-  const mjtNum* p = d->site_xpos + 3 * palm;
-  mjtNum target[3] = {action[0], action[1], action[2]};
-  if (grasp_.descend_body >= 0) {
-    const mjtNum* b = d->xpos + 3 * grasp_.descend_body;
-    const mjtNum* rot = d->site_xmat + 9 * palm;
-    const AxesOffset off = HorizontalOffsetAlongAxes(rot, p[0] - b[0], p[1] - b[1]);
-    if (off.x > grasp_.descend_within_x_m || off.y > grasp_.descend_within_y_m) {
-      target[2] = std::max(target[2], b[2] + grasp_.descend_height_m);
-    }
-  }
-  mjtNum twist[6];
-  for (int i = 0; i < 3; ++i) twist[i] = target[i] - p[i];
-  ClipNorm(twist, 3, s.position_error_clip_m);
-  mju_scl3(twist, twist, s.position_gain);
-  ClipNorm(twist, 3, s.max_linear_speed);
-
-  // Orientation error from axis cross products, towards one of the two equivalent frames (the
-  // gripper is symmetric under a half turn about its approach axis).
+  // The orientation to take: the grasp frame's, or top-down at a yaw; of the two equivalent
+  // frames (the gripper is symmetric under a half turn about its approach axis), one.
   mjtNum x[3], y[3], z[3], xd[3], yd[3], zd[3];
   Axes(d->site_xmat + 9 * palm, x, y, z);
   if (grasp_.frame_site >= 0) {
@@ -216,6 +212,46 @@ void ArmController::PalmVelocity(const mjModel* m, mjData* d, const Action& acti
     zd[0] = 0, zd[1] = 0, zd[2] = -1;
   }
   ChooseHalfTurn(d, x, xd, yd);
+
+  // Position error -> linear velocity.
+  const mjtNum* p = d->site_xpos + 3 * palm;
+  mjtNum target[3] = {action[0], action[1], action[2]};
+  const mjtNum* b = grasp_.descend_body >= 0 ? d->xpos + 3 * grasp_.descend_body : nullptr;
+  if (b != nullptr && p[2] > b[2] + grasp_.descend_above_m) {
+    const mjtNum* rot = d->site_xmat + 9 * palm;
+    const AxesOffset off = HorizontalOffsetAlongAxes(rot, p[0] - b[0], p[1] - b[1]);
+    const double turned =
+        TurnedExcess(rot, d->xmat + 9 * grasp_.descend_body, grasp_.descend_half_m);
+    const double excess =
+        std::max(off.x - grasp_.descend_within_x_m, off.y + turned - grasp_.descend_within_y_m);
+    if (excess > 0) {
+      double floor = grasp_.descend_height_m;
+      if (grasp_.descend_slope > 0) {
+        floor = std::min(floor, grasp_.descend_above_m + grasp_.descend_slope * excess);
+      }
+      target[2] = std::max(target[2], b[2] + floor);
+    }
+  }
+  if (grasp_.frame_site >= 0 && grasp_.frame_standoff_m > 0) {
+    // Turned from the frame by more than the first angle, the target stays behind the site's
+    // approach plane, by all of the stand-off from the second angle on.
+    const double cosine = (mju_dot3(x, xd) + mju_dot3(y, yd) + mju_dot3(z, zd) - 1) / 2;
+    const double angle = std::acos(std::clamp(cosine, -1.0, 1.0));
+    const auto& fade = grasp_.frame_standoff_turn_rad;
+    const double back =
+        grasp_.frame_standoff_m * std::clamp((angle - fade[0]) / (fade[1] - fade[0]), 0.0, 1.0);
+    const mjtNum* site = d->site_xpos + 3 * grasp_.frame_site;
+    const double ahead = (target[0] - site[0]) * zd[0] + (target[1] - site[1]) * zd[1] +
+                         (target[2] - site[2]) * zd[2] + back;
+    if (ahead > 0) mju_addToScl3(target, zd, -ahead);
+  }
+  mjtNum twist[6];
+  for (int i = 0; i < 3; ++i) twist[i] = target[i] - p[i];
+  ClipNorm(twist, 3, s.position_error_clip_m);
+  mju_scl3(twist, twist, s.position_gain);
+  ClipNorm(twist, 3, s.max_linear_speed);
+
+  // Orientation error from axis cross products.
   mjtNum err[3] = {0, 0, 0}, cross[3];
   mju_cross(cross, x, xd), mju_addTo3(err, cross);
   mju_cross(cross, y, yd), mju_addTo3(err, cross);

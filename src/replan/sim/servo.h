@@ -4,6 +4,7 @@
 #include <mujoco/mujoco.h>
 
 #include <array>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -39,6 +40,24 @@ struct HandMode {
   // only over it, as a real grasp comes down from a pre-grasp pose. -1: no such floor.
   int descend_body = -1;
   double descend_height_m = 0, descend_within_x_m = 0, descend_within_y_m = 0;
+  // The box's horizontal half sizes along the body's x and y (m): turned against the fingers,
+  // it reaches further along their closing axis than square to them, and the allowance along
+  // the palm's y shrinks by as much. Zero: no such allowance for the turn.
+  std::array<double, 2> descend_half_m{};
+  // The floor holds only while the palm is higher than this above the body's origin (m): once
+  // the open fingertips are down past a box's top, beside or around it, lifting them would drag
+  // it. Lowest: always.
+  double descend_above_m = std::numeric_limits<double>::lowest();
+  // With descend_above_m: the floor rises from there by this much per metre the palm is off
+  // beyond the allowance, up to descend_height_m (a funnel: the nearer the middle, the lower
+  // the hand may come, so the planner sees a palm that centres get nearer). 0: a step.
+  double descend_slope = 0;
+  // With frame_site: while the hand is turned from the site's frame by more than
+  // frame_standoff_turn_rad[0], the palm's target stays behind the site along its approach axis
+  // (its z), by all of frame_standoff_m from frame_standoff_turn_rad[1] on: an open hand still
+  // turning towards a block's end from the side came at it askew and rammed it. 0: no stand-off.
+  double frame_standoff_m = 0;
+  std::array<double, 2> frame_standoff_turn_rad = {0.15, 0.35};
   // A fixed gripper opening, 0 (closed) .. 1 (open), instead of the action's; -1: the action's.
   double gripper = -1;
   // The arm moves its joints straight to these positions (rad; as many as the servo's arm has)
