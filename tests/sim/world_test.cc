@@ -285,6 +285,60 @@ TEST_F(CabinetWorld, AnOpenHandAlreadyDownBesideABoxIsNotLiftedByItsFloor) {
   EXPECT_GT(palm[2], c[2] + 0.055);
 }
 
+TEST_F(CabinetWorld, AnOpenHandTurningToAFrameFromTheSideWaitsBehindIt) {
+  World world(*scene_);
+  const mjModel* m = world.model();
+  mjData* d = world.data();
+  // The red block through the cabinet's handles, as T3 puts it; its right end is approached
+  // along world +x, the fingers closing vertically.
+  const int free = m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "red_block_free")];
+  const double pose[7] = {0.574, 0, 0.608, 1, 0, 0, 0};
+  mju_copy(d->qpos + free, pose, 7);
+  const int site = mj_name2id(m, mjOBJ_SITE, "red_block_right_side");
+  ASSERT_GE(site, 0);
+  HandMode grasp;
+  grasp.frame_site = site;
+  grasp.frame_standoff_m = 0.06;
+  world.controller().SetGrasp(grasp);
+  mj_kinematics(m, d);
+  const mjtNum* s = d->site_xpos + 3 * site;
+  const mjtNum* palm = d->site_xpos + 3 * scene_->robot().palm_site;
+  const mjtNum* rot = d->site_xmat + 9 * scene_->robot().palm_site;
+  const mjtNum* frame = d->site_xmat + 9 * site;
+  Action a = world.controller().CurrentAction(d);
+  a[0] = s[0], a[1] = s[1], a[2] = s[2];
+  // How far the hand is turned from the frame, either way round its approach axis.
+  auto turned = [&] {
+    double same = 0, flipped = 0;
+    for (int i = 0; i < 3; ++i) {
+      for (int k = 0; k < 3; ++k) {
+        const double dot = rot[3 * i + k] * frame[3 * i + k];
+        same += dot;
+        flipped += k == 2 ? dot : -dot;
+      }
+    }
+    return std::acos(std::clamp((std::max(same, flipped) - 1) / 2, -1.0, 1.0));
+  };
+  const double start_turn = turned();
+  ASSERT_GT(start_turn, 0.5);        // from home the hand points down, the frame sideways
+  double nearest_while_turned = -1;  // the palm's most forward point along the approach axis
+  bool seen = false;
+  for (int i = 0; i < 1500; ++i) {
+    world.Step(a);
+    if (turned() > 0.4) {
+      const double along =
+          (palm[0] - s[0]) * frame[2] + (palm[1] - s[1]) * frame[5] + (palm[2] - s[2]) * frame[8];
+      nearest_while_turned = seen ? std::max(nearest_while_turned, along) : along;
+      seen = true;
+    }
+  }
+  ASSERT_TRUE(seen);
+  EXPECT_LT(nearest_while_turned, -0.05);
+  // Turned to it, the palm goes on to the site.
+  EXPECT_LT(turned(), 0.2);
+  EXPECT_LT(mju_dist3(palm, s), 0.02);
+}
+
 TEST_F(CabinetWorld, ThePostureAtAPalmPoseHasThePalmThere) {
   World world(*scene_);
   const Robot& robot = scene_->robot();

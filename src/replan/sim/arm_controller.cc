@@ -211,6 +211,10 @@ void ArmController::PalmVelocity(const mjModel* m, mjData* d, const Action& acti
     yd[0] = sn, yd[1] = -c, yd[2] = 0;
     zd[0] = 0, zd[1] = 0, zd[2] = -1;
   }
+  // How far the hand is turned from that orientation, either way round its approach axis (before
+  // ChooseHalfTurn, which may aim at a frame part of the way there).
+  const double square = std::abs(mju_dot3(x, xd) + mju_dot3(y, yd));
+  const double turn = std::acos(std::clamp((square + mju_dot3(z, zd) - 1) / 2, -1.0, 1.0));
   ChooseHalfTurn(d, x, xd, yd);
 
   // Position error -> linear velocity.
@@ -235,11 +239,9 @@ void ArmController::PalmVelocity(const mjModel* m, mjData* d, const Action& acti
   if (grasp_.frame_site >= 0 && grasp_.frame_standoff_m > 0) {
     // Turned from the frame by more than the first angle, the target stays behind the site's
     // approach plane, by all of the stand-off from the second angle on.
-    const double cosine = (mju_dot3(x, xd) + mju_dot3(y, yd) + mju_dot3(z, zd) - 1) / 2;
-    const double angle = std::acos(std::clamp(cosine, -1.0, 1.0));
     const auto& fade = grasp_.frame_standoff_turn_rad;
     const double back =
-        grasp_.frame_standoff_m * std::clamp((angle - fade[0]) / (fade[1] - fade[0]), 0.0, 1.0);
+        grasp_.frame_standoff_m * std::clamp((turn - fade[0]) / (fade[1] - fade[0]), 0.0, 1.0);
     const mjtNum* site = d->site_xpos + 3 * grasp_.frame_site;
     const double ahead = (target[0] - site[0]) * zd[0] + (target[1] - site[1]) * zd[1] +
                          (target[2] - site[2]) * zd[2] + back;
