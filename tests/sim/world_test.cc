@@ -199,15 +199,21 @@ TEST_F(CabinetWorld, APreferredYawPicksWhichOfTheBodysFacesThePalmSquaresTo) {
   EXPECT_NEAR(std::remainder(yaw - nearest, M_PI), 0.0, 0.05);
 }
 
-TEST_F(CabinetWorld, AnOpenHandComesDownOnABoxOnlyOverIt) {
-  World world(*scene_);
-  const SceneObject& cube = *scene_->FindObject("yellow_cube");
+// The open hand's floor 6 cm above the cube's centre while the palm is off it by more than
+// these (m) along the fingers' width and their closing axis.
+HandMode FloorOver(const SceneObject& cube, double within_x, double within_y) {
   HandMode grasp;
   grasp.descend_body = cube.body_id;
   grasp.descend_height_m = 0.06;
-  grasp.descend_within_x_m = 0.02;
-  grasp.descend_within_y_m = 0.007;
-  world.controller().SetGrasp(grasp);
+  grasp.descend_within_x_m = within_x;
+  grasp.descend_within_y_m = within_y;
+  return grasp;
+}
+
+TEST_F(CabinetWorld, AnOpenHandComesDownOnABoxOnlyOverIt) {
+  World world(*scene_);
+  const SceneObject& cube = *scene_->FindObject("yellow_cube");
+  world.controller().SetGrasp(FloorOver(cube, 0.02, 0.007));
   const mjtNum* c = world.data()->xpos + 3 * cube.body_id;
   const mjtNum* palm = world.data()->site_xpos + 3 * scene_->robot().palm_site;
   const mjtNum* rot = world.data()->site_xmat + 9 * scene_->robot().palm_site;
@@ -231,11 +237,7 @@ TEST_F(CabinetWorld, AnOpenHandComesDownOnABoxOnlyOverIt) {
 TEST_F(CabinetWorld, AnOpenHandComesDownOnABoxOnlySquareToIt) {
   World world(*scene_);
   const SceneObject& cube = *scene_->FindObject("yellow_cube");
-  HandMode grasp;
-  grasp.descend_body = cube.body_id;
-  grasp.descend_height_m = 0.06;
-  grasp.descend_within_x_m = 0.012;
-  grasp.descend_within_y_m = 0.004;
+  HandMode grasp = FloorOver(cube, 0.012, 0.004);
   grasp.descend_half_m = {cube.half_extents[0], cube.half_extents[1]};
   world.controller().SetGrasp(grasp);
   const mjtNum* c = world.data()->xpos + 3 * cube.body_id;
@@ -268,11 +270,7 @@ TEST_F(CabinetWorld, AnOpenHandAlreadyDownBesideABoxIsNotLiftedByItsFloor) {
   a[0] = c[0] + 0.08 * rot[1], a[1] = c[1] + 0.08 * rot[4], a[2] = c[2] + 0.035;
   world.Step(a, 700);
   ASSERT_LT(palm[2], c[2] + 0.04);
-  HandMode grasp;
-  grasp.descend_body = cube.body_id;
-  grasp.descend_height_m = 0.06;
-  grasp.descend_within_x_m = 0.012;
-  grasp.descend_within_y_m = 0.004;
+  HandMode grasp = FloorOver(cube, 0.012, 0.004);
   // Held only while the palm is above the fingertips' height at the cube's top: it stays down.
   grasp.descend_above_m = cube.half_extents[2] + 0.015;
   world.controller().SetGrasp(grasp);

@@ -213,8 +213,11 @@ void ArmController::PalmVelocity(const mjModel* m, mjData* d, const Action& acti
   }
   // How far the hand is turned from that orientation, either way round its approach axis (before
   // ChooseHalfTurn, which may aim at a frame part of the way there).
-  const double square = std::abs(mju_dot3(x, xd) + mju_dot3(y, yd));
-  const double turn = std::acos(std::clamp((square + mju_dot3(z, zd) - 1) / 2, -1.0, 1.0));
+  double turn = 0;
+  if (grasp_.frame_site >= 0 && grasp_.frame_standoff_m > 0) {
+    const double square = std::abs(mju_dot3(x, xd) + mju_dot3(y, yd));
+    turn = std::acos(std::clamp((square + mju_dot3(z, zd) - 1) / 2, -1.0, 1.0));
+  }
   ChooseHalfTurn(d, x, xd, yd);
 
   // Position error -> linear velocity.
