@@ -213,8 +213,9 @@ void ArmController::PalmVelocity(const mjModel* m, mjData* d, const Action& acti
   }
   // How far the hand is turned from that orientation, either way round its approach axis (before
   // ChooseHalfTurn, which may aim at a frame part of the way there).
+  const bool standoff = grasp_.frame_site >= 0 && grasp_.frame_standoff_m > 0;
   double turn = 0;
-  if (grasp_.frame_site >= 0 && grasp_.frame_standoff_m > 0) {
+  if (standoff) {
     const double square = std::abs(mju_dot3(x, xd) + mju_dot3(y, yd));
     turn = std::acos(std::clamp((square + mju_dot3(z, zd) - 1) / 2, -1.0, 1.0));
   }
@@ -239,7 +240,7 @@ void ArmController::PalmVelocity(const mjModel* m, mjData* d, const Action& acti
       target[2] = std::max(target[2], b[2] + floor);
     }
   }
-  if (grasp_.frame_site >= 0 && grasp_.frame_standoff_m > 0) {
+  if (standoff) {
     // Turned from the frame by more than the first angle, the target stays behind the site's
     // approach plane, by all of the stand-off from the second angle on.
     const auto& fade = grasp_.frame_standoff_turn_rad;
