@@ -5,9 +5,7 @@
 // consensus name the block, the planner replans, the block is removed, the door opened and the
 // cube placed; the task's own predicate decides success.
 //
-// Seed 2. With seed 0 the same story fails in its last step: after the failed open and the
-// removal, the cube slips out of the grasp near the cabinet's base and the place times out (a
-// controller weakness recorded in docs/results/motion-suite.md, not hidden by this test).
+// Seed 2 (seed 0 tells the same story and succeeds as well; the test runs one seed, ~7 min).
 #include <gtest/gtest.h>
 
 #include <filesystem>

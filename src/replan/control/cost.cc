@@ -361,7 +361,7 @@ bool Cost::AddCarryShaping(const Scene& scene, const mjData* start, double clear
   return true;
 }
 
-HandMode Cost::grasp(const mjData* d) const {
+HandMode Cost::grasp(const mjData* d, double grasp_distance_m) const {
   HandMode g;
   g.frame_site = grasp_frame_site_;
   if (carry_.object < 0 || scene_ == nullptr) return g;
@@ -453,11 +453,10 @@ HandMode Cost::grasp(const mjData* d) const {
       g.descend_above_m = o.half_extents[2] + kFingertipBelowPalm;
       g.descend_slope = kDescendSlope;
     }
-    // Along the fingers' width only as far as the fingers still close (kGraspDistance, 1.2 cm;
-    // the motion controller's carry_grasp_distance_m): let down 2 cm off that way, T2 seed 5's
-    // open pads stood beside the cube, never closed, and dragged it over when the floor lifted
-    // them again.
-    g.descend_within_x_m = kGraspDistance;
+    // Along the fingers' width only as far as the fingers still close (kGraspDistance, 1.2 cm,
+    // by default): let down 2 cm off that way, T2 seed 5's open pads stood beside the cube,
+    // never closed, and dragged it over when the floor lifted them again.
+    g.descend_within_x_m = grasp_distance_m;
   }
   return g;
 }

@@ -119,8 +119,9 @@ class Cost {
   // for a carry of an object whose box fits between the open fingers, top-down across its
   // faces; otherwise top-down with a free yaw. Given the state `d`, a carry across a box's
   // faces prefers the face yaw whose fingers close along the carry's horizontal direction, so
-  // the hand's long side leads (see docs/motion.md).
-  HandMode grasp(const mjData* d = nullptr) const;
+  // the hand's long side leads (see docs/motion.md). An open hand comes down on a box along
+  // the fingers' width only within `grasp_distance_m` of its middle (as near as they close).
+  HandMode grasp(const mjData* d = nullptr, double grasp_distance_m = kGraspDistance) const;
 
  private:
   const Scene* scene_ = nullptr;

@@ -192,9 +192,7 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
 
   // The planner plans on the scene's model: the World's hidden mechanisms are not in it.
   PredictiveSampling planner(world.scene().model(), world.controller(), s.sampling);
-  HandMode hand = cost.grasp(d);
-  // The open hand comes down along the fingers' width only as near as they close.
-  if (hand.descend_body >= 0) hand.descend_within_x_m = s.carry_grasp_distance_m;
+  HandMode hand = cost.grasp(d, s.carry_grasp_distance_m);
   // The floor and the stand-off are for the open hand only.
   const int reach_body = hand.descend_body;
   const double standoff = hand.frame_standoff_m;
