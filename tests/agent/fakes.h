@@ -109,14 +109,15 @@ constexpr const char* kPlaceProgram =
     "minimize_l2_distance_reward(\"yellow_cube\", \"wooden_cabinet_inside\", primary_reward=True)";
 
 // A cabinet whose door opens only once the red block was pushed away; the cube goes in only
-// through an open door. Task success: the cube is inside.
+// through an open door. Task success (judged by the test, as a harness would): `cube_inside`.
 class FakeExecutor : public Executor {
  public:
   std::vector<ObjectEntry> Objects() const override {
-    return {{"wooden_cabinet", "cabinet", "brown", "", {"wooden_cabinet_right_handle",
-             "wooden_cabinet_inside"}, {"wooden_cabinet_right_door"}},
-            {"red_block", "block", "red", "", {"red_block_right_side"}, {}},
-            {"yellow_cube", "cube", "yellow", "", {}, {}}};
+    return {{"wooden_cabinet", "cabinet", "brown", "",
+             {"wooden_cabinet_right_handle", "wooden_cabinet_inside"},
+             {"wooden_cabinet_right_door"}, {"hinge"}, {0.0}, {1.5}, false},
+            {"red_block", "block", "red", "", {"red_block_right_side"}, {}, {}, {}, {}, true},
+            {"yellow_cube", "cube", "yellow", "", {}, {}, {}, {}, {}, true}};
   }
   ProgramNames Names() const override {
     ProgramNames n;
@@ -150,14 +151,30 @@ class FakeExecutor : public Executor {
     if (!ok && blocked) r.touched = {"red_block"};
     return r;
   }
-  std::string RenderPng() override { return "\x89PNG fake image " + std::to_string(renders++); }
-  bool TaskSucceeded() override { return cube_inside; }
+  // A 2 x 2 colour image whose pixels encode how many looks came before, so successive images
+  // differ (the trace keeps one file per distinct image).
+  Observation Observe(const ObservationRequest& request) override {
+    last_request = request;
+    const int n = renders++;
+    CameraView view;
+    view.camera.name = "scene";
+    view.camera.width = 2;
+    view.camera.height = 2;
+    view.rgb.width = 2;
+    view.rgb.height = 2;
+    view.rgb.rgb.assign(12, static_cast<uint8_t>(n & 0xff));
+    view.rgb.rgb[0] = static_cast<uint8_t>((n >> 8) & 0xff);
+    Observation observation;
+    observation.views.push_back(std::move(view));
+    return observation;
+  }
 
   bool blocked = true;
   bool door_open = false;
   bool cube_inside = false;
   int executed = 0;
   int renders = 0;
+  ObservationRequest last_request;
   std::function<void()> on_execute;
 };
 

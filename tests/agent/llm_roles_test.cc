@@ -17,6 +17,9 @@ using testing::UserText;
 
 const char* kQuestion = "Is anything passing through the handles of the wooden cabinet?";
 
+// One look of the fake executor: a tiny colour image.
+Observation Look() { return FakeExecutor().Observe({}); }
+
 void ScriptVariants(ScriptedModel& model) {
   model.On("perceiver/perceiver_answer", [](const ChatRequest& r) {
     std::string text = UserText(r);
@@ -44,10 +47,11 @@ TEST(LlmPerceiver, SendsSixVariantsAndTheConsensusNamesTheMajority) {
     return j.dump();
   });
   Trace trace;
-  RoleContext context(model, trace);
+  RunContext run(trace);
+  RoleContext context(model, run);
   LlmPerceiver perceiver(context);
   FakeExecutor executor;
-  PerceiverAnswer a = perceiver.Answer(kQuestion, "png", executor.Objects());
+  PerceiverAnswer a = perceiver.Answer(kQuestion, Look(), executor.Objects());
 
   auto variants = model.Requests("perceiver/perceiver_answer");
   ASSERT_EQ(variants.size(), 6u);
@@ -76,9 +80,10 @@ TEST(LlmPerceiver, FallsBackToTheMostFrequentAnswerWhenTheConsensusFails) {
   ScriptVariants(model);
   model.Queue("consensus/consensus", {"no idea"});
   Trace trace;
-  RoleContext context(model, trace);
+  RunContext run(trace);
+  RoleContext context(model, run);
   LlmPerceiver perceiver(context);
-  PerceiverAnswer a = perceiver.Answer(kQuestion, "png", FakeExecutor().Objects());
+  PerceiverAnswer a = perceiver.Answer(kQuestion, Look(), FakeExecutor().Objects());
   EXPECT_EQ(model.Calls("consensus"), 3);
   EXPECT_EQ(a.answer, "The red block.");
   EXPECT_EQ(a.agreeing_variants, 4);
@@ -90,29 +95,31 @@ TEST(RoleContext, CallsWithAnImageGoToTheVisionModelAndShareTheBudget) {
   text_model.Queue("consensus/consensus",
                    {R"({"answer":"The red block.","agreeing_variants":4,"objects":["red_block"]})"});
   Trace trace;
-  RoleContext context(text_model, trace, 7);
+  RunContext run(trace, 7);
+  RoleContext context(text_model, run);
   context.SetVisionModel(vision_model);
   LlmPerceiver perceiver(context);
-  PerceiverAnswer a = perceiver.Answer(kQuestion, "png", FakeExecutor().Objects());
+  PerceiverAnswer a = perceiver.Answer(kQuestion, Look(), FakeExecutor().Objects());
   EXPECT_EQ(a.agreeing_variants, 4);
   EXPECT_EQ(vision_model.Calls("perceiver"), 6);
   EXPECT_EQ(text_model.Calls("perceiver"), 0);
   EXPECT_EQ(text_model.Calls("consensus"), 1);  // the consensus reads text only
-  EXPECT_EQ(context.model_calls(), 7);
-  EXPECT_THROW(perceiver.Answer(kQuestion, "png", FakeExecutor().Objects()), LoopStopped);
+  EXPECT_EQ(run.role_calls(), 7);
+  EXPECT_THROW(perceiver.Answer(kQuestion, Look(), FakeExecutor().Objects()), LoopStopped);
 }
 
 TEST(LlmVerifier, RejectsADiagnosisNamingObjectsTheSceneLacksWithoutAskingTheModel) {
   ScriptedModel model;
   model.Queue("verifier/verdict", {R"({"accept":true,"reason":"consistent"})"});
   Trace trace;
-  RoleContext context(model, trace);
+  RunContext run(trace);
+  RoleContext context(model, run);
   LlmVerifier verifier(context);
   const auto objects = FakeExecutor().Objects();
 
   Diagnosis bad;
   bad.subtask = "Open the wooden cabinet";
-  bad.answers.push_back({kQuestion, "A blue kettle blocks the door.", 4, 6, {"blue kettle"}, {}});
+  bad.answers.push_back({kQuestion, "A blue kettle blocks the door.", 4, 6, {"blue kettle"}, {}, {}});
   Verdict v = verifier.CheckDiagnosis(bad, objects);
   EXPECT_FALSE(v.accept);
   EXPECT_NE(v.reason.find("blue kettle"), std::string::npos);
@@ -139,10 +146,11 @@ TEST(LlmTranslator, EmbedsTheApiAndTheSceneNames) {
   ScriptedModel model;
   model.Queue("translator/reward_program", {testing::Program(testing::kOpenProgram)});
   Trace trace;
-  RoleContext context(model, trace);
+  RunContext run(trace);
+  RoleContext context(model, run);
   LlmTranslator translator(context);  // reads docs/reward-api.md
   std::string program =
-      translator.Program({"Open the wooden cabinet", "Open it", FakeExecutor().Objects(), "", ""});
+      translator.Program({"Open the wooden cabinet", "Open it", FakeExecutor().Objects(), "", "", {}});
   EXPECT_EQ(program, testing::kOpenProgram);
   auto r = model.Requests("translator")[0];
   EXPECT_NE(r.system.find("set_joint_fraction_reward(joint, fraction"), std::string::npos);
@@ -152,12 +160,35 @@ TEST(LlmTranslator, EmbedsTheApiAndTheSceneNames) {
   EXPECT_EQ(r.json_schema->schema["required"], nlohmann::json({"program", "reasoning"}));
 }
 
+TEST(LlmTranslator, GroundsNamesInTheModelsOwnWordsAndTracesThem) {
+  ScriptedModel model;
+  model.Queue("translator/reward_program",
+              {testing::Program("minimize_l2_distance_reward(\"palm\", \"the red bar\")")});
+  Trace trace;
+  std::vector<nlohmann::json> grounding;
+  trace.SetObserver([&](const nlohmann::json& e) {
+    if (e["event"] == "grounding") grounding.push_back(e);
+  });
+  RunContext run(trace);
+  RoleContext context(model, run);
+  LlmTranslator translator(context, "API DOC");
+  const ProgramNames names = FakeExecutor().Names();
+  TranslatorInput input{"Move the red bar away", "goal", FakeExecutor().Objects(), "", "", {}};
+  input.valid_names = names.points;
+  input.valid_names.insert(input.valid_names.end(), names.objects.begin(), names.objects.end());
+  EXPECT_EQ(translator.Program(input), "minimize_l2_distance_reward(\"palm\", \"red_block\")");
+  ASSERT_EQ(grounding.size(), 1u);
+  EXPECT_EQ(grounding[0]["subtask"], "Move the red bar away");
+  EXPECT_EQ(grounding[0]["names"]["the red bar"], "red_block");
+}
+
 TEST(RoleContext, RetriesWithTheErrorThenFailsWithoutThrowing) {
   ScriptedModel model;
   model.Queue("planner/plan", {R"({"subtasks":[]})", R"({"reasoning":"x","subtasks":[""]})",
                                R"({"reasoning":"x","subtasks":["Open the wooden cabinet"]})"});
   Trace trace;
-  RoleContext context(model, trace);
+  RunContext run(trace);
+  RoleContext context(model, run);
   LlmPlanner planner(context);
   Knowledge k;
   k.goal = "Open the wooden cabinet.";
@@ -169,10 +200,11 @@ TEST(RoleContext, RetriesWithTheErrorThenFailsWithoutThrowing) {
   EXPECT_NE(requests[1].messages[2].parts[0].text.find("schema"), std::string::npos);
 
   ScriptedModel broken;  // no script at all: every call throws ChatError
-  RoleContext broken_context(broken, trace);
+  RunContext broken_run(trace);
+  RoleContext broken_context(broken, broken_run);
   LlmPlanner broken_planner(broken_context);
   EXPECT_TRUE(broken_planner.Plan(k.goal, k).empty());
-  EXPECT_EQ(broken_context.stats()["planner"].failures, 1);
+  EXPECT_EQ(broken_run.stats()["planner"].failures, 1);
 }
 
 TEST(Prompts, EveryTemplateFillsWithoutLeftoverPlaceholders) {

@@ -54,7 +54,8 @@ struct Harness {
   ScriptedModel model;
   FakeExecutor executor;
   Trace trace;
-  RoleContext context{model, trace, 300};
+  RunContext run{trace, 300};
+  RoleContext context{model, run};
   LlmPlanner planner{context};
   LlmPerceiver perceiver{context};
   LlmTranslator translator{context, "API DOC"};
@@ -62,7 +63,7 @@ struct Harness {
 
   RunSummary Run(LoopSettings settings, const std::string& goal =
                                             "Place the yellow cube inside the wooden cabinet.") {
-    ReplanLoop loop(settings, {&planner, &perceiver, &translator, &verifier}, executor, context);
+    ReplanLoop loop(settings, {&planner, &perceiver, &translator, &verifier}, executor, run);
     return loop.Run(goal);
   }
 };
@@ -71,7 +72,8 @@ TEST(ReplanLoop, ReplansAroundTheBlockAndSucceeds) {
   Harness h;
   ScriptT3(h.model);
   RunSummary s = h.Run({});
-  EXPECT_TRUE(s.task_success);
+  EXPECT_TRUE(h.executor.cube_inside);  // the task's success, as the harness would judge it
+  EXPECT_FALSE(s.task_success);         // the loop never judges it
   EXPECT_TRUE(s.agent_success);
   EXPECT_EQ(s.stop_reason, "");
   EXPECT_EQ(s.replans, 1);
@@ -97,7 +99,7 @@ TEST(ReplanLoop, DepthAndReplanBoundsStopAModelThatKeepsFailing) {
   LoopSettings settings;  // r = 2, p = 2
   RunSummary s = h.Run(settings);
   EXPECT_FALSE(s.agent_success);
-  EXPECT_FALSE(s.task_success);
+  EXPECT_FALSE(h.executor.cube_inside);
   EXPECT_EQ(s.stop_reason, "");
   // Solve(depth 0) -> 2 x Solve(depth 1) -> 2 x Solve(depth 2), which may not replan.
   EXPECT_EQ(h.model.Calls("planner/plan"), 1 + 2 * (1 + 2));
@@ -130,12 +132,13 @@ TEST(ReplanLoop, MotionAndModelCallLimitsEndTheRun) {
   ScriptT3(model);
   FakeExecutor executor;
   Trace trace;
-  RoleContext context(model, trace, 5);
+  RunContext run(trace, 5);
+  RoleContext context(model, run);
   LlmPlanner planner(context);
   LlmPerceiver perceiver(context);
   LlmTranslator translator(context, "API DOC");
   LlmVerifier verifier(context);
-  ReplanLoop loop({}, {&planner, &perceiver, &translator, &verifier}, executor, context);
+  ReplanLoop loop({}, {&planner, &perceiver, &translator, &verifier}, executor, run);
   s = loop.Run("Place the yellow cube inside the wooden cabinet.");
   EXPECT_EQ(s.stop_reason, "model call limit");
   EXPECT_LE(model.Calls("planner") + model.Calls("perceiver") + model.Calls("translator") +
@@ -281,7 +284,7 @@ TEST(ReplanLoop, LanguageToRewardsMakesExactlyOneTranslatorCall) {
   EXPECT_EQ(h.model.Calls("consensus"), 0);
   EXPECT_EQ(h.model.Calls("verifier"), 0);
   EXPECT_EQ(s.motion_calls, 1);
-  EXPECT_TRUE(s.task_success);
+  EXPECT_TRUE(h.executor.cube_inside);
   // The translator was given the goal and the object list.
   auto r = h.model.Requests("translator")[0];
   EXPECT_EQ(LineAfter(UserText(r), "Subtask to write a program for"),
@@ -310,12 +313,13 @@ TEST(ReplanLoop, StopFlagEndsTheRunAtTheNextEvent) {
   Trace trace;
   std::vector<std::string> kinds;
   trace.SetObserver([&](const nlohmann::json& e) { kinds.push_back(e["event"]); });
-  RoleContext context(model, trace, 0, &stop);
+  RunContext run(trace, 0, &stop);
+  RoleContext context(model, run);
   LlmPlanner planner(context);
   LlmPerceiver perceiver(context);
   LlmTranslator translator(context, "API DOC");
   LlmVerifier verifier(context);
-  ReplanLoop loop({}, {&planner, &perceiver, &translator, &verifier}, executor, context);
+  ReplanLoop loop({}, {&planner, &perceiver, &translator, &verifier}, executor, run);
   RunSummary s = loop.Run("Place the yellow cube inside the wooden cabinet.");
   EXPECT_EQ(s.stop_reason, "interrupted");
   EXPECT_EQ(s.motion_calls, 1);

@@ -50,13 +50,14 @@ TEST(Trace, ARunWritesOneJsonObjectPerLineAndNoKey) {
     model.Queue("verifier/verdict", {R"({"accept":true,"reason":"ok"})"});
     testing::FakeExecutor executor;
     executor.blocked = false;
-    RoleContext context(model, trace);
+    RunContext run(trace);
+    RoleContext context(model, run);
     LlmPlanner planner(context);
     LlmTranslator translator(context, "API DOC");
     LlmVerifier verifier(context);
     LoopSettings settings;
     settings.method = Method::kNoReplan;
-    ReplanLoop loop(settings, {&planner, nullptr, &translator, &verifier}, executor, context);
+    ReplanLoop loop(settings, {&planner, nullptr, &translator, &verifier}, executor, run);
     RunSummary s = loop.Run("Open the wooden cabinet.");
     EXPECT_TRUE(s.agent_success);
   }

@@ -121,7 +121,8 @@ TEST(T3AgentInRealPhysics, ReplansAroundTheJammedDoorAndPlacesTheCube) {
       std::filesystem::temp_directory_path() / "replan-e2e-t3";
   std::filesystem::remove_all(run_dir);
   Trace trace(run_dir);
-  RoleContext context(*model, trace, 300);
+  RunContext run(trace, 300);
+  RoleContext context(*model, run);
   LlmPlanner planner(context);
   LlmPerceiver perceiver(context);
   LlmTranslator translator(context);
@@ -132,10 +133,10 @@ TEST(T3AgentInRealPhysics, ReplansAroundTheJammedDoorAndPlacesTheCube) {
   settings.image_width = 320;
   settings.image_height = 240;
   WorldExecutor executor(task, 2, settings);
-  ReplanLoop loop({}, {&planner, &perceiver, &translator, &verifier}, executor, context);
+  ReplanLoop loop({}, {&planner, &perceiver, &translator, &verifier}, executor, run);
   RunSummary s = loop.Run(task.instruction);
 
-  EXPECT_TRUE(s.task_success);  // the task's predicate: the cube is inside
+  EXPECT_TRUE(executor.TaskSucceeded());  // the task's predicate: the cube is inside
   EXPECT_TRUE(s.agent_success);
   EXPECT_EQ(s.replans, 1);
   ASSERT_GE(s.knowledge.attempts.size(), 4u);

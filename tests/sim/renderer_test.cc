@@ -157,6 +157,62 @@ TEST_F(CabinetRender, RendersFromAnotherThreadAndWithTwoRenderers) {
   EXPECT_EQ(a.rgb, again.rgb);
 }
 
+TEST_F(CabinetRender, AnExplicitCameraAtTheModelCamerasPoseRendersTheSameImage) {
+  Renderer renderer(scene_->model(), 320, 240);
+  const RenderCamera camera = renderer.CameraOf(data_, scene_->scene_camera());
+  EXPECT_EQ(camera.width, 320);
+  const int id = mj_name2id(scene_->model(), mjOBJ_CAMERA, scene_->scene_camera().c_str());
+  EXPECT_EQ(camera.fovy_deg, scene_->model()->cam_fovy[id]);
+  RgbImage named_rgb, pose_rgb;
+  DepthImage named_depth, pose_depth;
+  renderer.RenderRgbDepth(data_, scene_->scene_camera(), &named_rgb, &named_depth);
+  renderer.RenderRgbDepth(data_, camera, &pose_rgb, &pose_depth);
+  ASSERT_EQ(pose_rgb.rgb.size(), named_rgb.rgb.size());
+  // The GL camera is set in float from the same numbers: at most a stray pixel may differ.
+  size_t differ = 0;
+  for (size_t i = 0; i < named_rgb.rgb.size(); ++i) differ += named_rgb.rgb[i] != pose_rgb.rgb[i];
+  EXPECT_LE(differ, named_rgb.rgb.size() / 1000);
+  double depth_error = 0;
+  for (size_t i = 0; i < named_depth.depth_m.size(); ++i) {
+    depth_error = std::max(depth_error,
+                           std::abs(double(named_depth.depth_m[i]) - pose_depth.depth_m[i]));
+  }
+  EXPECT_LT(depth_error, 0.01);
+  SegmentationImage seg =
+      renderer.RenderSegmentation(data_, camera, scene_->BodyObjectNames());
+  EXPECT_TRUE(seg.Contains("yellow_cube", 5));
+}
+
+TEST_F(CabinetRender, AnExplicitCameraRendersSmallerImagesAndMovesTheView) {
+  Renderer renderer(scene_->model(), 320, 240);
+  RenderCamera camera = renderer.CameraOf(data_, scene_->scene_camera());
+  camera.width = 160;
+  camera.height = 120;
+  RgbImage small;
+  DepthImage small_depth;
+  renderer.RenderRgbDepth(data_, camera, &small, &small_depth);
+  EXPECT_EQ(small.width, 160);
+  EXPECT_EQ(small.height, 120);
+  EXPECT_EQ(small_depth.width, 160);
+  // The cube's centre lands where a 160 x 120 pinhole camera would put it.
+  const SceneObject* cube = scene_->FindObject("yellow_cube");
+  ASSERT_NE(cube, nullptr);
+  const int id = mj_name2id(scene_->model(), mjOBJ_CAMERA, scene_->scene_camera().c_str());
+  auto uv = Project(scene_->model(), data_, id, data_->xpos + 3 * cube->body_id, 160, 120);
+  SegmentationImage seg = renderer.RenderSegmentation(data_, camera, scene_->BodyObjectNames());
+  const int label = seg.At(static_cast<int>(uv[0]), static_cast<int>(uv[1]));
+  ASSERT_GE(label, 0);
+  EXPECT_EQ(seg.objects[label].name, "yellow_cube");
+  // Moving the camera moves the picture.
+  RenderCamera moved = camera;
+  moved.pos[2] += 0.05;
+  RgbImage shifted;
+  renderer.RenderRgbDepth(data_, moved, &shifted, nullptr);
+  EXPECT_NE(shifted.rgb, small.rgb);
+  camera.width = 640;
+  EXPECT_THROW(renderer.RenderRgbDepth(data_, camera, &small, nullptr), InputError);
+}
+
 TEST(Image, PngRoundTripKeepsEveryPixel) {
   TempDir dir;
   RgbImage image{7, 5, {}};

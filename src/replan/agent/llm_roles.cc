@@ -7,6 +7,7 @@
 #include <map>
 #include <sstream>
 
+#include "replan/agent/grounding.h"
 #include "replan/common/error.h"
 
 namespace replan {
@@ -148,7 +149,8 @@ std::vector<std::string> LlmPerceiver::Variants(const std::string& question) con
   return out;
 }
 
-std::vector<std::string> LlmPerceiver::ListObjects(const std::string& png) {
+std::vector<std::string> LlmPerceiver::ListObjects(const Observation& observation) {
+  const std::string png = observation.Png();
   RoleCall call;
   call.role = "perceiver";
   call.prompt = &objects_;
@@ -160,8 +162,9 @@ std::vector<std::string> LlmPerceiver::ListObjects(const std::string& png) {
   return answer ? Strings((*answer)["objects"]) : std::vector<std::string>{};
 }
 
-PerceiverAnswer LlmPerceiver::Answer(const std::string& question, const std::string& png,
+PerceiverAnswer LlmPerceiver::Answer(const std::string& question, const Observation& observation,
                                      const std::vector<ObjectEntry>& objects) {
+  const std::string png = observation.Png();
   PerceiverAnswer result;
   result.question = question;
   const std::string image = context_.trace().WriteImage(png, "scene");
@@ -254,7 +257,15 @@ std::string LlmTranslator::Program(const TranslatorInput& input) {
   };
   call.max_tokens = 1500;
   auto answer = context_.Ask(call);
-  return answer ? (*answer)["program"].get<std::string>() : std::string();
+  if (!answer) return "";
+  // Names the model wrote in its own words ("red bar") become catalogue names.
+  GroundedProgram grounded =
+      GroundProgramNames((*answer)["program"].get<std::string>(), input.objects, input.valid_names);
+  if (!grounded.names.empty()) {
+    context_.trace().Write({{"event", "grounding"}, {"subtask", input.subtask},
+                            {"names", grounded.names}});
+  }
+  return std::move(grounded.text);
 }
 
 // ---- verifier ----
@@ -325,8 +336,8 @@ Verdict LlmVerifier::CheckDiagnosis(const Diagnosis& diagnosis,
               {"objects", FormatObjectList(objects)}});
 }
 
-Verdict LlmVerifier::ConfirmGoal(const std::string& goal, const std::string& png) {
-  return Ask(goal_, {{"goal", goal}}, png);
+Verdict LlmVerifier::ConfirmGoal(const std::string& goal, const Observation& observation) {
+  return Ask(goal_, {{"goal", goal}}, observation.Png());
 }
 
 }  // namespace replan

@@ -30,8 +30,9 @@ class LlmPerceiver : public Perceiver {
  public:
   // `variants`: how many wordings to ask (at most the number in perceiver_variants.md).
   explicit LlmPerceiver(RoleContext& context, int variants = 6);
-  std::vector<std::string> ListObjects(const std::string& png) override;
-  PerceiverAnswer Answer(const std::string& question, const std::string& png,
+  // Each sends observation.Png(), the nominal view's colour image.
+  std::vector<std::string> ListObjects(const Observation& observation) override;
+  PerceiverAnswer Answer(const std::string& question, const Observation& observation,
                          const std::vector<ObjectEntry>& objects) override;
   // The wordings of `question` that are sent, in order.
   std::vector<std::string> Variants(const std::string& question) const;
@@ -48,6 +49,9 @@ class LlmTranslator : public Translator {
  public:
   // `api_doc`: the reward API text (empty: read docs/reward-api.md of the source tree).
   explicit LlmTranslator(RoleContext& context, std::string api_doc = "");
+  // The model's program with names it wrote in its own words ("red bar") grounded to catalogue
+  // names (GroundProgramNames over input.objects and input.valid_names); a "grounding" trace
+  // event lists what was replaced.
   std::string Program(const TranslatorInput& input) override;
 
  private:
@@ -68,7 +72,8 @@ class LlmVerifier : public Verifier {
   Verdict CheckProgram(const std::string& subtask, const std::string& program) override;
   Verdict CheckDiagnosis(const Diagnosis& diagnosis,
                          const std::vector<ObjectEntry>& objects) override;
-  Verdict ConfirmGoal(const std::string& goal, const std::string& png) override;
+  // Sends observation.Png().
+  Verdict ConfirmGoal(const std::string& goal, const Observation& observation) override;
 
  private:
   Verdict Ask(const PromptTemplate& prompt, std::map<std::string, std::string> values,

@@ -3,9 +3,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
-#include <cstring>
 
-#include "replan/agent/grounding.h"
 #include "replan/common/error.h"
 #include "replan/control/motion_json.h"
 
@@ -83,7 +81,7 @@ json ToJson(const RunSummary& s) {
 }
 
 ReplanLoop::ReplanLoop(LoopSettings settings, Roles roles, Executor& executor,
-                       RoleContext& context)
+                       RunContext& context)
     : settings_(settings), roles_(roles), executor_(executor), context_(context) {
   auto need = [&](bool present, const char* role) {
     if (!present) {
@@ -92,18 +90,27 @@ ReplanLoop::ReplanLoop(LoopSettings settings, Roles roles, Executor& executor,
     }
   };
   need(roles_.translator != nullptr, "translator");
-  if (settings_.method != Method::kL2r) need(roles_.planner != nullptr, "planner");
-  if (Enabled("perceiver")) need(roles_.perceiver != nullptr, "perceiver");
-  if (Enabled("verifier")) need(roles_.verifier != nullptr, "verifier");
+  if (Enabled(Role::kPlanner)) need(roles_.planner != nullptr, "planner");
+  if (Enabled(Role::kPerceiver)) need(roles_.perceiver != nullptr, "perceiver");
+  if (Enabled(Role::kVerifier)) need(roles_.verifier != nullptr, "verifier");
 }
 
-bool ReplanLoop::Enabled(const char* role) const {
-  const Method m = settings_.method;
-  if (m == Method::kL2r) return std::strcmp(role, "translator") == 0;
-  if (std::strcmp(role, "verifier") == 0) return m != Method::kNoVerifier;
+bool MethodUses(Method m, Role role) {
+  if (m == Method::kL2r) return role == Role::kTranslator;
+  if (role == Role::kVerifier) return m != Method::kNoVerifier;
   // The perceiver answers the planner's questions, which only replanning asks.
-  if (std::strcmp(role, "perceiver") == 0) return m == Method::kReplan || m == Method::kNoVerifier;
+  if (role == Role::kPerceiver) return m == Method::kReplan || m == Method::kNoVerifier;
   return true;
+}
+
+Observation ReplanLoop::Look(const std::string& why) {
+  ObservationRequest request;
+  if (Enabled(Role::kPerceiver)) request = Merge(request, roles_.perceiver->Wants());
+  if (Enabled(Role::kVerifier)) request = Merge(request, roles_.verifier->Wants());
+  Observation observation = executor_.Observe(request);
+  Event({{"event", "image"}, {"file", context_.trace().WriteImage(observation.Png(), "scene")},
+         {"why", why}});
+  return observation;
 }
 
 void ReplanLoop::Event(json event) {
@@ -127,27 +134,33 @@ RunSummary ReplanLoop::Run(const std::string& goal) {
            {"max_depth", settings_.max_depth},
            {"max_replans", settings_.max_replans},
            {"max_motion_calls", settings_.max_motion_calls},
-           {"max_model_calls", context_.max_model_calls()}});
+           {"max_model_calls", context_.max_role_calls()}});
     if (settings_.method == Method::kL2r) {
       solved = SolveL2r(goal);
       summary.agent_success = solved;
     } else {
-      if (Enabled("perceiver")) {
-        const std::string png = executor_.RenderPng();
-        Event({{"event", "image"}, {"file", context_.trace().WriteImage(png, "scene")},
-               {"why", "start"}});
-        knowledge_.seen_objects = roles_.perceiver->ListObjects(png);
-        Event({{"event", "objects_seen"}, {"objects", knowledge_.seen_objects}});
+      if (Enabled(Role::kPerceiver)) {
+        const Observation observation = Look("start");
+        knowledge_.seen_objects = roles_.perceiver->ListObjects(observation);
+        knowledge_.scene_facts = roles_.perceiver->Facts(observation);
+        Event({{"event", "objects_seen"}, {"objects", knowledge_.seen_objects},
+               {"facts", knowledge_.scene_facts}});
       }
       solved = Solve(goal, 0);
       summary.agent_success = solved;
-      if (solved && Enabled("verifier")) {
-        const std::string png = executor_.RenderPng();
-        Event({{"event", "image"}, {"file", context_.trace().WriteImage(png, "scene")},
-               {"why", "confirm goal"}});
-        Verdict v = roles_.verifier->ConfirmGoal(goal, png);
-        summary.agent_success = v.accept;
-        Event({{"event", "goal_confirmation"}, {"accept", v.accept}, {"reason", v.reason}});
+      if (solved && Enabled(Role::kVerifier)) {
+        summary.agent_success = ConfirmGoal(goal);
+        // A plan that ran to its end without making the goal true (the object was not in
+        // the first place looked) is a failure of the goal itself: diagnose and replan it.
+        for (int stage = 1; !summary.agent_success && settings_.method != Method::kNoReplan &&
+                            stage <= settings_.max_replans && settings_.max_depth > 0;
+             ++stage) {
+          ++replans_;
+          Event({{"event", "replan"}, {"subtask", goal}, {"depth", 0}, {"stage", stage}});
+          if (Enabled(Role::kPerceiver)) Diagnose(goal, 0);
+          if (!Solve(goal, 1)) break;
+          summary.agent_success = ConfirmGoal(goal);
+        }
       }
     }
   } catch (const LoopStopped& e) {
@@ -157,11 +170,10 @@ RunSummary ReplanLoop::Run(const std::string& goal) {
                                                                           : "limit_reached"},
                             {"reason", summary.stop_reason}});
   }
-  summary.task_success = executor_.TaskSucceeded();
   summary.subtasks = subtasks_;
   summary.replans = replans_;
   summary.motion_calls = motion_calls_;
-  summary.model_calls = context_.model_calls();
+  summary.model_calls = context_.role_calls();
   summary.roles = context_.stats();
   for (const auto& [name, r] : summary.roles) {
     summary.input_tokens += r.input_tokens;
@@ -172,13 +184,26 @@ RunSummary ReplanLoop::Run(const std::string& goal) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   summary.knowledge = knowledge_;
   json end = ToJson(summary);
+  end.erase("task_success");  // not the loop's to know; the harness records its judgement
   end["event"] = "run_end";
   context_.trace().Write(std::move(end));
   return summary;
 }
 
+bool ReplanLoop::ConfirmGoal(const std::string& goal) {
+  const Observation observation = Look("confirm goal");
+  Verdict v = roles_.verifier->ConfirmGoal(goal, observation);
+  Event({{"event", "goal_confirmation"}, {"accept", v.accept}, {"reason", v.reason}});
+  if (!v.accept) {
+    knowledge_.notes.push_back(
+        fmt::format("the plan ran to its end but the goal is not seen achieved: {}", v.reason));
+  }
+  return v.accept;
+}
+
 bool ReplanLoop::SolveL2r(const std::string& goal) {
-  TranslatorInput input{goal, goal, knowledge_.objects, "", ""};
+  // No valid names: the baseline's program is taken as written, without grounding.
+  TranslatorInput input{goal, goal, knowledge_.objects, "", "", {}};
   std::string text = roles_.translator->Program(input);
   ParseResult parsed = ParseRewardProgram(text, names_);
   Event({{"event", "program"}, {"subtask", goal}, {"valid", parsed.ok()},
@@ -201,7 +226,7 @@ std::vector<std::string> ReplanLoop::MakePlan(const std::string& task, int depth
   for (int attempt = 0; attempt < std::max(1, settings_.plan_attempts); ++attempt) {
     plan = roles_.planner->Plan(task, knowledge_);
     Event({{"event", "plan"}, {"task", task}, {"depth", depth}, {"subtasks", plan}});
-    if (plan.empty() || !Enabled("verifier")) return plan;
+    if (plan.empty() || !Enabled(Role::kVerifier)) return plan;
     Verdict v = roles_.verifier->CheckPlan(task, plan, knowledge_);
     Event({{"event", "plan_verdict"}, {"task", task}, {"accept", v.accept}, {"reason", v.reason}});
     if (v.accept) return plan;
@@ -224,7 +249,7 @@ bool ReplanLoop::Solve(const std::string& task, int depth) {
     for (int stage = 1; stage <= settings_.max_replans && depth < settings_.max_depth; ++stage) {
       ++replans_;
       Event({{"event", "replan"}, {"subtask", subtask}, {"depth", depth}, {"stage", stage}});
-      if (Enabled("perceiver")) Diagnose(subtask, depth);
+      if (Enabled(Role::kPerceiver)) Diagnose(subtask, depth);
       if (Solve(subtask, depth + 1)) {
         solved = true;
         break;
@@ -242,19 +267,18 @@ void ReplanLoop::Diagnose(const std::string& subtask, int depth) {
   std::vector<std::string> questions = roles_.planner->WhyFailed(subtask, knowledge_);
   Event({{"event", "questions"}, {"subtask", subtask}, {"depth", depth}, {"questions", questions}});
   if (questions.empty()) return;
-  const std::string png = executor_.RenderPng();
-  Event({{"event", "image"}, {"file", context_.trace().WriteImage(png, "scene")},
-         {"why", "diagnose " + subtask}});
+  const Observation observation = Look("diagnose " + subtask);
   Diagnosis diagnosis;
   diagnosis.subtask = subtask;
+  diagnosis.after_attempts = static_cast<int>(knowledge_.attempts.size());
   for (const std::string& q : questions) {
-    PerceiverAnswer a = roles_.perceiver->Answer(q, png, knowledge_.objects);
+    PerceiverAnswer a = roles_.perceiver->Answer(q, observation, knowledge_.objects);
     Event({{"event", "consensus"}, {"question", q}, {"answer", a.answer},
            {"agreeing_variants", a.agreeing_variants}, {"variants", a.variants},
-           {"variant_answers", a.variant_answers}, {"objects", a.objects}});
+           {"variant_answers", a.variant_answers}, {"objects", a.objects}, {"facts", a.facts}});
     diagnosis.answers.push_back(std::move(a));
   }
-  if (Enabled("verifier")) {
+  if (Enabled(Role::kVerifier)) {
     Verdict v = roles_.verifier->CheckDiagnosis(diagnosis, knowledge_.objects);
     diagnosis.accepted = v.accept;
     diagnosis.reason = v.reason;
@@ -271,20 +295,13 @@ void ReplanLoop::Diagnose(const std::string& subtask, int depth) {
 }
 
 std::optional<RewardProgram> ReplanLoop::Translate(const std::string& subtask, int depth) {
-  TranslatorInput input{subtask, knowledge_.goal, knowledge_.objects, "", ""};
+  TranslatorInput input{subtask, knowledge_.goal, knowledge_.objects, "", "", ValidNames(names_)};
   for (int attempt = 0; attempt <= settings_.program_repairs; ++attempt) {
     std::string text = roles_.translator->Program(input);
     if (text.empty()) {
       Event({{"event", "program"}, {"subtask", subtask}, {"depth", depth}, {"valid", false},
              {"errors", "the translator gave no program"}});
       return std::nullopt;
-    }
-    // Names the model wrote in its own words ("red bar") become catalogue names first.
-    GroundedProgram grounded = GroundProgramNames(text, knowledge_.objects, ValidNames(names_));
-    if (!grounded.names.empty()) {
-      Event({{"event", "grounding"}, {"subtask", subtask}, {"depth", depth},
-             {"names", grounded.names}});
-      text = std::move(grounded.text);
     }
     ParseResult parsed = ParseRewardProgram(text, names_);
     if (!parsed.ok()) {
@@ -296,7 +313,7 @@ std::optional<RewardProgram> ReplanLoop::Translate(const std::string& subtask, i
     }
     Event({{"event", "program"}, {"subtask", subtask}, {"depth", depth}, {"valid", true},
            {"attempt", attempt}, {"program", text}});
-    if (!Enabled("verifier")) return std::move(parsed).TakeProgram();
+    if (!Enabled(Role::kVerifier)) return std::move(parsed).TakeProgram();
     Verdict v = roles_.verifier->CheckProgram(subtask, text);
     Event({{"event", "program_verdict"}, {"subtask", subtask}, {"accept", v.accept},
            {"reason", v.reason}});

@@ -10,15 +10,17 @@
 #include <string>
 #include <vector>
 
-#include "replan/agent/role_call.h"
+#include "replan/agent/observation.h"
 #include "replan/agent/roles.h"
+#include "replan/agent/run_context.h"
 #include "replan/agent/trace.h"
 #include "replan/control/motion_controller.h"
 #include "replan/control/reward_program.h"
 
 namespace replan {
 
-// How the agent meets the world: run a program, show the scene. Tests give a fake one.
+// How the agent meets the world: run a program, look at the scene. Tests give a fake one. The
+// task's success predicate is not here: the harness judges a run, the agent never sees it.
 class Executor {
  public:
   virtual ~Executor() = default;
@@ -28,10 +30,8 @@ class Executor {
   virtual ProgramNames Names() const = 0;
   // Runs a validated program from the current state.
   virtual MotionResult Execute(const RewardProgram& program) = 0;
-  // The scene camera's image as PNG bytes (arm retracted).
-  virtual std::string RenderPng() = 0;
-  // The task's own success predicate on the current state (ground truth, never shown the agent).
-  virtual bool TaskSucceeded() = 0;
+  // Renders the scene camera (arm retracted) as `request` asks.
+  virtual Observation Observe(const ObservationRequest& request) = 0;
 };
 
 enum class Method {
@@ -45,6 +45,10 @@ enum class Method {
 const char* MethodName(Method method);
 // The inverse; throws InputError listing the valid names.
 Method ParseMethod(const std::string& name);
+
+enum class Role { kPlanner, kPerceiver, kTranslator, kVerifier };
+// Whether `method` calls `role` at all (the one place this rule is written).
+bool MethodUses(Method method, Role role);
 
 struct LoopSettings {
   Method method = Method::kReplan;
@@ -65,13 +69,13 @@ struct Roles {
 };
 
 struct RunSummary {
-  bool task_success = false;    // by the task's predicate
+  bool task_success = false;    // by the task's predicate: set by the harness, never by the loop
   bool agent_success = false;   // as the agent believes (plan done and, with a verifier, confirmed)
   std::string stop_reason;      // "" when the loop ran to its end, else e.g. "interrupted"
   int subtasks = 0;             // subtasks executed (or attempted)
   int replans = 0;              // recursive replanning stages started
   int motion_calls = 0;
-  int64_t model_calls = 0;
+  int64_t model_calls = 0;      // role requests (model requests, or offline role calls)
   int64_t input_tokens = 0, output_tokens = 0;
   double cost_usd = 0;
   double wall_time_s = 0;
@@ -82,15 +86,17 @@ nlohmann::json ToJson(const RunSummary& summary);
 
 class ReplanLoop {
  public:
-  // `context` counts the model calls and holds their limit; its stop flag also stops the loop
+  // `context` counts the role calls and holds their limit; its stop flag also stops the loop
   // between events.
-  ReplanLoop(LoopSettings settings, Roles roles, Executor& executor, RoleContext& context);
+  ReplanLoop(LoopSettings settings, Roles roles, Executor& executor, RunContext& context);
   // Runs `goal` to the end, a limit or a stop; writes run_start ... run_end events.
   RunSummary Run(const std::string& goal);
 
  private:
   bool Solve(const std::string& task, int depth);
   bool SolveL2r(const std::string& goal);
+  // Asks the verifier whether a fresh look shows `goal` achieved.
+  bool ConfirmGoal(const std::string& goal);
   // Plans `task`, with the verifier's reasons fed back when it rejects a plan.
   std::vector<std::string> MakePlan(const std::string& task, int depth);
   // Translates (with repairs), verifies and executes one subtask.
@@ -99,13 +105,15 @@ class ReplanLoop {
   void Diagnose(const std::string& subtask, int depth);
   // The program for `subtask` or nullopt when it could not be had within the repairs.
   std::optional<RewardProgram> Translate(const std::string& subtask, int depth);
-  bool Enabled(const char* role) const;
+  bool Enabled(Role role) const { return MethodUses(settings_.method, role); }
+  // Looks at the scene as the enabled perceiver and verifier want; the trace gets its image.
+  Observation Look(const std::string& why);
   void Event(nlohmann::json event);
 
   LoopSettings settings_;
   Roles roles_;
   Executor& executor_;
-  RoleContext& context_;
+  RunContext& context_;
   Knowledge knowledge_;
   ProgramNames names_;
   int subtasks_ = 0;
@@ -113,7 +121,7 @@ class ReplanLoop {
   int motion_calls_ = 0;
 };
 
-// "timeout after 2 attempts, 1000 steps; primary cost 0.80 -> 0.79; touched red_block".
+// "timeout after 2 attempts, 1000 steps; primary cost 0.80 -> 0.79; touched blue_mug".
 std::string SummarizeMotion(const MotionResult& result);
 
 }  // namespace replan

@@ -8,22 +8,7 @@
 
 namespace replan {
 
-RoleContext::RoleContext(ChatModel& model, Trace& trace, int max_model_calls,
-                         const std::atomic<bool>* stop)
-    : model_(model), trace_(trace), max_model_calls_(max_model_calls), stop_(stop) {}
-
-void RoleContext::CheckStop() const {
-  if (stop_ && stop_->load()) throw LoopStopped("interrupted");
-}
-
-void RoleContext::Reserve(int n) {
-  CheckStop();
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (max_model_calls_ > 0 && model_calls_ + n > max_model_calls_) {
-    throw LoopStopped("model call limit");
-  }
-  model_calls_ += n;
-}
+RoleContext::RoleContext(ChatModel& model, RunContext& run) : model_(model), run_(run) {}
 
 ChatRequest RoleContext::BuildRequest(const RoleCall& call) const {
   ChatRequest request;
@@ -63,18 +48,16 @@ void RoleContext::Record(const RoleCall& call, int attempt, const ChatResponse* 
                           {"inputs", call.inputs.is_null() ? nlohmann::json(call.values)
                                                            : call.inputs}};
   const bool final_failure = !parsed && last;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    RoleStats& s = stats_[call.role];
-    if (response) {
-      s.calls++;
-      s.input_tokens += response->usage.input_tokens;
-      s.output_tokens += response->usage.output_tokens;
-      s.cost_usd += response->usage.cost_usd.value_or(0.0);
-      s.latency_s += response->usage.latency_s;
-    }
-    if (final_failure) s.failures++;
+  RoleStats delta;
+  if (response) {
+    delta.calls = 1;
+    delta.input_tokens = response->usage.input_tokens;
+    delta.output_tokens = response->usage.output_tokens;
+    delta.cost_usd = response->usage.cost_usd.value_or(0.0);
+    delta.latency_s = response->usage.latency_s;
   }
+  if (final_failure) delta.failures = 1;
+  run_.Add(call.role, delta);
   if (final_failure) event["failed"] = true;
   if (response) {
     event["raw"] = response->text;
@@ -90,7 +73,7 @@ void RoleContext::Record(const RoleCall& call, int attempt, const ChatResponse* 
     if (parsed->is_object() && parsed->contains("accept")) event["verdict"] = (*parsed)["accept"];
   }
   if (!error.empty()) event["error"] = error;
-  trace_.Write(std::move(event));
+  run_.trace().Write(std::move(event));
 }
 
 std::optional<nlohmann::json> RoleContext::Retry(const RoleCall& call, ChatRequest request,
@@ -102,7 +85,7 @@ std::optional<nlohmann::json> RoleContext::Retry(const RoleCall& call, ChatReque
         "That answer could not be used: {}. Reply again with only a JSON object that follows the "
         "schema.",
         error)));
-    Reserve(1);
+    run_.Reserve(1);
     ChatResponse response;
     try {
       response = ModelFor(call).Complete(request);
@@ -135,7 +118,7 @@ std::vector<std::optional<nlohmann::json>> RoleContext::AskAll(const std::vector
   }
   std::vector<ChatRequest> requests;
   for (const auto& c : calls) requests.push_back(BuildRequest(c));
-  Reserve(static_cast<int>(calls.size()));
+  run_.Reserve(static_cast<int>(calls.size()));
   std::vector<ChatOutcome> outcomes;
   ChatModel& model = ModelFor(calls.front());
   if (calls.size() == 1) {
@@ -167,16 +150,6 @@ std::vector<std::optional<nlohmann::json>> RoleContext::AskAll(const std::vector
     answers[i] = Retry(call, requests[i], response, error);
   }
   return answers;
-}
-
-std::map<std::string, RoleStats> RoleContext::stats() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return stats_;
-}
-
-int64_t RoleContext::model_calls() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return model_calls_;
 }
 
 }  // namespace replan

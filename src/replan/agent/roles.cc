@@ -45,7 +45,7 @@ std::string Knowledge::HistoryText() const {
 
 namespace {
 
-// "The Red  block" -> "red_block".
+// "The Blue  mug" -> "blue_mug".
 std::string NormaliseName(const std::string& text) {
   std::string out;
   for (const std::string& w : LowerCaseWords(text)) {

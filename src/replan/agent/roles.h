@@ -1,24 +1,30 @@
 // The roles of the RePLan loop (spec §1) as interfaces with structured results: the high-level
 // planner, the perceiver, the reward translator and the verifier. The loop depends only on these;
-// llm_roles.h implements them over a ChatModel.
+// llm_roles.h implements them over a ChatModel, reasoner/ without any model.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "replan/agent/observation.h"
+
 namespace replan {
 
 // One catalogue object as the roles see it (no MuJoCo ids).
 struct ObjectEntry {
-  std::string name;                 // snake_case, e.g. "red_block"
+  std::string name;                 // snake_case, e.g. "blue_mug"
   std::string category;             // e.g. "block"
   std::string colour;               // e.g. "red"; this seed's colour when randomised
   std::string description;          // optional free text
   std::vector<std::string> parts;   // full part names, e.g. "red_block_right_side"
   std::vector<std::string> joints;  // full articulation names, e.g. "wooden_cabinet_left_door"
+  std::vector<std::string> joint_kinds;  // per joint: "hinge" (rad) or "slide" (m)
+  std::vector<double> joint_closed;      // per joint: its value when closed
+  std::vector<double> joint_open;        // per joint: its value when open (the sign: the way)
+  bool movable = false;                  // a free body (can be picked up and pushed)
 };
 
-// "- red_block (red block): parts red_block_left_side, ...", one object a line.
+// "- blue_mug (blue mug): parts blue_mug_handle, ...", one object a line.
 std::string FormatObjectList(const std::vector<ObjectEntry>& objects);
 
 // One executed subtask and what the motion controller reported.
@@ -26,7 +32,7 @@ struct Attempt {
   std::string subtask;
   int depth = 0;          // recursion depth it ran at (0: the goal's own plan)
   bool success = false;
-  std::string summary;    // e.g. "timeout after 2 attempts; primary cost 0.80 -> 0.79; touched red_block"
+  std::string summary;    // e.g. "timeout after 2 attempts; primary cost 0.80 -> 0.79; touched blue_mug"
 };
 
 // A consensus answer of the perceiver to one question.
@@ -37,12 +43,17 @@ struct PerceiverAnswer {
   int variants = 0;                     // how many variants were asked
   std::vector<std::string> objects;     // objects the answer names, as the model wrote them
   std::vector<std::string> variant_answers;  // the raw answer of each variant, in order
+  // Structured statements the answer rests on, in the predicate style the offline planner
+  // reads ("blocks(blue_mug, fridge_door)", "closed(fridge_door)");
+  // empty from a language model.
+  std::vector<std::string> facts;
 };
 
 // Why a subtask failed: the perceiver's answers to the planner's questions.
 struct Diagnosis {
   std::string subtask;
   std::vector<PerceiverAnswer> answers;
+  int after_attempts = 0;   // how many attempts Knowledge::attempts held when it was made
   bool accepted = true;     // false when the verifier rejected it
   std::string reason;       // the verifier's reason when rejected
 };
@@ -52,6 +63,7 @@ struct Knowledge {
   std::string goal;                        // the user's goal (the top-level task)
   std::vector<ObjectEntry> objects;        // the scene's catalogue objects
   std::vector<std::string> seen_objects;   // what the perceiver listed in the first image
+  std::vector<std::string> scene_facts;    // relations and states it reported then (may be empty)
   std::vector<Attempt> attempts;
   std::vector<Diagnosis> diagnoses;        // accepted ones only
   std::vector<std::string> notes;          // e.g. why the verifier rejected a plan
@@ -77,14 +89,19 @@ class HighLevelPlanner {
                                              const Knowledge& knowledge) = 0;
 };
 
-// Grounds the planner in the scene image.
+// Grounds the planner in what the cameras see.
 class Perceiver {
  public:
   virtual ~Perceiver() = default;
-  // The objects seen in `png` (names as the model writes them).
-  virtual std::vector<std::string> ListObjects(const std::string& png) = 0;
-  // The consensus answer to `question` about `png`; `objects` is the scene's object list.
-  virtual PerceiverAnswer Answer(const std::string& question, const std::string& png,
+  // What the observations handed to this perceiver must hold.
+  virtual ObservationRequest Wants() const { return {}; }
+  // The objects seen (names as the perceiver writes them).
+  virtual std::vector<std::string> ListObjects(const Observation& observation) = 0;
+  // Relations and articulation states seen, as structured statements (PerceiverAnswer::facts);
+  // empty when the perceiver gives none.
+  virtual std::vector<std::string> Facts(const Observation&) { return {}; }
+  // The consensus answer to `question`; `objects` is the scene's object list.
+  virtual PerceiverAnswer Answer(const std::string& question, const Observation& observation,
                                  const std::vector<ObjectEntry>& objects) = 0;
 };
 
@@ -95,6 +112,9 @@ struct TranslatorInput {
   std::vector<ObjectEntry> objects;       // the scene's valid names
   std::string previous_program;           // the rejected program when repairing, else empty
   std::string previous_error;             // the parser's or verifier's error text, else empty
+  // Every name a program may use (points, articulations, objects); a translator that writes
+  // names in its own words grounds them to these (empty: no grounding, as for l2r).
+  std::vector<std::string> valid_names;
 };
 
 // Turns a subtask into a reward program (docs/reward-api.md).
@@ -109,6 +129,8 @@ class Translator {
 class Verifier {
  public:
   virtual ~Verifier() = default;
+  // What the observation handed to ConfirmGoal must hold.
+  virtual ObservationRequest Wants() const { return {}; }
   // Is `subtasks` a relevant, feasible plan for `task`?
   virtual Verdict CheckPlan(const std::string& task, const std::vector<std::string>& subtasks,
                             const Knowledge& knowledge) = 0;
@@ -117,8 +139,8 @@ class Verifier {
   // Is `diagnosis` consistent with the scene's objects? Rejects names the scene does not have.
   virtual Verdict CheckDiagnosis(const Diagnosis& diagnosis,
                                  const std::vector<ObjectEntry>& objects) = 0;
-  // Does `png` show `goal` achieved?
-  virtual Verdict ConfirmGoal(const std::string& goal, const std::string& png) = 0;
+  // Does `observation` show `goal` achieved?
+  virtual Verdict ConfirmGoal(const std::string& goal, const Observation& observation) = 0;
 };
 
 // Names in `mentioned` that are not catalogue objects, parts, "<colour> <category>" or

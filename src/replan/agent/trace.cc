@@ -7,6 +7,8 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "replan/llm/redact.h"
+
 namespace replan {
 
 namespace {
@@ -41,15 +43,14 @@ Trace::Trace(std::filesystem::path run_dir) : run_dir_(std::move(run_dir)), enab
     throw std::runtime_error(
         fmt::format("cannot write '{}'", (run_dir_ / "trace.jsonl").string()));
   }
-  redactors_.emplace_back();
   start_s_ = NowS();
 }
 
-Trace::Trace() : start_s_(NowS()) { redactors_.emplace_back(); }
+Trace::Trace() : start_s_(NowS()) {}
 
 void Trace::AddSecret(const std::string& secret) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (secret.size() >= 4) redactors_.emplace_back(secret);
+  if (secret.size() >= 4) secrets_.push_back(secret);
 }
 
 void Trace::SetObserver(Observer observer) {
@@ -58,7 +59,8 @@ void Trace::SetObserver(Observer observer) {
 }
 
 std::string Trace::Clean(std::string text) const {
-  for (const auto& r : redactors_) text = r.Redact(std::move(text));
+  text = Redactor().Redact(std::move(text));
+  for (const auto& secret : secrets_) text = Redactor(secret).Redact(std::move(text));
   return text;
 }
 

@@ -13,8 +13,6 @@
 #include <string>
 #include <vector>
 
-#include "replan/llm/redact.h"
-
 namespace replan {
 
 class Trace {
@@ -50,7 +48,7 @@ class Trace {
   std::filesystem::path run_dir_;
   std::ofstream out_;
   bool enabled_ = false;
-  std::vector<Redactor> redactors_;
+  std::vector<std::string> secrets_;  // besides key-shaped tokens, which are always removed
   Observer observer_;
   mutable std::mutex mutex_;
   int64_t seq_ = 0;

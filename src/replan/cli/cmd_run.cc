@@ -17,9 +17,14 @@
 #include "replan/agent/world_executor.h"
 #include "replan/bench/task.h"
 #include "replan/cli/commands.h"
+#include "replan/common/error.h"
+#include "replan/harness/roles_factory.h"
 #include "replan/llm/accounting.h"
 #include "replan/llm/cache.h"
 #include "replan/llm/factory.h"
+#include "replan/reasoner/knowledge.h"
+#include "replan/sim/renderer.h"
+#include "replan/sim/video_writer.h"
 
 namespace {
 
@@ -33,6 +38,11 @@ void OnInterrupt(int) {
 
 struct RunOptions {
   std::string task;
+  std::string goal;
+  std::string scene;
+  std::string knowledge;
+  std::string video;
+  int variants = 6;
   std::string method = "replan";
   std::string llm;
   std::string vlm;
@@ -94,7 +104,8 @@ std::string DefaultRunDir(const RunOptions& o) {
   std::time_t now = std::time(nullptr);
   char stamp[32];
   std::strftime(stamp, sizeof(stamp), "%Y%m%d-%H%M%S", std::gmtime(&now));
-  return fmt::format("runs/{}-{}-s{}-{}", o.task, o.method, o.seed, stamp);
+  return fmt::format("runs/{}-{}-s{}-{}", o.task.empty() ? "goal" : o.task, o.method, o.seed,
+                     stamp);
 }
 
 // The value of environment variable `name`, or "".
@@ -103,26 +114,83 @@ std::string Env(const std::string& name) {
   return v ? v : "";
 }
 
+// A task made of a bare goal in a scene: no randomisation, no mechanisms, no predicate.
+replan::Task GoalTask(const std::string& goal, const std::string& scene) {
+  replan::Task task;
+  task.id = "goal";
+  task.file = "(--goal)";
+  task.instruction = goal;
+  task.scene = std::shared_ptr<const replan::Scene>(replan::Scene::Load(scene));
+  return task;
+}
+
+// The run as an indented tree: each subtask with its outcome, each replanning stage with the
+// perceiver's answers, nested by depth; built from the trace's events.
+std::string PlanTree(const std::vector<nlohmann::json>& events) {
+  std::string out;
+  auto indent = [](int depth, int extra) { return std::string(2 + 4 * depth + extra, ' '); };
+  int replan_depth = 0;
+  for (const auto& e : events) {
+    const std::string kind = e.value("event", "");
+    const int depth = e.value("depth", 0);
+    if (kind == "subtask") {
+      out += indent(depth, 0) + "- " + e.value("subtask", "") + "\n";
+    } else if (kind == "motion") {
+      const bool ok = e.contains("result") && e["result"].value("success", false);
+      out += indent(depth, 2) + (ok ? "done: " : "FAILED: ") + Shorten(e.value("summary", ""), 110) + "\n";
+    } else if (kind == "program" && !e.value("valid", true)) {
+      out += indent(depth, 2) + "no program: " + Shorten(e.value("errors", ""), 110) + "\n";
+    } else if (kind == "replan") {
+      replan_depth = depth;
+      out += indent(depth, 2) + fmt::format("replan {} of \"{}\":\n", e.value("stage", 0),
+                                            Shorten(e.value("subtask", ""), 80));
+    } else if (kind == "consensus") {
+      out += indent(replan_depth, 4) + fmt::format("{} -> {} ({}/{} views)\n", e.value("question", ""),
+                                                   Shorten(e.value("answer", ""), 90),
+                                                   e.value("agreeing_variants", 0), e.value("variants", 0));
+    } else if (kind == "goal_confirmation") {
+      out += fmt::format("  goal {}: {}\n", e.value("accept", false) ? "confirmed" : "NOT confirmed",
+                         Shorten(e.value("reason", ""), 110));
+    } else if (kind == "no_plan") {
+      out += indent(depth, 0) + "- no plan for \"" + Shorten(e.value("task", ""), 80) + "\"\n";
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 REPLAN_COMMAND(Run) {
   auto o = std::make_shared<RunOptions>();
-  auto* sub = app.add_subcommand("run", "Run the agent (or a baseline) on a task");
-  sub->add_option("--task", o->task, "task id (t1 ... t8) or task file")->required();
+  auto* sub = app.add_subcommand(
+      "run", "Run the agent (or a baseline) on a task, or on a goal in a scene; offline (no model) "
+             "unless --llm names a model");
+  sub->add_option("--task", o->task, "task id (a file of tasks/rc) or task file");
+  sub->add_option("--goal", o->goal, "an instruction to run instead of a task's (needs --scene)");
+  sub->add_option("--scene", o->scene, "the scene for --goal (a folder of scenes/ or a path)");
   sub->add_option("--method", o->method, "replan|no-verifier|no-perceiver|no-replan|l2r")
       ->capture_default_str();
-  sub->add_option("--llm", o->llm, "model spec, e.g. openai:gpt-4o (docs/models.md)")->required();
+  sub->add_option("--llm", o->llm,
+                  "model spec, e.g. openai:gpt-4o (docs/models.md); empty or 'offline': the "
+                  "offline reasoner");
   sub->add_option("--vlm", o->vlm,
                   "model spec for the calls that carry an image (perceiver, goal check); "
                   "default: --llm");
+  sub->add_option("--knowledge", o->knowledge,
+                  "the offline reasoner's knowledge folder (default: src/replan/reasoner/knowledge)");
+  sub->add_option("--variants", o->variants,
+                  "K: worded questions (llm) or perturbed views (offline) per perceiver question")
+      ->capture_default_str();
   sub->add_option("--seed", o->seed, "task seed")->capture_default_str();
   sub->add_option("--out", o->out, "run folder (default runs/<task>-<method>-s<seed>-<time>)");
+  sub->add_option("--video", o->video, "record the whole run as MP4 (scene camera, 640 x 480)");
   sub->add_option("--max-depth", o->max_depth, "recursion depth r")->capture_default_str();
   sub->add_option("--max-replans", o->max_replans, "replans p per failed subtask")
       ->capture_default_str();
   sub->add_option("--max-motion-calls", o->max_motion_calls, "programs per run (0: no limit)")
       ->capture_default_str();
-  sub->add_option("--max-model-calls", o->max_model_calls, "model requests per run (0: no limit)")
+  sub->add_option("--max-model-calls", o->max_model_calls,
+                  "role requests per run, model or offline (0: no limit)")
       ->capture_default_str();
   sub->add_option("--cache", o->cache, "off|read-write|replay")->capture_default_str();
   sub->add_option("--cache-dir", o->cache_dir, "directory of cache files")->capture_default_str();
@@ -133,24 +201,37 @@ REPLAN_COMMAND(Run) {
   sub->add_option("--threads", o->threads, "MPC rollout threads")->capture_default_str();
   sub->add_flag("--quiet", o->quiet, "no progress lines");
   return [o]() -> int {
+    if (o->task.empty() == o->goal.empty()) {
+      throw replan::InputError("give either --task (a task id or file) or --goal TEXT with --scene NAME");
+    }
+    if (!o->goal.empty() && o->scene.empty()) {
+      throw replan::InputError("--goal needs --scene (a folder of scenes/ or a scene path)");
+    }
+    if (!o->task.empty() && !o->scene.empty()) {
+      throw replan::InputError("--scene goes with --goal; a task names its own scene");
+    }
     replan::LoopSettings settings;
     settings.method = replan::ParseMethod(o->method);
     settings.max_depth = o->max_depth;
     settings.max_replans = o->max_replans;
     settings.max_motion_calls = o->max_motion_calls;
-    replan::Task task = replan::LoadTask(o->task);
+    const bool judged = !o->task.empty();  // a task file has a success predicate
+    replan::Task task = judged ? replan::LoadTask(o->task) : GoalTask(o->goal, o->scene);
+    const bool offline = o->llm.empty() || o->llm == "offline";
 
     replan::ChatModelOptions model_options;
-    model_options.cache_mode = replan::ParseCacheMode(o->cache);
-    model_options.cache_dir = o->cache_dir;
-    model_options.ledger = std::make_shared<replan::UsageLedger>();
-    if (!o->prices_file.empty()) {
-      model_options.prices =
-          std::make_shared<replan::PriceTable>(replan::PriceTable::Load(o->prices_file));
+    std::unique_ptr<replan::ChatModel> model, vision;
+    if (!offline) {
+      model_options.cache_mode = replan::ParseCacheMode(o->cache);
+      model_options.cache_dir = o->cache_dir;
+      model_options.ledger = std::make_shared<replan::UsageLedger>();
+      if (!o->prices_file.empty()) {
+        model_options.prices =
+            std::make_shared<replan::PriceTable>(replan::PriceTable::Load(o->prices_file));
+      }
+      model = replan::MakeChatModel(o->llm, model_options);
+      if (!o->vlm.empty() && o->vlm != o->llm) vision = replan::MakeChatModel(o->vlm, model_options);
     }
-    auto model = replan::MakeChatModel(o->llm, model_options);
-    std::unique_ptr<replan::ChatModel> vision;
-    if (!o->vlm.empty() && o->vlm != o->llm) vision = replan::MakeChatModel(o->vlm, model_options);
 
     const std::string run_dir = o->out.empty() ? DefaultRunDir(*o) : o->out;
     replan::Trace trace(run_dir);
@@ -160,29 +241,38 @@ REPLAN_COMMAND(Run) {
         trace.AddSecret(Env(spec.substr(at + 8, spec.find('&', at) - at - 8)));
       }
     }
-    if (!o->quiet) {
-      trace.SetObserver([](const nlohmann::json& e) {
-        std::string line = ProgressLine(e);
-        if (!line.empty()) std::cerr << line << "\n";
-      });
-    }
+    std::vector<nlohmann::json> events;
+    trace.SetObserver([&events, quiet = o->quiet](const nlohmann::json& e) {
+      events.push_back(e);
+      if (quiet) return;
+      std::string line = ProgressLine(e);
+      if (!line.empty()) std::cerr << "\r" << line << "\n";
+    });
     nlohmann::json config = {{"event", "config"},
                              {"task", task.id},
                              {"task_file", task.file},
+                             {"scene", task.scene->name()},
                              {"instruction", task.instruction},
                              {"method", o->method},
-                             {"llm", o->llm},
-                             {"vlm", o->vlm.empty() ? o->llm : o->vlm},
+                             {"backend", offline ? "offline" : "llm"},
+                             {"llm", offline ? "offline" : o->llm},
+                             {"vlm", offline ? "offline" : (o->vlm.empty() ? o->llm : o->vlm)},
                              {"seed", o->seed},
                              {"run_dir", run_dir},
                              {"max_depth", o->max_depth},
                              {"max_replans", o->max_replans},
                              {"max_motion_calls", o->max_motion_calls},
                              {"max_model_calls", o->max_model_calls},
+                             {"variants", o->variants},
                              {"cache", o->cache},
                              {"image", {o->image_width, o->image_height}},
-                             {"mpc_threads", o->threads},
-                             {"prompt_dir", replan::PromptDir().string()}};
+                             {"mpc_threads", o->threads}};
+    if (offline) {
+      config["knowledge_dir"] =
+          o->knowledge.empty() ? replan::reasoner::KnowledgeBase::DefaultDir().string() : o->knowledge;
+    } else {
+      config["prompt_dir"] = replan::PromptDir().string();
+    }
     trace.Write(replan::WithoutSecrets(config));
 
     replan::WorldExecutorSettings exec_settings;
@@ -190,47 +280,73 @@ REPLAN_COMMAND(Run) {
     exec_settings.image_height = o->image_height;
     exec_settings.motion.sampling.num_threads = o->threads;
     replan::WorldExecutor executor(task, o->seed, exec_settings);
+    if (!o->quiet) {
+      executor.SetProgress([](const replan::MotionProgress& p) {
+        if (p.step % 10 != 0) return;
+        std::cerr << fmt::format("\r    {} attempt {} step {:4d}  primary {:7.4f}  sim/real {:4.2f} ",
+                                 p.retracting ? "retract" : "program", p.attempt, p.step,
+                                 p.primary_cost, p.realtime_factor)
+                  << std::flush;
+      });
+    }
+    std::unique_ptr<replan::Renderer> video_renderer;
+    std::unique_ptr<replan::VideoWriter> video;
+    if (!o->video.empty()) {
+      const std::string camera = task.scene->scene_camera();
+      video_renderer = std::make_unique<replan::Renderer>(executor.world().model(), 640, 480);
+      const double fps = 1.0 / (exec_settings.motion.physics_steps_per_control *
+                                executor.world().model()->opt.timestep);
+      video = std::make_unique<replan::VideoWriter>(o->video, 640, 480, fps);
+      video->AddFrame(video_renderer->RenderRgb(executor.world().data(), camera));
+      executor.SetFrame([&video_renderer, &video, camera](const replan::World& w) {
+        video->AddFrame(video_renderer->RenderRgb(w.data(), camera));
+      });
+    }
 
-    replan::RoleContext context(*model, trace, o->max_model_calls, &g_stop);
-    if (vision) context.SetVisionModel(*vision);
-    std::unique_ptr<replan::LlmPlanner> planner;
-    std::unique_ptr<replan::LlmPerceiver> perceiver;
-    std::unique_ptr<replan::LlmVerifier> verifier;
-    replan::LlmTranslator translator(context);
-    if (settings.method != replan::Method::kL2r) {
-      planner = std::make_unique<replan::LlmPlanner>(context);
-    }
-    if (settings.method == replan::Method::kReplan ||
-        settings.method == replan::Method::kNoVerifier) {
-      perceiver = std::make_unique<replan::LlmPerceiver>(context);
-    }
-    if (settings.method != replan::Method::kNoVerifier &&
-        settings.method != replan::Method::kL2r) {
-      verifier = std::make_unique<replan::LlmVerifier>(context);
-    }
-    replan::ReplanLoop loop(settings, {planner.get(), perceiver.get(), &translator, verifier.get()},
-                            executor, context);
+    replan::RunContext run(trace, o->max_model_calls, &g_stop);
+    replan::RoleOptions role_options;
+    role_options.backend = offline ? replan::Backend::kOffline : replan::Backend::kLlm;
+    role_options.method = settings.method;
+    role_options.model = model.get();
+    role_options.vision = vision.get();
+    role_options.objects = executor.Objects();
+    role_options.knowledge_dir = o->knowledge;
+    role_options.perceiver_variants = o->variants;
+    std::unique_ptr<replan::RoleSet> roles = replan::MakeRoles(role_options, run);
+    replan::ReplanLoop loop(settings, roles->roles(), executor, run);
 
     g_stop = false;
     auto previous = std::signal(SIGINT, OnInterrupt);
     replan::RunSummary s = loop.Run(task.instruction);
     std::signal(SIGINT, previous);
+    // The harness judges by the task's predicate; a bare goal has only the agent's verdict.
+    s.task_success = judged ? executor.TaskSucceeded() : s.agent_success;
+    trace.Write({{"event", "task_result"},
+                 {"task_success", s.task_success},
+                 {"judged_by", judged ? "task predicate" : "the agent's own verdict"}});
+    if (video) video->Close();
 
+    std::cout << "plan tree:\n  goal: " << task.instruction << "\n" << PlanTree(events);
     std::cout << fmt::format(
-        "task {} seed {} method {}\n"
-        "  success (task predicate): {}\n"
+        "{} seed {} method {} ({})\n"
+        "  success ({}): {}\n"
         "  success (agent believes): {}\n"
         "{}"
-        "  subtasks {}, replans {}, motion calls {}, model calls {}\n"
-        "  tokens in {}, out {}, cost {}\n"
+        "  subtasks {}, replans {}, motion calls {}, {} calls {}\n"
+        "{}"
         "  wall time {:.1f} s\n"
-        "  trace: {}/trace.jsonl\n",
-        task.id, o->seed, o->method, s.task_success ? "yes" : "no",
-        s.agent_success ? "yes" : "no",
+        "  trace: {}/trace.jsonl\n"
+        "{}",
+        judged ? "task " + task.id : "goal", o->seed, o->method, offline ? "offline" : o->llm,
+        judged ? "task predicate" : "no task file: the agent's own verdict",
+        s.task_success ? "yes" : "no", s.agent_success ? "yes" : "no",
         s.stop_reason.empty() ? "" : "  stopped: " + s.stop_reason + "\n", s.subtasks, s.replans,
-        s.motion_calls, s.model_calls, s.input_tokens, s.output_tokens,
-        model_options.prices ? fmt::format("${:.4f}", s.cost_usd) : std::string("unknown (no --prices)"),
-        s.wall_time_s, run_dir);
+        s.motion_calls, offline ? "role" : "model", s.model_calls,
+        offline ? ""
+                : fmt::format("  tokens in {}, out {}, cost {}\n", s.input_tokens, s.output_tokens,
+                              model_options.prices ? fmt::format("${:.4f}", s.cost_usd)
+                                                   : std::string("unknown (no --prices)")),
+        s.wall_time_s, run_dir, video ? "  video: " + o->video + "\n" : "");
     if (s.stop_reason == "interrupted") return 130;
     return s.task_success ? 0 : 1;
   };

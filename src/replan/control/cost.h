@@ -60,7 +60,7 @@ int FitsBetweenFingers(const Scene& scene, const SceneObject& o);
 struct CostTerm {
   TermKind kind = TermKind::kMinimizeDistance;
   Shaping shaping = Shaping::kNone;
-  std::string label;       // e.g. minimize_l2_distance_reward(palm, yellow_cube)
+  std::string label;       // e.g. minimize_l2_distance_reward(palm, blue_mug)
   PointRef a, b;           // points (distance terms), objects' bodies (lift, stack)
   bool b_fixed = false;    // distance terms: b is the world point fixed_b instead of a PointRef
   std::array<double, 3> fixed_b{};  // m, world frame

@@ -335,7 +335,7 @@ class Validator {
       if (incomplete_) return;
       Error(program_start,
             "the program has no reward terms; add at least one, e.g. "
-            "minimize_l2_distance_reward(\"palm\", \"yellow_cube\", "
+            "minimize_l2_distance_reward(\"palm\", \"blue_mug\", "
             "primary_reward=True)");
       return;
     }

@@ -7,7 +7,7 @@
 namespace replan {
 namespace {
 
-constexpr std::string_view kCallExample = "minimize_l2_distance_reward(\"palm\", \"yellow_cube\")";
+constexpr std::string_view kCallExample = "minimize_l2_distance_reward(\"palm\", \"blue_mug\")";
 
 enum class TokenKind {
   kName,

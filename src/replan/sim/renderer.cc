@@ -4,6 +4,7 @@
 #include <EGL/eglext.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <mutex>
 #include <stdexcept>
@@ -128,6 +129,8 @@ Renderer::Renderer(const mjModel* m, int width, int height)
   mjv_defaultOption(&option_);
   mjv_defaultCamera(&camera_);
   camera_.type = mjCAMERA_FIXED;
+  mjv_defaultCamera(&free_camera_);
+  free_camera_.type = mjCAMERA_FREE;
   {
     CurrentContext current(display_, context_);
     mjv_makeScene(m, &scene_, std::max(2000, 4 * m->ngeom));
@@ -171,51 +174,120 @@ int Renderer::CameraId(const std::string& camera_name) const {
   return id;
 }
 
-void Renderer::Draw(const mjData* d, int camera_id, bool segmentation) {
-  camera_.fixedcamid = camera_id;
+RenderCamera Renderer::CameraOf(const mjData* d, const std::string& camera_name) const {
+  const int id = CameraId(camera_name);
+  RenderCamera camera;
+  for (int i = 0; i < 3; ++i) camera.pos[i] = d->cam_xpos[3 * id + i];
+  for (int i = 0; i < 9; ++i) camera.rot[i] = d->cam_xmat[9 * id + i];
+  camera.fovy_deg = model_->cam_fovy[id];
+  camera.width = width_;
+  camera.height = height_;
+  return camera;
+}
+
+std::array<int, 2> Renderer::SizeOf(const RenderCamera& camera) const {
+  const int w = camera.width > 0 ? camera.width : width_;
+  const int h = camera.height > 0 ? camera.height : height_;
+  if (w > width_ || h > height_) {
+    throw InputError("render size " + std::to_string(w) + "x" + std::to_string(h) +
+                     " exceeds the renderer's " + std::to_string(width_) + "x" +
+                     std::to_string(height_));
+  }
+  return {w, h};
+}
+
+void Renderer::Draw(const mjData* d, int camera_id, const RenderCamera* pose, bool segmentation,
+                    int w, int h) {
   scene_.flags[mjRND_SEGMENT] = segmentation;
   scene_.flags[mjRND_IDCOLOR] = segmentation;
   // mjv_updateScene takes mjData* but only reads it when no perturbation is given.
-  mjv_updateScene(model_, const_cast<mjData*>(d), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
+  if (pose == nullptr) {
+    camera_.fixedcamid = camera_id;
+    mjv_updateScene(model_, const_cast<mjData*>(d), &option_, nullptr, &camera_, mjCAT_ALL,
+                    &scene_);
+  } else {
+    mjv_updateScene(model_, const_cast<mjData*>(d), &option_, nullptr, &free_camera_, mjCAT_ALL,
+                    &scene_);
+    // The GL cameras exactly as mjv_updateCamera sets them for a fixed camera (both eyes alike:
+    // no stereo), with the clip planes it chose.
+    const auto& r = pose->rot;
+    const float top = static_cast<float>(scene_.camera[0].frustum_near *
+                                         std::tan(0.5 * pose->fovy_deg * M_PI / 180.0));
+    for (mjvGLCamera& c : scene_.camera) {
+      for (int i = 0; i < 3; ++i) {
+        c.pos[i] = static_cast<float>(pose->pos[i]);
+        c.forward[i] = static_cast<float>(-r[3 * i + 2]);
+        c.up[i] = static_cast<float>(r[3 * i + 1]);
+      }
+      c.frustum_center = 0;
+      c.frustum_top = top;
+      c.frustum_bottom = -top;
+    }
+  }
   mjr_setBuffer(mjFB_OFFSCREEN, &con_);
-  mjr_render(mjrRect{0, 0, width_, height_}, &scene_, &con_);
+  mjr_render(mjrRect{0, 0, w, h}, &scene_, &con_);
 }
 
-void Renderer::RenderRgbDepth(const mjData* d, const std::string& camera_name, RgbImage* rgb,
-                              DepthImage* depth) {
-  const int camera_id = CameraId(camera_name);
-  {
-    CurrentContext current(display_, context_);
-    Draw(d, camera_id, false);
-    mjr_readPixels(rgb ? rgb_buffer_.data() : nullptr, depth ? depth_buffer_.data() : nullptr,
-                   mjrRect{0, 0, width_, height_}, &con_);
-  }
-  const size_t row = static_cast<size_t>(width_);
+void Renderer::Read(int w, int h, RgbImage* rgb, DepthImage* depth) {
+  mjr_readPixels(rgb ? rgb_buffer_.data() : nullptr, depth ? depth_buffer_.data() : nullptr,
+                 mjrRect{0, 0, w, h}, &con_);
+}
+
+namespace {
+
+// Flips the bottom-up buffers of a w x h read into top-down images, depth made metric.
+void FillImages(const mjModel* m, int w, int h, const std::vector<uint8_t>& rgb_buffer,
+                const std::vector<float>& depth_buffer, RgbImage* rgb, DepthImage* depth) {
+  const size_t row = static_cast<size_t>(w);
   if (rgb != nullptr) {
-    rgb->width = width_;
-    rgb->height = height_;
-    rgb->rgb.resize(row * height_ * 3);
-    for (int y = 0; y < height_; ++y) {
-      std::copy_n(&rgb_buffer_[(height_ - 1 - y) * row * 3], row * 3, &rgb->rgb[y * row * 3]);
+    rgb->width = w;
+    rgb->height = h;
+    rgb->rgb.resize(row * h * 3);
+    for (int y = 0; y < h; ++y) {
+      std::copy_n(&rgb_buffer[(h - 1 - y) * row * 3], row * 3, &rgb->rgb[y * row * 3]);
     }
   }
   if (depth != nullptr) {
     // The z-buffer is non-linear in [0, 1]; invert the perspective projection with the clip
     // planes MuJoCo used (scaled by the model's extent).
-    const double extent = model_->stat.extent;
-    const double near = model_->vis.map.znear * extent, far = model_->vis.map.zfar * extent;
-    depth->width = width_;
-    depth->height = height_;
+    const double extent = m->stat.extent;
+    const double near = m->vis.map.znear * extent, far = m->vis.map.zfar * extent;
+    depth->width = w;
+    depth->height = h;
     depth->far_m = static_cast<float>(far);
-    depth->depth_m.resize(row * height_);
-    for (int y = 0; y < height_; ++y) {
-      const float* src = &depth_buffer_[(height_ - 1 - y) * row];
+    depth->depth_m.resize(row * h);
+    for (int y = 0; y < h; ++y) {
+      const float* src = &depth_buffer[(h - 1 - y) * row];
       float* dst = &depth->depth_m[y * row];
       for (size_t x = 0; x < row; ++x) {
         dst[x] = static_cast<float>(near / (1.0 - src[x] * (1.0 - near / far)));
       }
     }
   }
+}
+
+}  // namespace
+
+void Renderer::RenderRgbDepth(const mjData* d, const std::string& camera_name, RgbImage* rgb,
+                              DepthImage* depth) {
+  const int camera_id = CameraId(camera_name);
+  {
+    CurrentContext current(display_, context_);
+    Draw(d, camera_id, nullptr, false, width_, height_);
+    Read(width_, height_, rgb, depth);
+  }
+  FillImages(model_, width_, height_, rgb_buffer_, depth_buffer_, rgb, depth);
+}
+
+void Renderer::RenderRgbDepth(const mjData* d, const RenderCamera& camera, RgbImage* rgb,
+                              DepthImage* depth) {
+  const auto [w, h] = SizeOf(camera);
+  {
+    CurrentContext current(display_, context_);
+    Draw(d, -1, &camera, false, w, h);
+    Read(w, h, rgb, depth);
+  }
+  FillImages(model_, w, h, rgb_buffer_, depth_buffer_, rgb, depth);
 }
 
 RgbImage Renderer::RenderRgb(const mjData* d, const std::string& camera_name) {
@@ -233,14 +305,25 @@ DepthImage Renderer::RenderDepth(const mjData* d, const std::string& camera_name
 SegmentationImage Renderer::RenderSegmentation(const mjData* d, const std::string& camera_name,
                                                const std::vector<std::string>& body_object_names) {
   const int camera_id = CameraId(camera_name);
+  return Segment(d, camera_id, nullptr, width_, height_, body_object_names);
+}
+
+SegmentationImage Renderer::RenderSegmentation(const mjData* d, const RenderCamera& camera,
+                                               const std::vector<std::string>& body_labels) {
+  const auto [w, h] = SizeOf(camera);
+  return Segment(d, -1, &camera, w, h, body_labels);
+}
+
+SegmentationImage Renderer::Segment(const mjData* d, int camera_id, const RenderCamera* pose,
+                                    int w, int h, const std::vector<std::string>& body_object_names) {
   if (static_cast<int>(body_object_names.size()) != model_->nbody) {
     throw std::invalid_argument("RenderSegmentation: " + std::to_string(body_object_names.size()) +
                                 " body object names for a model with " +
                                 std::to_string(model_->nbody) + " bodies");
   }
   SegmentationImage seg;
-  seg.width = width_;
-  seg.height = height_;
+  seg.width = w;
+  seg.height = h;
   // Labels in body order, each object once.
   std::vector<int> body_label(model_->nbody, -1);
   std::unordered_map<std::string, int> label_of_name;
@@ -253,8 +336,8 @@ SegmentationImage Renderer::RenderSegmentation(const mjData* d, const std::strin
   }
   {
     CurrentContext current(display_, context_);
-    Draw(d, camera_id, true);
-    mjr_readPixels(rgb_buffer_.data(), nullptr, mjrRect{0, 0, width_, height_}, &con_);
+    Draw(d, camera_id, pose, true, w, h);
+    mjr_readPixels(rgb_buffer_.data(), nullptr, mjrRect{0, 0, w, h}, &con_);
     scene_.flags[mjRND_SEGMENT] = 0;
     scene_.flags[mjRND_IDCOLOR] = 0;
   }
@@ -271,10 +354,10 @@ SegmentationImage Renderer::RenderSegmentation(const mjData* d, const std::strin
     }
     if (body >= 0) segid_label[g.segid] = body_label[body];
   }
-  const size_t row = static_cast<size_t>(width_);
-  seg.object.assign(row * height_, -1);
-  for (int y = 0; y < height_; ++y) {
-    const uint8_t* src = &rgb_buffer_[(height_ - 1 - y) * row * 3];
+  const size_t row = static_cast<size_t>(w);
+  seg.object.assign(row * h, -1);
+  for (int y = 0; y < h; ++y) {
+    const uint8_t* src = &rgb_buffer_[(h - 1 - y) * row * 3];
     int* dst = &seg.object[y * row];
     for (size_t x = 0; x < row; ++x) {
       const int id = src[3 * x] | (src[3 * x + 1] << 8) | (src[3 * x + 2] << 16);

@@ -7,12 +7,24 @@
 
 #include <mujoco/mujoco.h>
 
+#include <array>
 #include <string>
 #include <vector>
 
 #include "replan/sim/image.h"
 
 namespace replan {
+
+// An explicit pinhole camera to render from instead of a model camera: a pose that need not be
+// any camera's of the model (a jittered copy of one, say) and an image size.
+struct RenderCamera {
+  std::array<double, 3> pos{};  // optical centre, world frame (m)
+  // Camera-to-world rotation, row-major (MuJoCo's cam_xmat convention): its columns are the
+  // camera's x (right), y (up) and z (backwards: the camera looks along -z) in the world frame.
+  std::array<double, 9> rot{1, 0, 0, 0, 1, 0, 0, 0, 1};
+  double fovy_deg = 45;          // vertical field of view; pixels are square
+  int width = 0, height = 0;     // image size, px; 0: the Renderer's size. At most that size.
+};
 
 class Renderer {
  public:
@@ -36,6 +48,20 @@ class Renderer {
   SegmentationImage RenderSegmentation(const mjData* d, const std::string& camera_name,
                                        const std::vector<std::string>& body_object_names);
 
+  // The pose and field of view of the named camera in `d` (needs its cam_xpos / cam_xmat, i.e.
+  // mj_kinematics + mj_camlight), at this Renderer's size; throws InputError if unknown.
+  RenderCamera CameraOf(const mjData* d, const std::string& camera_name) const;
+  // As above, from an explicit camera: the images are camera.width x camera.height (0: this
+  // Renderer's size) and show exactly what a pinhole camera at that pose would (the same
+  // projection and clip planes as a model camera; depth is along the optical axis). Throws
+  // InputError when the size exceeds the Renderer's.
+  void RenderRgbDepth(const mjData* d, const RenderCamera& camera, RgbImage* rgb,
+                      DepthImage* depth);
+  // Per-pixel labels from an explicit camera: `body_labels[body_id]` labels each body ("" for
+  // none); any per-body labelling works (objects, an articulation's moving part, ...).
+  SegmentationImage RenderSegmentation(const mjData* d, const RenderCamera& camera,
+                                       const std::vector<std::string>& body_labels);
+
   // The model's camera names, in id order.
   std::vector<std::string> CameraNames() const;
   int width() const { return width_; }
@@ -43,8 +69,18 @@ class Renderer {
 
  private:
   int CameraId(const std::string& camera_name) const;
-  // Updates the scene from `d` for camera `camera_id` and renders it into the offscreen buffer.
-  void Draw(const mjData* d, int camera_id, bool segmentation);
+  // The size `camera` asks for (0: the Renderer's); throws InputError when it does not fit.
+  std::array<int, 2> SizeOf(const RenderCamera& camera) const;
+  // Updates the scene from `d` for camera `camera_id`, or for `pose` when it is not null (then
+  // the scene's GL cameras are overwritten with it), and renders a w x h image into the
+  // offscreen buffer.
+  void Draw(const mjData* d, int camera_id, const RenderCamera* pose, bool segmentation, int w,
+            int h);
+  // Colour / depth of the last w x h Draw (either may be null).
+  void Read(int w, int h, RgbImage* rgb, DepthImage* depth);
+  // Draws `pose` (or camera `camera_id`) with segmentation colours and labels the pixels.
+  SegmentationImage Segment(const mjData* d, int camera_id, const RenderCamera* pose, int w,
+                            int h, const std::vector<std::string>& body_labels);
 
   const mjModel* model_;
   int width_;
@@ -54,7 +90,8 @@ class Renderer {
   mjvScene scene_;
   mjrContext con_;
   mjvOption option_;
-  mjvCamera camera_;
+  mjvCamera camera_;       // fixed: a model camera
+  mjvCamera free_camera_;  // for explicit poses: updates the scene, then its GL cameras are set
   std::vector<uint8_t> rgb_buffer_;  // bottom-up rows, as OpenGL returns them
   std::vector<float> depth_buffer_;
 };

@@ -39,7 +39,7 @@ struct Articulation {
 };
 
 struct SceneObject {
-  std::string name;       // snake_case, e.g. "yellow_cube"
+  std::string name;       // snake_case, e.g. "blue_mug"
   std::string category;   // e.g. "cube", "cabinet"
   std::string colour;     // e.g. "yellow"
   std::string description;  // optional free text for the object list

@@ -34,7 +34,7 @@ bool IsSnakeCase(const std::string& s) {
   return true;
 }
 
-// A snake_case spelling of `s` ("YellowCube", "yellow-cube", "Yellow cube" -> "yellow_cube").
+// A snake_case spelling of `s` ("BlueMug", "blue-mug", "Blue mug" -> "blue_mug").
 std::string ToSnakeCase(const std::string& s) {
   std::string out;
   for (size_t i = 0; i < s.size(); ++i) {

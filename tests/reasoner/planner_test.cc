@@ -1,0 +1,135 @@
+// The symbolic planner on states as perception would report them.
+#include "replan/reasoner/planner.h"
+
+#include <gtest/gtest.h>
+
+#include "reasoner_fixture.h"
+
+namespace replan::reasoner {
+namespace {
+
+using testing::Kb;
+using testing::ObjectsOf;
+
+struct PlannerFixture {
+  explicit PlannerFixture(const std::string& task) : PlannerFixture(ObjectsOf(task)) {}
+  explicit PlannerFixture(std::vector<ObjectEntry> objects)
+      : catalogue(std::move(objects), Kb()), parser(catalogue), planner(catalogue, parser) {}
+  std::vector<std::string> Plan(const std::string& goal, const Knowledge& k) const {
+    FactSet state = planner.StateFrom(k);
+    std::vector<std::string> out;
+    for (const Step& s : planner.Search(state, planner.GoalOf(goal))) {
+      out.push_back(planner.Write(s, state));
+      state = planner.Apply(s, state);
+    }
+    return out;
+  }
+  Catalogue catalogue;
+  GoalParser parser;
+  SymbolicPlanner planner;
+};
+
+Knowledge Seen(std::vector<std::string> objects, std::vector<std::string> facts) {
+  Knowledge k;
+  k.seen_objects = std::move(objects);
+  k.scene_facts = std::move(facts);
+  return k;
+}
+
+TEST(SymbolicPlanner, OpensAClosedContainerBeforePuttingSomethingIn) {
+  PlannerFixture f("t2");
+  Knowledge k = Seen({"wooden_cabinet", "yellow_cube", "red_block"},
+                     {"closed(wooden_cabinet_right_door)", "closed(wooden_cabinet_left_door)"});
+  EXPECT_EQ(f.Plan("Place the yellow cube inside the wooden cabinet.", k),
+            (std::vector<std::string>{"open wooden_cabinet_right_door",
+                                      "put yellow_cube inside wooden_cabinet, keeping "
+                                      "wooden_cabinet_right_door open"}));
+  // Already open: straight in.
+  k.scene_facts = {"open(wooden_cabinet_left_door)"};
+  EXPECT_EQ(f.Plan("Place the yellow cube inside the wooden cabinet.", k),
+            (std::vector<std::string>{"put yellow_cube inside wooden_cabinet, keeping "
+                                      "wooden_cabinet_left_door open"}));
+}
+
+TEST(SymbolicPlanner, ABlockerNamedByADiagnosisIsMovedFirst) {
+  PlannerFixture f("t3");
+  Knowledge k = Seen({"wooden_cabinet", "yellow_cube", "red_block"}, {"extent(red_block, 0.40)"});
+  k.attempts.push_back({"open wooden_cabinet_right_door", 0, false, "timeout"});
+  Diagnosis d;
+  d.subtask = "open wooden_cabinet_right_door";
+  d.after_attempts = 1;
+  PerceiverAnswer a;
+  a.facts = {"blocks(red_block, wooden_cabinet_right_door)", "extent(red_block, 0.40)"};
+  d.answers.push_back(a);
+  k.diagnoses.push_back(d);
+  EXPECT_EQ(f.Plan("open wooden_cabinet_right_door", k),
+            (std::vector<std::string>{
+                "move red_block away from wooden_cabinet_right_door, at least 0.45 m away",
+                "open wooden_cabinet_right_door"}));
+}
+
+TEST(SymbolicPlanner, ALockedDoorIsOpenedAfterTheLeverSeen) {
+  PlannerFixture f("t5");
+  // The blue cube is not seen: it is looked for in the only closed container.
+  Knowledge k = Seen({"wooden_cabinet", "red_lever"}, {"range(wooden_cabinet, 0.80)"});
+  EXPECT_EQ(f.Plan("Find the blue cube.", k),
+            (std::vector<std::string>{"open wooden_cabinet_right_door"}));
+  k.attempts.push_back({"open wooden_cabinet_right_door", 0, false, "timeout"});
+  Diagnosis d;
+  d.subtask = "open wooden_cabinet_right_door";
+  d.after_attempts = 1;
+  PerceiverAnswer nothing, state, unlockers;
+  nothing.facts = {"nothing_blocks(wooden_cabinet_right_door)"};
+  state.facts = {"closed(wooden_cabinet_right_door)"};
+  unlockers.facts = {"actuator(red_lever)"};
+  d.answers = {nothing, state, unlockers};
+  k.diagnoses.push_back(d);
+  EXPECT_EQ(f.Plan("open wooden_cabinet_right_door", k),
+            (std::vector<std::string>{"pull red_lever", "open wooden_cabinet_right_door"}));
+}
+
+TEST(SymbolicPlanner, AHeavyObjectHiddenInACabinetIsFetchedForASensor) {
+  PlannerFixture f("t8");
+  Knowledge k = Seen({"slide_cabinet", "hinge_cabinet", "green_sensor_pad", "microwave"},
+                     {"range(hinge_cabinet, 0.71)", "range(slide_cabinet, 0.79)",
+                      "range(microwave, 0.80)", "pressure_sensor(green_sensor_pad)"});
+  k.attempts.push_back({"open slide_cabinet_door", 0, false, "timeout"});
+  Diagnosis d;
+  d.subtask = "open slide_cabinet_door";
+  d.after_attempts = 1;
+  PerceiverAnswer nothing, unlockers;
+  nothing.facts = {"nothing_blocks(slide_cabinet_door)"};
+  unlockers.facts = {"pressure_sensor(green_sensor_pad)"};
+  d.answers = {nothing, unlockers};
+  k.diagnoses.push_back(d);
+  EXPECT_EQ(f.Plan("open slide_cabinet_door", k),
+            (std::vector<std::string>{
+                "open hinge_cabinet_door",
+                "put weight on green_sensor_pad, keeping hinge_cabinet_door open",
+                "open slide_cabinet_door"}));
+}
+
+TEST(SymbolicPlanner, AFullContainerIsEmptiedFirst) {
+  auto objects = ObjectsOf("t7");
+  testing::SetColour(objects, "crate", "red");
+  PlannerFixture f(objects);
+  // The crate's description says it has room for one cube.
+  Knowledge k = Seen({"crate", "red_cube", "yellow_cube"},
+                     {"inside(yellow_cube, crate)", "extent(crate, 0.12)"});
+  EXPECT_EQ(f.Plan("Place the cube with the same colour as the crate on the crate.", k),
+            (std::vector<std::string>{"take yellow_cube out of crate, at least 0.27 m away",
+                                      "put red_cube on crate"}));
+}
+
+TEST(SymbolicPlanner, SubtasksReadBackWithTheirClauses) {
+  PlannerFixture f("t8");
+  auto step = f.planner.Read("put weight on green_sensor_pad, keeping hinge_cabinet_door open");
+  ASSERT_TRUE(step);
+  EXPECT_EQ(step->op->name, "press");
+  EXPECT_EQ(step->holds, std::vector<std::string>{"hinge_cabinet_door"});
+  EXPECT_FALSE(f.planner.Read("dance with the weight"));
+  EXPECT_FALSE(f.planner.Read("open green_sensor_pad"));  // not a door
+}
+
+}  // namespace
+}  // namespace replan::reasoner
