@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds, and opens the right cabinet door in real physics.
+# Installs what is missing, builds, and runs the RePLan agent offline (no model endpoint) on
+# task T3: the cabinet's doors are jammed by a red block through their handles; opening fails,
+# the perceiver finds the block in the way, the planner has it moved, opens the door and puts
+# the yellow cube inside. Writes runs/demo/trace.jsonl and runs/demo/run.mp4 and prints the
+# plan tree and the result. Extra arguments go to `replan run` (e.g. --seed 3); TASK=t5 runs
+# another task.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
-./build/replan motion --scene cabinet --seed 1 \
-  --program 'reset_reward()
-minimize_l2_distance_reward("palm", "wooden_cabinet_right_handle")
-set_joint_fraction_reward("wooden_cabinet_right_door", 1, primary_reward=True)
-execute_plan()' "$@"
+mkdir -p runs/demo
+./build/replan run --task "${TASK:-t3}" --out runs/demo --video runs/demo/run.mp4 "$@"

@@ -326,6 +326,24 @@ std::vector<std::string> OfflinePlanner::Plan(const std::string& task, const Kno
                       plan.push_back(p.Write(step, state));
                       state = p.Apply(step, state);
                     }
+                    // Replanning a failed step into that same step again tries nothing new;
+                    // once it failed twice with nothing learnt since, there is no plan.
+                    if (plan.size() == 1 && plan.front() == task) {
+                      size_t since = 0;
+                      for (const auto& d : knowledge.diagnoses) {
+                        since = std::max(since, static_cast<size_t>(d.after_attempts));
+                      }
+                      int failures = 0;
+                      for (size_t i = since; i < knowledge.attempts.size(); ++i) {
+                        failures += !knowledge.attempts[i].success && knowledge.attempts[i].subtask == task;
+                      }
+                      if (failures >= 2) {
+                        plan.clear();
+                        error = "it failed twice and nothing new is known since";
+                        output["subtasks"] = plan;
+                        return plan;
+                      }
+                    }
                     if (plan.empty()) {
                       error = p.Satisfied(goal, p.StateFrom(knowledge))
                                   ? "the goal already holds as far as is known"

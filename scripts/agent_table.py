@@ -1,0 +1,70 @@
+#!/usr/bin/env python3
+"""Summarises agent run folders (trace.jsonl of `replan run`) as a Markdown table.
+
+usage: scripts/agent_table.py RUN_DIR... > table.md
+
+One row per run: task, seed, method, success by the task's predicate, the agent's verdict,
+role calls (planner/perceiver/translator/verifier), motion calls, replans, whether a diagnosis
+was made, simulated and wall time; then per (task, method) the success count. Reads only the
+traces, so a finished run can be re-reported without re-running it.
+"""
+import json
+import sys
+from collections import defaultdict
+
+
+def summarise(run_dir):
+    row = {"dir": run_dir, "diagnosis": False, "sim_s": 0.0, "done": False}
+    with open(f"{run_dir}/trace.jsonl") as f:
+        for line in f:
+            e = json.loads(line)
+            kind = e.get("event")
+            if kind == "config":
+                row.update(task=e.get("task"), seed=e.get("seed"), method=e.get("method"))
+            elif kind == "motion":
+                row["sim_s"] += e.get("result", {}).get("sim_time_s", 0.0)
+            elif kind == "consensus":
+                row["diagnosis"] = True
+            elif kind == "run_end":
+                row.update(agent=e.get("agent_success"), replans=e.get("replans"),
+                           motions=e.get("motion_calls"), wall_s=e.get("wall_time_s"),
+                           stop=e.get("stop_reason", ""),
+                           roles={k: v.get("calls", 0) for k, v in e.get("roles", {}).items()})
+            elif kind == "task_result":
+                row.update(success=e.get("task_success"), done=True)
+    return row
+
+
+def main(dirs):
+    rows = []
+    for d in dirs:
+        try:
+            rows.append(summarise(d))
+        except (OSError, json.JSONDecodeError) as err:
+            print(f"skipping {d}: {err}", file=sys.stderr)
+    rows = [r for r in rows if r["done"]]
+    rows.sort(key=lambda r: (r["task"], r["method"], r["seed"]))
+    print("| task | seed | method | success | agent says | role calls (plan/perceive/translate/verify) "
+          "| motion calls | replans | diagnosis | sim s | wall s |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        roles = r.get("roles", {})
+        calls = "/".join(str(roles.get(k, 0)) for k in ("planner", "perceiver", "translator", "verifier"))
+        print(f"| {r['task']} | {r['seed']} | {r['method']} | {'yes' if r['success'] else 'no'} | "
+              f"{'yes' if r.get('agent') else 'no'}{' (' + r['stop'] + ')' if r.get('stop') else ''} | "
+              f"{calls} | {r.get('motions')} | {r.get('replans')} | {'yes' if r['diagnosis'] else 'no'} | "
+              f"{r['sim_s']:.1f} | {r.get('wall_s', 0):.0f} |")
+    totals = defaultdict(lambda: [0, 0])
+    for r in rows:
+        t = totals[(r["task"], r["method"])]
+        t[0] += bool(r["success"])
+        t[1] += 1
+    print()
+    print("| task | method | success |")
+    print("|---|---|---|")
+    for (task, method), (ok, n) in sorted(totals.items()):
+        print(f"| {task} | {method} | {ok}/{n} |")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
