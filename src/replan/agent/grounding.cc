@@ -1,5 +1,7 @@
 #include "replan/agent/grounding.h"
 
+#include "replan/agent/lexicon.h"
+
 #include <algorithm>
 #include <cctype>
 #include <set>
@@ -15,33 +17,11 @@ const WordSet& StopWords() {
   return words;
 }
 
-const WordSet& Colours() {
-  static const WordSet words = {"red",   "green", "blue",   "yellow", "brown", "black", "white",
-                                "grey",  "gray",  "orange", "purple", "pink",  "silver"};
-  return words;
-}
+const WordSet& Colours() { return Lexicon::Default().colours; }
 
-// Groups of interchangeable household nouns; a word stands for every word of its groups.
-const std::vector<WordSet>& Lexicon() {
-  static const std::vector<WordSet> groups = {
-      {"block", "bar", "beam", "brick", "plank", "stick", "rod", "board"},
-      {"cube", "block", "box", "brick"},
-      {"cabinet", "cupboard", "closet", "wardrobe", "dresser"},
-      {"kettle", "teapot", "pot", "jug"},
-      {"handle", "knob", "grip", "pull"},
-      {"lever", "switch"},
-      {"crate", "box", "bin", "container", "basket", "tray"},
-      {"pad", "sensor", "plate", "scale", "mat"},
-      {"weight", "mass", "dumbbell"},
-      {"microwave", "oven"},
-      {"door", "lid", "flap"},
-      {"side", "end"},
-      {"apple", "fruit"},
-      {"inside", "interior", "inner"},
-      {"top", "upper"},
-  };
-  return groups;
-}
+// Groups of interchangeable household nouns (the knowledge folder's); a word stands for every
+// word of its groups.
+const std::vector<WordSet>& Groups() { return Lexicon::Default().groups; }
 
 std::string Stem(const std::string& w) {
   if (w.size() > 3 && w.back() == 's' && w[w.size() - 2] != 's') return w.substr(0, w.size() - 1);
@@ -64,7 +44,7 @@ WordSet WordSetOf(const std::string& text) {
 
 WordSet Synonyms(const std::string& word) {
   WordSet out = {word};
-  for (const auto& group : Lexicon()) {
+  for (const auto& group : Groups()) {
     if (group.count(word)) out.insert(group.begin(), group.end());
   }
   return out;

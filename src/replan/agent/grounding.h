@@ -1,7 +1,7 @@
 // Grounds the names a model writes ("red bar", "the kettle's handle") to the scene's catalogue
 // names, from what the catalogue declares about each object (name, category, colour,
-// description, parts, joints) and a small general lexicon of interchangeable household nouns —
-// never from tables about a particular scene.
+// description, parts, joints) and the general lexicon of interchangeable household nouns in the
+// knowledge folder (lexicon.h) — never from tables about a particular scene.
 #pragma once
 
 #include <map>

@@ -58,6 +58,7 @@ bool GoalParser::Fits(const std::string& word, const std::string& name) const {
       for (const auto& s : c->synonyms) {
         if (in(Words(s))) return true;
       }
+      if (std::find(c->similar.begin(), c->similar.end(), word) != c->similar.end()) return true;
     }
   }
   // A part or articulation also fits its own words ("left", "door", "handle").

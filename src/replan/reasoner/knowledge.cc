@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 
+#include "replan/agent/lexicon.h"
 #include "replan/common/error.h"
 #include "replan/common/yaml_util.h"
 
@@ -43,11 +44,13 @@ void LoadCategories(KnowledgeBase& kb, const std::filesystem::path& path) {
     Category c;
     c.name = entry.first.as<std::string>();
     const std::string where = At(file, entry.first);
-    if (auto bad = FindUnknownKey(entry.second, {"affords", "synonyms"})) {
-      throw InputError(where + ": " + UnknownKeyMessage(bad->first, {"affords", "synonyms"}));
+    if (auto bad = FindUnknownKey(entry.second, {"affords", "synonyms", "similar"})) {
+      throw InputError(where + ": " +
+                       UnknownKeyMessage(bad->first, {"affords", "synonyms", "similar"}));
     }
     c.affords = StringSet(entry.second["affords"], where);
     c.synonyms = StringList(entry.second["synonyms"], where);
+    c.similar = StringList(entry.second["similar"], where);
     kb.categories[c.name] = std::move(c);
   }
 }
@@ -55,9 +58,9 @@ void LoadCategories(KnowledgeBase& kb, const std::filesystem::path& path) {
 void LoadLanguage(KnowledgeBase& kb, const std::filesystem::path& path) {
   const std::string file = path.filename().string();
   YAML::Node root = LoadYamlFile(path, file);
-  const std::vector<std::string> keys = {"goals",       "relations", "ignore",    "sides",
-                                         "grasp_parts", "inside_parts", "top_parts", "capacity",
-                                         "sizes",       "colours"};
+  const std::vector<std::string> keys = {"goals",        "relations", "ignore",    "sides",
+                                         "grasp_parts",  "inside_parts", "top_parts", "capacity",
+                                         "sizes",        "colours",   "part_words"};
   if (auto bad = FindUnknownKey(root, keys)) {
     throw InputError(At(file, bad->second) + ": " + UnknownKeyMessage(bad->first, keys));
   }
@@ -170,10 +173,7 @@ void LoadFailures(KnowledgeBase& kb, const std::filesystem::path& path) {
 
 }  // namespace
 
-std::filesystem::path KnowledgeBase::DefaultDir() {
-  if (const char* env = std::getenv("REPLAN_KNOWLEDGE"); env && *env) return env;
-  return std::filesystem::path(REPLAN_SOURCE_DIR) / "src/replan/reasoner/knowledge";
-}
+std::filesystem::path KnowledgeBase::DefaultDir() { return KnowledgeDir(); }
 
 KnowledgeBase KnowledgeBase::Load(const std::filesystem::path& dir) {
   KnowledgeBase kb;

@@ -19,6 +19,7 @@ struct Category {
   std::string name;                  // e.g. "cabinet"
   std::set<std::string> affords;     // e.g. container, articulated
   std::vector<std::string> synonyms; // e.g. "cupboard"
+  std::vector<std::string> similar;  // nouns used loosely for it, e.g. "box" for a cube
 };
 
 // One way of wording a goal: verbs, the words joining its two noun phrases, the goal template.
@@ -52,7 +53,8 @@ class KnowledgeBase {
  public:
   // Reads the four files of `dir`; throws InputError naming the file and the bad entry.
   static KnowledgeBase Load(const std::filesystem::path& dir);
-  // $REPLAN_KNOWLEDGE when set, else the source tree's src/replan/reasoner/knowledge.
+  // KnowledgeDir() (agent/lexicon.h): $REPLAN_KNOWLEDGE when set, else the source tree's
+  // src/replan/reasoner/knowledge.
   static std::filesystem::path DefaultDir();
 
   // The category `word` names (a category or a synonym; "" when none). Multi-word synonyms

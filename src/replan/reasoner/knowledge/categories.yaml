@@ -7,19 +7,21 @@
 #   actuator         is actuated (pulled, pressed, turned) and may unlock something
 #   pressure_sensor  is pressed by a heavy object lying on it and may unlock something
 #   support          other objects can be put on top of it
-# `synonyms` are other nouns people use for the same kind of thing.
+# `synonyms` are other nouns people use for the same kind of thing; `similar` are nouns people
+# use loosely for it ("the box" for a cube), which a name may be grounded through but which do
+# not make it that kind.
 categories:
-  cabinet:      {affords: [container, articulated], synonyms: [cupboard, closet, wardrobe, locker]}
+  cabinet:      {affords: [container, articulated], synonyms: [cupboard, closet, wardrobe, locker], similar: [dresser]}
   drawer:       {affords: [container, articulated]}
   fridge:       {affords: [container, articulated], synonyms: [refrigerator, freezer]}
   oven:         {affords: [container, articulated]}
-  microwave:    {affords: [container, articulated], synonyms: [microwave oven]}
+  microwave:    {affords: [container, articulated], synonyms: [microwave oven], similar: [oven]}
   dishwasher:   {affords: [container, articulated]}
   washing_machine: {affords: [container, articulated], synonyms: [washer]}
   safe:         {affords: [container, articulated]}
   chest:        {affords: [container, articulated], synonyms: [trunk]}
   box:          {affords: [container, movable], synonyms: [carton]}
-  crate:        {affords: [container, support], synonyms: [tray crate]}
+  crate:        {affords: [container, support], similar: [box, bin, container, basket, tray]}
   bin:          {affords: [container], synonyms: [trash can, rubbish bin, waste basket, dustbin]}
   basket:       {affords: [container, movable]}
   bucket:       {affords: [container, movable], synonyms: [pail]}
@@ -31,15 +33,15 @@ categories:
   glass:        {affords: [container, movable], synonyms: [tumbler]}
   bottle:       {affords: [movable]}
   can:          {affords: [movable], synonyms: [tin]}
-  kettle:       {affords: [movable], synonyms: [teapot]}
+  kettle:       {affords: [movable], synonyms: [teapot], similar: [pot, jug]}
   plate:        {affords: [movable, support], synonyms: [dish]}
   tray:         {affords: [movable, support]}
   shelf:        {affords: [support]}
   table:        {affords: [support], synonyms: [desk]}
   counter:      {affords: [support], synonyms: [countertop, worktop, bench]}
   stool:        {affords: [support, movable]}
-  cube:         {affords: [movable], synonyms: [block cube, box cube, dice]}
-  block:        {affords: [movable], synonyms: [bar, plank, beam, brick, stick]}
+  cube:         {affords: [movable], synonyms: [dice], similar: [block, box, brick]}
+  block:        {affords: [movable], synonyms: [bar, plank, beam, brick, stick], similar: [rod, board]}
   weight:       {affords: [movable, heavy], synonyms: [dumbbell, counterweight, mass]}
   ball:         {affords: [movable], synonyms: [sphere]}
   apple:        {affords: [movable], synonyms: [fruit]}
@@ -63,12 +65,12 @@ categories:
   toy:          {affords: [movable]}
   brick:        {affords: [movable, heavy]}
   dumbbell:     {affords: [movable, heavy]}
-  lever:        {affords: [actuator, articulated], synonyms: [handle lever, pull lever]}
+  lever:        {affords: [actuator, articulated], synonyms: [pull lever], similar: [switch]}
   switch:       {affords: [actuator, articulated], synonyms: [toggle, light switch]}
   button:       {affords: [actuator], synonyms: [push button, key]}
   knob:         {affords: [actuator, articulated], synonyms: [dial]}
   valve:        {affords: [actuator, articulated], synonyms: [tap, faucet]}
-  sensor:       {affords: [pressure_sensor, support], synonyms: [sensor pad, pad, scale, pressure plate, pressure sensor, weight sensor]}
+  sensor:       {affords: [pressure_sensor, support], synonyms: [sensor pad, pad, scale, pressure plate, pressure sensor, weight sensor], similar: [plate, mat]}
   scale:        {affords: [pressure_sensor, support], synonyms: [weighing scale]}
   door:         {affords: [articulated]}
   lid:          {affords: [articulated]}

@@ -41,6 +41,10 @@ ignore: [the, a, an, this, that, these, those, please, can, you, could, would, i
 # Words for where a part sits on its object; a handle and a door that share one belong together.
 sides: [left, right, top, bottom, front, back, upper, lower, middle, centre, center, near, far]
 
+# Part words that may stand for each other in a name ("the kettle's grip" for its handle).
+part_words: [[handle, knob, grip, pull], [side, end], [inside, interior, inner], [top, upper],
+             [door, lid, flap]]
+
 # Part-name words: where a hand grasps an object or opens an articulation, and where things go.
 grasp_parts: [handle, grip, knob, side, end, rim, bar]
 inside_parts: [inside, interior]
