@@ -92,12 +92,7 @@ TEST(KnowledgeBase, NoSourceFileOrDataFileNamesABenchmarkTaskOrSceneObject) {
       EXPECT_EQ(std::regex_search(text, std::regex("\\b" + name + "\\b")), false)
           << rel << " names the scene object " << name;
     }
-    // The reasoner, the roles and the harness must not know which task runs.
-    const bool agent_side = rel.rfind("reasoner", 0) == 0 || rel.rfind("agent", 0) == 0 ||
-                            rel.rfind("harness", 0) == 0;
-    if (agent_side) {
-      EXPECT_FALSE(std::regex_search(text, task_id)) << rel << " names a benchmark task";
-    }
+    EXPECT_FALSE(std::regex_search(text, task_id)) << rel << " names a benchmark task";
   }
 }
 

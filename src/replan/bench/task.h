@@ -59,7 +59,7 @@ struct Lock {
 };
 
 struct Task {
-  std::string id;           // e.g. "t3"
+  std::string id;           // the file's `id`, e.g. "buried_cube"
   std::string file;         // the task file as shown in messages
   std::string instruction;  // what the agent is told
   std::shared_ptr<const Scene> scene;
@@ -84,7 +84,7 @@ Task LoadTask(const std::string& id_or_path, std::shared_ptr<const Scene> scene)
 std::filesystem::path ResolveTaskFile(const std::string& id_or_path);
 // Folders searched for bare ids, in order.
 std::vector<std::filesystem::path> TaskDirs();
-// Every task file (*.yaml, *.yml, *.json) in `dirs`, sorted by id (t1, t2, ..., t10).
+// Every task file (*.yaml, *.yml, *.json) in `dirs`, sorted by id, numbers in ids compared as numbers (x2 before x10).
 std::vector<std::filesystem::path> ListTaskFiles(const std::vector<std::filesystem::path>& dirs);
 
 // Colour names a ColourChoice may use, and their RGBA.

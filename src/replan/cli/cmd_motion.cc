@@ -58,7 +58,7 @@ REPLAN_COMMAND(Motion) {
                   "reward program text; repeat to run programs one after another");
   sub->add_option("--program-file", opts->program_files, "file holding a reward program; repeatable");
   sub->add_option("--task", opts->task,
-                  "start from this task's initial state for --seed (id such as t3, or a path); "
+                  "start from this task's initial state for --seed (an id of `replan tasks`, or a path); "
                   "its scene replaces --scene");
   sub->add_option("--seed", opts->seed, "MPC noise seed (and the task's seed)")->capture_default_str();
   sub->add_option("--video", opts->video, "record the run as MP4 to this path");

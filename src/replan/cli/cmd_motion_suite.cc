@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <ctime>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -23,7 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct SuiteOptions {
-  std::string tasks = "t1,t2,t3,t4,t5,t6,t7,t8";
+  std::string tasks;  // empty: every task with a reference solution in the task folders
   int seeds = 20;
   int first_seed = 0;
   int threads = 2;
@@ -118,7 +119,15 @@ int Run(const SuiteOptions& opts) {
     throw replan::InputError(fmt::format(
         "--first-seed {} runs no seed: it must be below --seeds {}", opts.first_seed, opts.seeds));
   }
-  const std::vector<std::string> ids = SplitList(opts.tasks);
+  std::vector<std::string> ids = SplitList(opts.tasks);
+  if (opts.tasks.empty()) {
+    for (const auto& file : replan::ListTaskFiles(replan::TaskDirs())) {
+      const std::string stem = file.stem().string();
+      if (stem.find('.') != std::string::npos) continue;  // <id>.solution.yaml
+      std::filesystem::path solution = file.parent_path() / (stem + ".solution.yaml");
+      if (std::filesystem::exists(solution)) ids.push_back(stem);
+    }
+  }
   if (ids.empty()) throw replan::InputError("--tasks: give at least one task id");
   // Load everything first so a bad file fails before any time is spent.
   std::vector<replan::Task> tasks;
@@ -194,7 +203,8 @@ REPLAN_COMMAND(MotionSuite) {
   auto opts = std::make_shared<SuiteOptions>();
   auto* sub = app.add_subcommand(
       "motion-suite", "Run the tasks' reference solutions over seeds and tabulate motion success");
-  sub->add_option("--tasks", opts->tasks, "comma-separated task ids")->capture_default_str();
+  sub->add_option("--tasks", opts->tasks,
+                  "comma-separated task ids (default: every task with a reference solution)");
   sub->add_option("--seeds", opts->seeds, "seeds 0..N-1 per task")->capture_default_str()
       ->check(CLI::PositiveNumber);
   sub->add_option("--first-seed", opts->first_seed,

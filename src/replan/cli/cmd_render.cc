@@ -95,7 +95,7 @@ REPLAN_COMMAND(Render) {
   depth->excludes(seg);
   sub->add_option("-o,--output", opts->output, "PNG file to write")->required();
   auto* task = sub->add_option("--task", opts->task,
-                               "task id (t1 ... t8) or task file: render its initial state");
+                               "task id (see `replan tasks`) or task file: render its initial state");
   sub->add_option("--seed", opts->seed, "the task's seed")->capture_default_str()->needs(task);
   return [opts]() -> int { return Run(*opts); };
 }

@@ -82,18 +82,18 @@ void Sha256::Block(const uint8_t* block) {
   for (int i = 0; i < 64; ++i) {
     uint32_t s1 = RotateRight(e, 6) ^ RotateRight(e, 11) ^ RotateRight(e, 25);
     uint32_t ch = (e & f) ^ (~e & g);
-    uint32_t t1 = h + s1 + ch + kRoundConstants[i] + w[i];
+    uint32_t temp1 = h + s1 + ch + kRoundConstants[i] + w[i];
     uint32_t s0 = RotateRight(a, 2) ^ RotateRight(a, 13) ^ RotateRight(a, 22);
     uint32_t maj = (a & b) ^ (a & c) ^ (b & c);
-    uint32_t t2 = s0 + maj;
+    uint32_t temp2 = s0 + maj;
     h = g;
     g = f;
     f = e;
-    e = d + t1;
+    e = d + temp1;
     d = c;
     c = b;
     b = a;
-    a = t1 + t2;
+    a = temp1 + temp2;
   }
   state_[0] += a;
   state_[1] += b;

@@ -14,7 +14,8 @@ constexpr size_t kMaxPoints = 3000;      // points kept per cloud
 constexpr double kReferenceArea = 1280.0 * 960.0;
 constexpr int kVisiblePixels = 50;       // at the reference area, as the task files' visible()
 
-double Percentile(std::vector<double> v, double q) {
+// The q-quantile of `v`, which it reorders.
+double Percentile(std::vector<double>& v, double q) {
   if (v.empty()) return 0;
   size_t k = static_cast<size_t>(std::clamp(q, 0.0, 1.0) * (v.size() - 1));
   std::nth_element(v.begin(), v.begin() + k, v.end());
@@ -309,7 +310,7 @@ std::vector<Atom> Perception::Facts(const ViewGeometry& g) {
     facts.push_back({"visible", {o.name}});
     const Cloud& cloud = g.objects.at(o.name);
     facts.push_back({"range", {o.name, num(std::hypot(cloud.centroid[0], cloud.centroid[1]))}});
-    if (o.movable) facts.push_back({"extent", {o.name, num(cloud.extent_m)}});
+    facts.push_back({"extent", {o.name, num(cloud.extent_m)}});
     if (catalogue_.Affords(o.name, "actuator")) facts.push_back({"actuator", {o.name}});
     if (catalogue_.Affords(o.name, "pressure_sensor")) facts.push_back({"pressure_sensor", {o.name}});
   }

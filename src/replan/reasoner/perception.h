@@ -33,7 +33,7 @@ struct Footprint {
   double cx = 0, cy = 0;          // centre (m)
   double ux = 1, uy = 0;          // first axis (unit); the second is (-uy, ux)
   double half_u = 0, half_v = 0;  // half sizes along the axes (m)
-  // Signed distance of (x, y) outside the rectangle along `normal` (one of the four).
+  // Whether (x, y) lies inside the rectangle grown by `margin_m` (shrunk when negative).
   bool Contains(double x, double y, double margin_m = 0) const;
 };
 
@@ -77,7 +77,7 @@ class Perception {
   bool Inside(const ViewGeometry& g, const std::string& object, const std::string& other) const;
   bool On(const ViewGeometry& g, const std::string& object, const std::string& other) const;
   // Every fact the view shows: visible(x), inside/on relations, articulation states,
-  // extent(x, metres) of visible movable objects and range(x, metres) from the robot's base.
+  // extent(x, metres) of every visible object and range(x, metres) from the robot's base.
   std::vector<Atom> Facts(const ViewGeometry& g);
   // The footprint of an object's body (without moving parts), when it has enough points.
   std::optional<Footprint> FootprintOf(const ViewGeometry& g, const std::string& object) const;
