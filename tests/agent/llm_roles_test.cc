@@ -160,10 +160,14 @@ TEST(LlmTranslator, EmbedsTheApiAndTheSceneNames) {
   EXPECT_EQ(r.json_schema->schema["required"], nlohmann::json({"program", "reasoning"}));
 }
 
-TEST(LlmTranslator, GroundsNamesInTheModelsOwnWordsAndTracesThem) {
+// Names the model wrote in its own words are grounded inside the translator, so the program the
+// loop gets parses at once, without a repair call.
+TEST(LlmTranslator, GroundsNamesInTheModelsOwnWordsSoNoRepairIsNeeded) {
   ScriptedModel model;
   model.Queue("translator/reward_program",
-              {testing::Program("minimize_l2_distance_reward(\"palm\", \"the red bar\")")});
+              {testing::Program("minimize_l2_distance_reward(\"palm\", \"the red bar\")\n"
+                                "maximize_l2_distance_reward(\"red bar\", \"cabinet's right "
+                                "handle\", primary_reward=True)")});
   Trace trace;
   std::vector<nlohmann::json> grounding;
   trace.SetObserver([&](const nlohmann::json& e) {
@@ -175,11 +179,71 @@ TEST(LlmTranslator, GroundsNamesInTheModelsOwnWordsAndTracesThem) {
   const ProgramNames names = FakeExecutor().Names();
   TranslatorInput input{"Move the red bar away", "goal", FakeExecutor().Objects(), "", "", {}};
   input.valid_names = names.points;
+  input.valid_names.insert(input.valid_names.end(), names.articulations.begin(),
+                           names.articulations.end());
   input.valid_names.insert(input.valid_names.end(), names.objects.begin(), names.objects.end());
-  EXPECT_EQ(translator.Program(input), "minimize_l2_distance_reward(\"palm\", \"red_block\")");
+  const std::string program = translator.Program(input);
+  EXPECT_EQ(program,
+            "minimize_l2_distance_reward(\"palm\", \"red_block\")\n"
+            "maximize_l2_distance_reward(\"red_block\", \"wooden_cabinet_right_handle\", "
+            "primary_reward=True)");
+  ParseResult parsed = ParseRewardProgram(program, names);
+  ASSERT_TRUE(parsed.ok()) << FormatProgramErrors(parsed.errors());
+  EXPECT_EQ(parsed.program().terms[parsed.program().primary_index].a, "red_block");
+  EXPECT_EQ(model.Calls("translator"), 1);
   ASSERT_EQ(grounding.size(), 1u);
   EXPECT_EQ(grounding[0]["subtask"], "Move the red bar away");
   EXPECT_EQ(grounding[0]["names"]["the red bar"], "red_block");
+  EXPECT_EQ(grounding[0]["names"]["red bar"], "red_block");
+  EXPECT_EQ(grounding[0]["names"]["cabinet's right handle"], "wooden_cabinet_right_handle");
+}
+
+TEST(LlmTranslator, ARepairShowsTheModelItsRejectedProgramAndTheError) {
+  ScriptedModel model;
+  model.Queue("translator/reward_program", {testing::Program(testing::kOpenProgram)});
+  Trace trace;
+  RunContext run(trace);
+  RoleContext context(model, run);
+  LlmTranslator translator(context, "API DOC");
+  const std::string bad = "minimize_l2_distance_reward(\"palm\", \"wooden_cabinet_handel\")";
+  const std::string error = "line 1, column 38: unknown point 'wooden_cabinet_handel'";
+  TranslatorInput input{"Open the wooden cabinet", "goal", FakeExecutor().Objects(), "", "", {}};
+  translator.Program(input);
+  input.previous_program = bad;
+  input.previous_error = error;
+  translator.Program(input);
+  auto requests = model.Requests("translator");
+  ASSERT_EQ(requests.size(), 2u);
+  EXPECT_EQ(UserText(requests[0]).find("wooden_cabinet_handel"), std::string::npos);
+  EXPECT_NE(UserText(requests[1]).find(bad), std::string::npos);
+  EXPECT_NE(UserText(requests[1]).find(error), std::string::npos);
+}
+
+TEST(LlmPlanner, PlansWithTheAttemptsAndDiagnosesInThePrompt) {
+  ScriptedModel model;
+  model.Queue("planner/plan",
+              {R"({"reasoning":"x","subtasks":["Move the red block away","Open the cabinet"]})"});
+  Trace trace;
+  RunContext run(trace);
+  RoleContext context(model, run);
+  LlmPlanner planner(context);
+  Knowledge k;
+  k.goal = "Open the wooden cabinet.";
+  k.objects = FakeExecutor().Objects();
+  k.attempts.push_back({"Open the wooden cabinet", 0, false, "timeout after 2 attempts"});
+  Diagnosis d;
+  d.subtask = "Open the wooden cabinet";
+  d.after_attempts = 1;
+  d.answers.push_back({kQuestion, "The red block passes through both door handles.", 4, 6,
+                       {"red_block"}, {}, {}});
+  k.diagnoses.push_back(d);
+  EXPECT_EQ(planner.Plan("Open the wooden cabinet", k),
+            (std::vector<std::string>{"Move the red block away", "Open the cabinet"}));
+  auto requests = model.Requests("planner/plan");
+  ASSERT_EQ(requests.size(), 1u);
+  const std::string text = UserText(requests[0]);
+  EXPECT_NE(text.find("The red block passes through both door handles."), std::string::npos);
+  EXPECT_NE(text.find("timeout after 2 attempts"), std::string::npos);
 }
 
 TEST(RoleContext, RetriesWithTheErrorThenFailsWithoutThrowing) {
@@ -198,6 +262,15 @@ TEST(RoleContext, RetriesWithTheErrorThenFailsWithoutThrowing) {
   // The retry carries the bad answer and says what was wrong with it.
   ASSERT_EQ(requests[1].messages.size(), 3u);
   EXPECT_NE(requests[1].messages[2].parts[0].text.find("schema"), std::string::npos);
+
+  ScriptedModel prose;  // never JSON: the first answer and two retries, then an empty plan
+  prose.Queue("planner/plan", {"I think you should open the cabinet first."});
+  RunContext prose_run(trace);
+  RoleContext prose_context(prose, prose_run);
+  LlmPlanner prose_planner(prose_context);
+  EXPECT_TRUE(prose_planner.Plan(k.goal, k).empty());
+  EXPECT_EQ(prose.Calls("planner/plan"), 3);
+  EXPECT_EQ(prose_run.stats()["planner"].failures, 1);
 
   ScriptedModel broken;  // no script at all: every call throws ChatError
   RunContext broken_run(trace);

@@ -130,9 +130,11 @@ std::string PlanTree(const std::vector<nlohmann::json>& events) {
   std::string out;
   auto indent = [](int depth, int extra) { return std::string(2 + 4 * depth + extra, ' '); };
   int replan_depth = 0;
+  std::string planner_error;  // why the planner's last call gave nothing
   for (const auto& e : events) {
     const std::string kind = e.value("event", "");
     const int depth = e.value("depth", 0);
+    if (kind == "role_call" && e.value("role", "") == "planner") planner_error = e.value("error", "");
     if (kind == "subtask") {
       out += indent(depth, 0) + "- " + e.value("subtask", "") + "\n";
     } else if (kind == "motion") {
@@ -153,6 +155,7 @@ std::string PlanTree(const std::vector<nlohmann::json>& events) {
                          Shorten(e.value("reason", ""), 110));
     } else if (kind == "no_plan") {
       out += indent(depth, 0) + "- no plan for \"" + Shorten(e.value("task", ""), 80) + "\"\n";
+      if (!planner_error.empty()) out += indent(depth, 2) + "planner: " + planner_error + "\n";
     }
   }
   return out;

@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include <cstdlib>
+#include <algorithm>
 
 #include "replan/agent/lexicon.h"
 #include "replan/common/error.h"
@@ -69,11 +69,18 @@ void LoadLanguage(KnowledgeBase& kb, const std::filesystem::path& path) {
     const std::string where = At(file, g);
     form.verbs = StringList(g["verbs"], where);
     form.joins = StringList(g["joins"], where);
-    auto probe = [](std::string goal) {
-      for (const char* slot : {"{0}", "{1}"}) {
-        for (size_t at; (at = goal.find(slot)) != std::string::npos;) goal.replace(at, 3, "x");
+    // The template with its slots filled must be an atom.
+    auto probe = [](const std::string& goal) {
+      std::string filled;
+      for (size_t i = 0; i < goal.size(); ++i) {
+        if (goal[i] == '{' && i + 2 < goal.size() && goal[i + 2] == '}') {
+          filled.push_back('x');
+          i += 2;
+        } else {
+          filled.push_back(goal[i]);
+        }
       }
-      return ParseAtom(goal).has_value();
+      return ParseAtom(filled).has_value();
     };
     if (!g["goal"] || !probe(g["goal"].as<std::string>())) {
       throw InputError(where + ": a goal form needs 'goal: pred({0}, ...)'");
@@ -145,8 +152,20 @@ void LoadOperators(KnowledgeBase& kb, const std::filesystem::path& path) {
 void LoadFailures(KnowledgeBase& kb, const std::filesystem::path& path) {
   const std::string file = path.filename().string();
   YAML::Node root = LoadYamlFile(path, file);
+  // The perceiver answers these kinds of question; the patterns are the data's.
+  const std::vector<std::string> kinds = {"blocking", "state", "unlockers", "contents", "where"};
   for (const auto& q : root["questions"]) {
-    kb.questions[q.first.as<std::string>()] = q.second.as<std::string>();
+    const std::string kind = q.first.as<std::string>();
+    if (std::find(kinds.begin(), kinds.end(), kind) == kinds.end()) {
+      throw InputError(fmt::format("{}: unknown question kind '{}'; valid kinds: {}",
+                                   At(file, q.first), kind, fmt::join(kinds, ", ")));
+    }
+    kb.questions[kind] = q.second.as<std::string>();
+  }
+  for (const auto& kind : kinds) {
+    if (!kb.questions.count(kind)) {
+      throw InputError(fmt::format("{}: 'questions' needs a pattern for '{}'", file, kind));
+    }
   }
   for (const auto& a : root["ask"]) {
     const std::string op = a.first.as<std::string>();

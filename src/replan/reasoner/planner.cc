@@ -387,7 +387,7 @@ void SymbolicPlanner::ApplyHypotheses(const Step& failed, FactSet& state) const 
             }
             if (c.negated) return;  // a negated condition must be ground
             std::vector<std::string> pattern = c.args;
-            for (size_t k : free) pattern[k] = "*";
+            for (size_t k : free) pattern[k].assign(1, '*');
             for (const auto& f : state.Match(c.pred, pattern)) {
               auto next = binding;
               for (size_t k : free) next[c.args[k]] = f.args[k];
