@@ -32,6 +32,14 @@ def summarise(run_dir):
                            roles={k: v.get("calls", 0) for k, v in e.get("roles", {}).items()})
             elif kind == "task_result":
                 row.update(success=e.get("task_success"), done=True)
+    # The lane scripts leave "<run dir>.txt" with the exit code and the commit of the binary.
+    try:
+        with open(f"{run_dir.rstrip('/')}.txt") as f:
+            words = f.read().split()
+        if "commit" in words:
+            row["commit"] = words[words.index("commit") + 1]
+    except OSError:
+        pass
     return row
 
 
@@ -45,15 +53,15 @@ def main(dirs):
     rows = [r for r in rows if r["done"]]
     rows.sort(key=lambda r: (r["task"], r["method"], r["seed"]))
     print("| task | seed | method | success | agent says | role calls (plan/perceive/translate/verify) "
-          "| motion calls | replans | diagnosis | sim s | wall s |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
+          "| motion calls | replans | diagnosis | sim s | wall s | commit |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         roles = r.get("roles", {})
         calls = "/".join(str(roles.get(k, 0)) for k in ("planner", "perceiver", "translator", "verifier"))
         print(f"| {r['task']} | {r['seed']} | {r['method']} | {'yes' if r['success'] else 'no'} | "
               f"{'yes' if r.get('agent') else 'no'}{' (' + r['stop'] + ')' if r.get('stop') else ''} | "
               f"{calls} | {r.get('motions')} | {r.get('replans')} | {'yes' if r['diagnosis'] else 'no'} | "
-              f"{r['sim_s']:.1f} | {r.get('wall_s', 0):.0f} |")
+              f"{r['sim_s']:.1f} | {r.get('wall_s', 0):.0f} | {r.get('commit', '')} |")
     totals = defaultdict(lambda: [0, 0])
     for r in rows:
         t = totals[(r["task"], r["method"])]
