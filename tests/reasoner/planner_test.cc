@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "reasoner_fixture.h"
+#include "replan/reasoner/offline_roles.h"
 
 namespace replan::reasoner {
 namespace {
@@ -129,6 +130,33 @@ TEST(SymbolicPlanner, SubtasksReadBackWithTheirClauses) {
   EXPECT_EQ(step->holds, std::vector<std::string>{"hinge_cabinet_door"});
   EXPECT_FALSE(f.planner.Read("dance with the weight"));
   EXPECT_FALSE(f.planner.Read("open green_sensor_pad"));  // not a door
+}
+
+TEST(OfflineTranslator, FillsTheOperatorsTemplateWithTheSceneParts) {
+  Reasoner reasoner(ObjectsOf("t8"), Kb());
+  std::string why;
+  EXPECT_EQ(reasoner.Program("put weight on green_sensor_pad, keeping hinge_cabinet_door open", &why),
+            "reset_reward()\n"
+            "minimize_l2_distance_reward(\"palm\", \"weight\")\n"
+            "set_joint_fraction_reward(\"hinge_cabinet_door\", 1)\n"
+            "minimize_l2_distance_reward(\"weight\", \"green_sensor_pad_top\")\n"
+            "stack_reward(\"weight\", \"green_sensor_pad\", primary_reward=True)\n"
+            "execute_plan()\n");
+  // A support without a top part: only the stacking term carries the object.
+  Reasoner kitchen(ObjectsOf("t4"), Kb());
+  const std::string on_counter = kitchen.Program("put the apple on the counter", &why);
+  EXPECT_EQ(on_counter.find("\"counter\")\n"), std::string::npos) << on_counter;
+  EXPECT_NE(on_counter.find("stack_reward(\"green_apple\", \"counter\", primary_reward=True)"),
+            std::string::npos)
+      << on_counter << why;
+  // Words, not an operator's phrasing: read as a goal and translated as the step achieving it.
+  Reasoner cabinet(ObjectsOf("t3"), Kb());
+  EXPECT_NE(cabinet.Program("Open the right door of the cupboard", &why)
+                .find("set_joint_fraction_reward(\"wooden_cabinet_right_door\", 1, primary_reward=True)"),
+            std::string::npos)
+      << why;
+  EXPECT_EQ(cabinet.Program("Find the yellow cube", &why), "");
+  EXPECT_NE(why.find("visible(yellow_cube)"), std::string::npos) << why;
 }
 
 }  // namespace

@@ -185,7 +185,7 @@ std::string Catalogue::PlaceIn(const std::string& object) const {
 std::string Catalogue::PlaceOn(const std::string& object) const {
   std::string part = PartWith(object, kb_.top_parts, "");
   if (part.empty()) part = PartWith(object, kb_.inside_parts, "");
-  return part.empty() ? object : part;
+  return part;
 }
 
 int Catalogue::Capacity(const std::string& object) const {

@@ -53,7 +53,8 @@ class Catalogue {
   std::string GripOf(const std::string& object, const std::string& near = "") const;
   // The point inside container `object` (its inside part), else the object.
   std::string PlaceIn(const std::string& object) const;
-  // The point on top of `object` (its top part), else its inside part, else the object.
+  // The point on top of `object` (its top part), else its inside part, else "" (an object's
+  // own point is its centre, which is no place to put anything).
   std::string PlaceOn(const std::string& object) const;
   // How many objects the description says it holds; 0 when it does not say.
   int Capacity(const std::string& object) const;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <map>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "replan/common/error.h"
@@ -107,56 +108,79 @@ std::string Reasoner::Program(const std::string& subtask, std::string* why) cons
   for (const char* v : {"a", "c", "s", "y"}) {
     if (!arg(v).empty()) near = arg(v);
   }
+  // Fills the template line by line; a line whose name slot has nothing to name (a support
+  // without a top part) is left out, the other terms carry the step.
   std::string out = "reset_reward()\n";
-  std::string text = step->op->program;
-  std::string filled;
-  for (size_t i = 0; i < text.size();) {
-    if (text[i] != '{') {
-      filled += text[i++];
-      continue;
+  std::string unknown_fn;
+  auto fill_line = [&](const std::string& line) -> std::optional<std::string> {
+    std::string filled;
+    for (size_t i = 0; i < line.size();) {
+      if (line[i] != '{') {
+        filled += line[i++];
+        continue;
+      }
+      const size_t close = line.find('}', i);
+      if (close == std::string::npos) {
+        filled += line.substr(i);
+        break;
+      }
+      const std::string slot = line.substr(i + 1, close - i - 1);
+      i = close + 1;
+      const size_t paren = slot.find('(');
+      const std::string fn = paren == std::string::npos ? "" : slot.substr(0, paren);
+      const std::string var =
+          paren == std::string::npos ? slot : slot.substr(paren + 1, slot.size() - paren - 2);
+      std::string value;
+      if (fn.empty() && var == "holds") {
+        for (const auto& h : step->holds) value += fmt::format("set_joint_fraction_reward(\"{}\", 1)\n", h);
+        filled += value;
+        continue;
+      }
+      if (fn.empty() && var == "distance_arg") {
+        if (step->distance_m) filled += fmt::format(", distance={:.2f}", *step->distance_m);
+        continue;
+      }
+      if (fn.empty()) {
+        value = arg(var);
+      } else if (fn == "handle") {
+        value = catalogue_->HandleOf(arg(var));
+      } else if (fn == "grip") {
+        value = catalogue_->GripOf(arg(var), near);
+      } else if (fn == "push_point") {
+        value = step->distance_m ? catalogue_->GripOf(arg(var), near) : arg(var);
+      } else if (fn == "place_in") {
+        value = catalogue_->PlaceIn(arg(var));
+      } else if (fn == "place_on") {
+        value = catalogue_->PlaceOn(arg(var));
+      } else {
+        unknown_fn = fn;
+        return std::nullopt;
+      }
+      if (value.empty()) return std::nullopt;
+      filled += value;
     }
-    const size_t close = text.find('}', i);
-    if (close == std::string::npos) {
-      filled += text.substr(i);
-      break;
-    }
-    const std::string slot = text.substr(i + 1, close - i - 1);
-    i = close + 1;
-    const size_t paren = slot.find('(');
-    const std::string fn = paren == std::string::npos ? "" : slot.substr(0, paren);
-    const std::string var =
-        paren == std::string::npos ? slot : slot.substr(paren + 1, slot.size() - paren - 2);
-    if (fn.empty() && var == "holds") {
-      for (const auto& h : step->holds) filled += fmt::format("set_joint_fraction_reward(\"{}\", 1)\n", h);
-    } else if (fn.empty() && var == "distance_arg") {
-      if (step->distance_m) filled += fmt::format(", distance={:.2f}", *step->distance_m);
-    } else if (fn.empty()) {
-      filled += arg(var);
-    } else if (fn == "handle") {
-      filled += catalogue_->HandleOf(arg(var));
-    } else if (fn == "grip") {
-      filled += catalogue_->GripOf(arg(var), near);
-    } else if (fn == "push_point") {
-      filled += step->distance_m ? catalogue_->GripOf(arg(var), near) : arg(var);
-    } else if (fn == "place_in") {
-      filled += catalogue_->PlaceIn(arg(var));
-    } else if (fn == "place_on") {
-      filled += catalogue_->PlaceOn(arg(var));
-    } else {
-      if (why) *why = fmt::format("operators.yaml: unknown template function '{}'", fn);
+    return filled;
+  };
+  const std::string& text = step->op->program;
+  for (size_t start = 0; start < text.size();) {
+    size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    auto filled = fill_line(text.substr(start, end - start));
+    start = end + 1;
+    if (!unknown_fn.empty()) {
+      if (why) *why = fmt::format("operators.yaml: unknown template function '{}'", unknown_fn);
       return "";
     }
-  }
-  // Drop the blank lines an empty {holds} leaves.
-  size_t start = 0;
-  while (start < filled.size()) {
-    size_t end = filled.find('\n', start);
-    if (end == std::string::npos) end = filled.size();
-    std::string line = filled.substr(start, end - start);
-    if (line.find_first_not_of(" \t") != std::string::npos) {
-      out += line.substr(line.find_first_not_of(" \t")) + "\n";
+    if (!filled) continue;
+    // A slot may have filled several lines ({holds}); keep the non-blank ones.
+    for (size_t b = 0; b < filled->size();) {
+      size_t e = filled->find('\n', b);
+      if (e == std::string::npos) e = filled->size();
+      const std::string line = filled->substr(b, e - b);
+      const size_t first = line.find_first_not_of(" \t");
+      if (first != std::string::npos) out += line.substr(first) + "\n";
+      b = e + 1;
     }
-    start = end + 1;
   }
   return out + "execute_plan()\n";
 }

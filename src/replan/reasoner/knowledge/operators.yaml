@@ -15,7 +15,8 @@
 # goes. `subtask` is how the step is written for the translator; `program` the reward program
 # the translator fills: {handle(a)} the part that opens a, {grip(x)} where the hand takes x,
 # {place_in(c)} the point inside c, {place_on(s)} the point on s, {holds} one line per
-# articulation held open meanwhile, {distance_arg} ", distance=D" when the step names one.
+# articulation held open meanwhile, {distance_arg} ", distance=D" when the step names one. A line
+# whose name slot names nothing (a support without a top part) is left out.
 operators:
   - name: open
     params: [[a, door]]
