@@ -275,31 +275,36 @@ std::vector<Blocker> Perception::Blockers(const ViewGeometry& g, const Articulat
   return out;
 }
 
+std::optional<Perception::Pair> Perception::PairOf(const ViewGeometry& g, const std::string& object,
+                                                   const std::string& other) const {
+  auto x = g.objects.find(object);
+  auto body = g.bodies.find(other);
+  if (x == g.objects.end() || body == g.bodies.end() || x->second.points.empty()) return std::nullopt;
+  std::optional<Footprint> f = FootprintOf(g, other);
+  if (!f) return std::nullopt;
+  return Pair{&x->second, &body->second, *f};
+}
+
 bool Perception::Inside(const ViewGeometry& g, const std::string& object,
                         const std::string& other) const {
-  auto x = g.objects.find(object);
-  auto c = g.bodies.find(other);
-  if (x == g.objects.end() || c == g.bodies.end() || x->second.points.empty()) return false;
-  std::optional<Footprint> f = FootprintOf(g, other);
-  if (!f) return false;
-  // In: above the container's centre, its bottom below the rim (it may stick out above low
+  auto pair = PairOf(g, object, other);
+  if (!pair) return false;
+  // In: above the container's footprint, its bottom below the rim (it may stick out above low
   // walls) and not below the container's floor.
-  const Vec3& p = x->second.centroid;
-  const double bottom = x->second.lo[2];
-  return f->Contains(p[0], p[1], -0.005) && bottom < c->second.hi[2] - 0.01 &&
-         bottom >= c->second.lo[2] - 0.02;
+  const Vec3& p = pair->object->centroid;
+  const double bottom = pair->object->lo[2];
+  return pair->footprint.Contains(p[0], p[1], -0.005) && bottom < pair->other->hi[2] - 0.01 &&
+         bottom >= pair->other->lo[2] - 0.02;
 }
 
 bool Perception::On(const ViewGeometry& g, const std::string& object,
                     const std::string& other) const {
-  auto x = g.objects.find(object);
-  auto s = g.bodies.find(other);
-  if (x == g.objects.end() || s == g.bodies.end() || x->second.points.empty()) return false;
-  std::optional<Footprint> f = FootprintOf(g, other);
-  if (!f) return false;
-  const Vec3& p = x->second.centroid;
-  const double gap = x->second.lo[2] - s->second.hi[2];
-  return f->Contains(p[0], p[1], 0.01) && gap > -0.03 && gap < 0.03;
+  auto pair = PairOf(g, object, other);
+  if (!pair) return false;
+  // On: over the footprint, its bottom within 3 cm of the top.
+  const Vec3& p = pair->object->centroid;
+  const double gap = pair->object->lo[2] - pair->other->hi[2];
+  return pair->footprint.Contains(p[0], p[1], 0.01) && gap > -0.03 && gap < 0.03;
 }
 
 std::vector<Atom> Perception::Facts(const ViewGeometry& g) {

@@ -83,6 +83,15 @@ class Perception {
   std::optional<Footprint> FootprintOf(const ViewGeometry& g, const std::string& object) const;
 
  private:
+  // An object's cloud, another object's body cloud and that body's footprint.
+  struct Pair {
+    const Cloud* object;
+    const Cloud* other;
+    Footprint footprint;
+  };
+  std::optional<Pair> PairOf(const ViewGeometry& g, const std::string& object,
+                             const std::string& other) const;
+
   struct Reference {
     Vec3 centroid{};
     Vec3 axis{};
