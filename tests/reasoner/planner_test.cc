@@ -89,6 +89,21 @@ TEST(SymbolicPlanner, ALockedDoorIsOpenedAfterTheLeverSeen) {
             (std::vector<std::string>{"pull red_lever", "open wooden_cabinet_right_door"}));
 }
 
+TEST(SymbolicPlanner, AnObjectNotFoundBehindOneDoorIsLookedForBehindTheNext) {
+  PlannerFixture f("t5");
+  Knowledge k = Seen({"wooden_cabinet", "red_lever"}, {"range(wooden_cabinet, 0.80)"});
+  k.attempts.push_back({"open wooden_cabinet_right_door", 0, true, "converged"});
+  Diagnosis d;
+  d.subtask = "Find the blue cube.";
+  d.after_attempts = 1;
+  PerceiverAnswer where;
+  where.facts = {"hidden(blue_cube)"};
+  d.answers = {where};
+  k.diagnoses.push_back(d);
+  EXPECT_EQ(f.Plan("Find the blue cube.", k),
+            (std::vector<std::string>{"open wooden_cabinet_left_door"}));
+}
+
 TEST(SymbolicPlanner, AHeavyObjectHiddenInACabinetIsFetchedForASensor) {
   PlannerFixture f("t8");
   Knowledge k = Seen({"slide_cabinet", "hinge_cabinet", "green_sensor_pad", "microwave"},

@@ -71,6 +71,10 @@ bool SymbolicPlanner::Holds(const Atom& atom, const FactSet& state) const {
       for (const auto& f : state.Match("inside", {a[0], "*"})) {
         if (Holds({"closed_container", {f.args[1]}}, state)) return false;
       }
+      // Believed behind a door that is not open yet.
+      for (const auto& f : state.Match("behind", {a[0], "*"})) {
+        if (!state.Has({"open", {f.args[1]}})) return false;
+      }
       return true;
     }
     if (p == "full" && a.size() == 1) {
@@ -83,10 +87,10 @@ bool SymbolicPlanner::Holds(const Atom& atom, const FactSet& state) const {
     }
     if (p == "visible" && a.size() == 1) {
       if (state.Has(atom.Positive())) return true;
-      for (const auto& f : state.Match("inside", {a[0], "*"})) {
-        if (!Holds({"closed_container", {f.args[1]}}, state) && state.Has({"assumed", {a[0]}})) {
-          return true;
-        }
+      // An object believed behind a door comes into view when that door is open.
+      if (!state.Has({"assumed", {a[0]}})) return false;
+      for (const auto& f : state.Match("behind", {a[0], "*"})) {
+        if (state.Has({"open", {f.args[1]}})) return true;
       }
       return false;
     }
@@ -127,6 +131,7 @@ FactSet SymbolicPlanner::Apply(const Step& step, const FactSet& state) const {
       for (const char* rel : {"inside", "on", "blocks", "away"}) {
         for (const auto& f : next.Match(rel, {bound.args[0], "*"})) next.Remove(f);
       }
+      for (const auto& f : next.Match("behind", {bound.args[0], "*"})) next.Remove(f);
       next.Remove({"assumed", {bound.args[0]}});
       next.Add({"visible", {bound.args[0]}});
     }
@@ -401,26 +406,32 @@ void SymbolicPlanner::ApplyHypotheses(const Step& failed, FactSet& state) const 
 }
 
 void SymbolicPlanner::AssumeHiddenObjects(FactSet& state) const {
+  // Beliefs from an earlier look that the object is somewhere it was not seen are dropped when
+  // a fresh look did not find it.
   for (const auto& o : catalogue_.objects()) {
     if (!o.movable || Holds({"visible", {o.name}}, state)) continue;
-    if (!state.Match("inside", {o.name, "*"}).empty()) continue;
-    std::string best;
+    if (!state.Match("inside", {o.name, "*"}).empty() && !state.Has({"assumed", {o.name}})) continue;
+    // The nearest container with a door neither open nor believed locked, and that door.
+    std::string best, door;
     double best_range = 1e9;
     for (const auto& c : catalogue_.objects()) {
-      if (!Holds({"closed_container", {c.name}}, state)) continue;
-      const auto arts = catalogue_.ArticulationsOf(c.name);
-      const bool openable = std::any_of(arts.begin(), arts.end(), [&](const ArticulationInfo* a) {
-        return !state.Has({"locked", {a->name}});
-      });
-      if (!openable) continue;
+      if (c.name == o.name || !catalogue_.Affords(c.name, "container")) continue;
       const double range = Number(state, "range", c.name, 1e6);
-      if (range < best_range) {
-        best_range = range;
+      if (range >= best_range) continue;
+      for (const ArticulationInfo* a : catalogue_.ArticulationsOf(c.name)) {
+        if (state.Has({"open", {a->name}}) || state.Has({"locked", {a->name}})) continue;
         best = c.name;
+        door = a->name;
+        best_range = range;
+        break;
       }
     }
+    for (const auto& f : state.Match("inside", {o.name, "*"})) state.Remove(f);
+    for (const auto& f : state.Match("behind", {o.name, "*"})) state.Remove(f);
+    state.Remove({"assumed", {o.name}});
     if (best.empty()) continue;
     state.Add({"inside", {o.name, best}});
+    state.Add({"behind", {o.name, door}});
     state.Add({"assumed", {o.name}});
   }
 }
