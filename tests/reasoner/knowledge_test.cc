@@ -82,7 +82,8 @@ std::set<std::string> InstanceNames() {
 TEST(KnowledgeBase, NoSourceFileOrDataFileNamesABenchmarkTaskOrSceneObject) {
   const std::set<std::string> names = InstanceNames();
   ASSERT_GE(names.size(), 8u);
-  const std::regex task_id(R"(\bt[1-8]\b)");
+  // "t3" as a file names it, "T3" as prose does.
+  const std::regex task_id(R"(\b[tT][1-8]\b)");
   const fs::path src = fs::path(REPLAN_SOURCE_DIR) / "src/replan";
   for (const auto& entry : fs::recursive_directory_iterator(src)) {
     if (!entry.is_regular_file()) continue;

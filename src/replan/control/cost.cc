@@ -127,19 +127,19 @@ constexpr double kFingertipBelowPalm = 0.015;
 // Along the fingers' width a palm this far off a box it reaches from above (m) still brings them
 // down beside its faces: fully from the first, not at all from the second.
 constexpr double kReachAlongFingers[2] = {0.015, 0.04};
-// A box with less room than this (m) beside both pairs of its faces stands between walls (T7's
-// cube in its 11 cm crate: at most 5 cm; T8's weight in its cabinet: 10 cm; a cube on the floor:
-// nothing beside it).
+// A box with less room than this (m) beside both pairs of its faces stands between walls (a cube
+// in an 11 cm crate: at most 5 cm; a weight in a cabinet: 10 cm; a cube on the floor: nothing
+// beside it).
 constexpr double kWalledRoom = 0.05;
 // How far the pads must reach down a box's faces for the fingers to close on it from above (m).
 constexpr double kGripDepth = 0.02;
 // The open hand comes down on a box within this fraction of the open fingers' clearance of its
-// faces along their closing axis: within 0.7 of it (7 mm for a 6 cm cube), T7 seed 0's palm came
-// down 9 mm off, a pad caught the cube's top edge and the cube was shoved over.
+// faces along their closing axis: within 0.7 of it (7 mm for a 6 cm cube), a palm came down 9 mm
+// off a cube in a crate, a pad caught the cube's top edge and the cube was shoved over.
 constexpr double kDescendWithin = 0.4;
 // On open ground the open hand's floor rises this much per metre the palm is off a box's middle
 // beyond what lets it down: held at one height, 2-4 cm off, a centred palm was only millimetres
-// nearer the cube, and T2 seed 4's planner hovered there for 500 control steps.
+// nearer the cube, and the planner hovered there beside it for 500 control steps.
 constexpr double kDescendSlope = 1.0;
 // How far behind a grasp frame from the side the open palm waits while it turns to it (m): the
 // fingertips 1.5 cm ahead of it stay 4.5 cm off the part.
@@ -267,8 +267,8 @@ bool Cost::AddCarryShaping(const Scene& scene, const mjData* start, double clear
   const CostTerm& palm = terms_[carry_.palm_term];
   if (palm.a.part == nullptr && palm.b.part == nullptr && FitsBetweenFingers(scene, object) != 0) {
     // Level with a cube and beside it, the hand slid along it with a finger's outside against
-    // its face: closer cost a shove, higher cost distance, and T3 seed 1's place spent 500
-    // control steps there. Reached from above, the fingers come down around it.
+    // its face: closer cost a shove, higher cost distance, and a place spent 500 control steps
+    // there. Reached from above, the fingers come down around it.
     CostTerm reach;
     reach.kind = TermKind::kMinimizeDistance;
     reach.shaping = Shaping::kReachFromAbove;
@@ -280,10 +280,10 @@ bool Cost::AddCarryShaping(const Scene& scene, const mjData* start, double clear
     // Within 1.5-4 cm of it horizontally. But between walls the hand cannot slide off a face
     // a finger lands on: there, across the fingers' closing axis, it comes down only as near
     // as the open fingers clear the faces (the opening less the half size, 1 cm for a 6 cm
-    // cube). Allowed down from 4 cm off, a finger landed on the edge of T7's cube in its crate
-    // (seed 4), tipped it against the wall and the fingers never shut. On open ground the same
-    // rule (and the servo's floor, see grasp) kept open pads beside cubes they never closed
-    // on: T2's place timed out on 2 of 10 seeds and the cabinet's push test on 3 of 10.
+    // cube). Allowed down from 4 cm off, a finger landed on the edge of a cube in a small crate,
+    // tipped it against the wall and the fingers never shut. On open ground the same rule (and
+    // the servo's floor, see grasp) kept open pads beside cubes they never closed on: placing a
+    // floor cube in a cabinet timed out in 2 of 10 runs, pushing one along the floor in 3 of 10.
     reach.near_m = 0.015;
     reach.far_m = 0.04;
     carry_.walled = start != nullptr && SideRoom(scene, start, object, 0) < kWalledRoom &&
@@ -308,12 +308,12 @@ bool Cost::AddCarryShaping(const Scene& scene, const mjData* start, double clear
     return s;
   };
   if (t.kind == TermKind::kMaximizeDistance) {
-    // Taken away: no target to stay above. Dragged along the counter by its handle, T4's kettle
+    // Taken away: no target to stay above. Dragged along a counter by its handle, a kettle
     // turned about the grip (the counter's friction at its base, 19 cm below, outweighed what
-    // the pads held) and fell against the microwave; lifted, it hangs from the grip. Lifted
-    // only near its start, it was set down 25 cm on, dragged, turned and stuck (seeds 1, 2).
-    // Only for a grasp from above: a part held from the side (T3's block by its end) may sit
-    // in a slot that does not let it rise.
+    // the pads held) and fell against the microwave beside it; lifted, it hangs from the grip.
+    // Lifted only near its start, it was set down 25 cm on, dragged, turned and stuck.
+    // Only for a grasp from above: a part held from the side (a long block held by its end) may
+    // sit in a slot that does not let it rise.
     if (start != nullptr && grasp(start).frame_site < 0) {
       CostTerm lift = shaping(Shaping::kCarryLift, "carry lift");
       lift.b_fixed = true;
@@ -321,15 +321,15 @@ bool Cost::AddCarryShaping(const Scene& scene, const mjData* start, double clear
       lift.fixed_b = {p[0], p[1], p[2]};
       lift.target = lift_m;
       carry_.lift_term = AddTerm(lift);
-      // Lifted over the counter's front rail, T4's kettle was carried off the counter towards
-      // the robot and let go over the floor (the primary only asks for distance).
+      // Lifted over a counter's front rail, a kettle was carried off the counter towards the
+      // robot and let go over the floor (the primary only asks for distance).
       const int support = SupportBox(scene, start, object, t.b.object);
       if (support >= 0) {
         CostTerm over = shaping(Shaping::kCarryOverSupport, "carry over support");
         over.support_geom = support;
         // Its centre stays as far inside the top's edges as its own half-size, or as it began if
-        // that was less: let go with its centre 1 cm inside the counter's edge, seed 1's kettle
-        // tipped over it onto the floor.
+        // that was less: let go with its centre 1 cm inside a counter's edge, a kettle tipped
+        // over it onto the floor.
         const double half = std::max(object.half_extents[0], object.half_extents[1]);
         const double inset = -std::max(SupportOverhang(scene, start, over, 0),
                                        SupportOverhang(scene, start, over, 1));
@@ -352,8 +352,8 @@ bool Cost::AddCarryShaping(const Scene& scene, const mjData* start, double clear
   carry_.clearance_term = AddTerm(clearance);
   if (entered) {
     // Straight at the target, a cube carried from beside a cabinet meets the closed door next to
-    // the open one and stays there (T2 seed 4: held 20 cm in front of the left door for 400
-    // control steps); lined up with the opening first, it goes straight in.
+    // the open one and stays there (held 20 cm in front of that closed door for 400 control
+    // steps); lined up with the opening first, it goes straight in.
     CostTerm entry = shaping(Shaping::kCarryEntry, "carry entry");
     entry.near_m = kEntryThrough;
     carry_.entry_term = AddTerm(entry);
@@ -369,16 +369,16 @@ HandMode Cost::grasp(const mjData* d, double grasp_distance_m) const {
   if (g.frame_site >= 0) {
     // A carried object's top-down grasp frame (a kettle's handle): the hand stays pointing down
     // with the frame's yaw in the body. Following the whole frame made the hand tilt with the
-    // object it held, which tilted it further (T4's kettle ended on its side).
+    // object it held, which tilted it further (a kettle held by its handle ended on its side).
     const mjModel* m = scene_->model();
     if (m->site_bodyid[g.frame_site] != o.body_id) return g;
     mjtNum mat[9];
     mju_quat2Mat(mat, m->site_quat + 4 * g.frame_site);
     const double approach_z = mat[8];  // the site's z axis (its third column) along body z
     if (approach_z > -0.9) {
-      // Not a grasp from above: the open hand turns to the frame behind it (T3 seed 4: still
-      // 0.9 rad short of the block's end frame, the open fingers rammed the block's end, tilted
-      // it and closed on it askew; it ended on its side in its slot).
+      // Not a grasp from above: the open hand turns to the frame behind it (turning on the way,
+      // still 0.9 rad short of a long block's end frame, the open fingers rammed the block's
+      // end, tilted it and closed on it askew; it ended on its side in its slot).
       g.frame_standoff_m = kFrameStandoff;
       return g;
     }
@@ -401,11 +401,12 @@ HandMode Cost::grasp(const mjData* d, double grasp_distance_m) const {
   if (d != nullptr && g.yaw_period < M_PI) {
     // The hand is 20 cm long across the fingers' closing direction and 5 cm wide: with the
     // fingers closing along the way the object goes, its narrow side leads through an opening
-    // (T3 seed 0: carried the other way round, the hand stuck across the half-open cabinet's
-    // opening and the cube fell).
+    // (carried the other way round, the hand stuck across a half-open cabinet's opening and the
+    // cube fell).
     // A target part that declares the way it is entered gives the direction; otherwise it is
-    // the straight line from the object to the target. The line was 47-59 degrees off the
-    // cabinet's depth axis on T2/T3 seeds, so it picked the cube face nearly at random.
+    // the straight line from the object to the target. For a cube carried from beside a cabinet
+    // into it, that line was 47-59 degrees off the cabinet's depth axis, so it picked the cube
+    // face nearly at random.
     const CostTerm& t = terms_[carry_.carry_term];
     double dx = 0, dy = 0;
     if (TargetDeclaresEntry(t)) {
@@ -421,9 +422,9 @@ HandMode Cost::grasp(const mjData* d, double grasp_distance_m) const {
       g.preferred_yaw = std::atan2(dy, dx) + M_PI / 2;  // the fingers close along palm y
     }
     // Unless the fingers have no room there: the open fingers' outsides stand 5.4 cm from the
-    // middle, so a 6 cm cube needs 2.4 cm beside the faces they close on. T7's wrong cube sat
-    // 2.4 cm off the middle of its 11 cm crate; closing along that way, a finger came down on
-    // the crate's wall, the fingers never shut and the take-out timed out (seed 6).
+    // middle, so a 6 cm cube needs 2.4 cm beside the faces they close on. A cube sat 2.4 cm off
+    // the middle of an 11 cm crate; closing along that way, a finger came down on the crate's
+    // wall, the fingers never shut and taking the cube out timed out.
     const double need = scene_->robot().finger_open_m + kFingerThickness;
     const double room_x = SideRoom(*scene_, d, o, 0), room_y = SideRoom(*scene_, d, o, 1);
     const double short_x = need - o.half_extents[0] - room_x;  // > 0: too little room
@@ -436,9 +437,9 @@ HandMode Cost::grasp(const mjData* d, double grasp_distance_m) const {
   }
   if (carry_.reach_term >= 0) {
     // The servo keeps the open hand up until it is over the box, square to it: a cost alone let
-    // the planner cut the corner (T7 seed 4: even weighted 4 times, the palm came down 2.8 cm
-    // off along the closing axis and a finger landed on the cube in its crate; T2 seed 4: the
-    // hand came down on a floor cube 1 cm off and still turning, 0.2 rad from square, a pad
+    // the planner cut the corner (over a cube in a small crate, even weighted 4 times, the palm
+    // came down 2.8 cm off along the closing axis and a finger landed on the cube; over a cube
+    // on the floor, the hand came down 1 cm off and still turning, 0.2 rad from square, a pad
     // landed on its edge and it tipped over).
     const CostTerm& reach = terms_[carry_.reach_term];
     g.descend_body = o.body_id;
@@ -447,15 +448,15 @@ HandMode Cost::grasp(const mjData* d, double grasp_distance_m) const {
     g.descend_half_m = {o.half_extents[0], o.half_extents[1]};
     // On open ground only until the fingertips are down past its top: held up again whenever
     // the palm left that small window, the open pads beside a cube rose and fell, were never
-    // low enough to close, and a finger pushed the cube over (the cabinet's push test, 2 of
-    // 10 seeds). Between walls the hand comes down only there.
+    // low enough to close, and a finger pushed the cube over (in 2 of 10 runs pushing a cube
+    // along the floor). Between walls the hand comes down only there.
     if (!carry_.walled) {
       g.descend_above_m = o.half_extents[2] + kFingertipBelowPalm;
       g.descend_slope = kDescendSlope;
     }
     // Along the fingers' width only as far as the fingers still close (kGraspDistance, 1.2 cm,
-    // by default): let down 2 cm off that way, T2 seed 5's open pads stood beside the cube,
-    // never closed, and dragged it over when the floor lifted them again.
+    // by default): let down 2 cm off that way, the open pads stood beside a cube, never closed,
+    // and dragged it over when the floor lifted them again.
     g.descend_within_x_m = grasp_distance_m;
   }
   return g;
@@ -525,9 +526,9 @@ double Cost::UnweightedTermCost(const mjData* d, int index) const {
     double ax, ay;
     if (HorizontalEntry(d, t.b, &ax, &ay)) {
       // Entered from the side: the distance to the way in behind the target, so the object
-      // comes down only once through the opening. Fading on the straight distance, T2 seed 0's
-      // cube came down while still at the cabinet's front edge (10 cm from the target), caught
-      // the edge of its floor and was scraped out of the hand.
+      // comes down only once through the opening. Fading on the straight distance, a cube
+      // carried into a cabinet came down while still at the cabinet's front edge (10 cm from the
+      // target), caught the edge of its floor and was scraped out of the hand.
       const double before = std::max(0.0, -(dx * ax + dy * ay));
       horizontal = std::hypot(before, -dx * ay + dy * ax);
     }

@@ -30,13 +30,14 @@ class CarryStager {
     if (active_) {
       // Closing on a finger's touch is for an object grasped by its body from above; a part
       // approached along its frame (a block's end from the side) is touched long before the
-      // palm is at it (T3 seed 1's block removal took about 750 control steps instead of 133 so).
+      // palm is at it (closing on touch, taking a long block out by its end took about 750
+      // control steps instead of 133).
       const CostTerm& palm = cost.terms()[cost.carry().palm_term];
       close_on_touch_ = palm.a.part == nullptr && palm.b.part == nullptr;
       // A box grasped by its body is gripped to its width less a squeeze, as a real gripper's
       // grasp(width, force) does: commanded shut, the light fingers' soft contacts let 70 N
       // drive them 2.5 cm into a 6 cm cube (opening 0.13 while "held"), which then squirted out
-      // sideways between the pads (T2 seed 4's place).
+      // sideways between the pads on the way to its place.
       const SceneObject& o = scene.objects()[cost.carry().object];
       const int fits = FitsBetweenFingers(scene, o);
       double width = std::numeric_limits<double>::infinity();
@@ -72,16 +73,16 @@ class CarryStager {
     if (c.reach_term >= 0) terms[c.reach_term].weight = holding ? 0 : 1.0;
     // Closing starts at the object, or as soon as a finger touches it with the palm near: an
     // open finger against a cube shoves it along, and the palm's distance to its target then
-    // stays where it is, so the planner has nothing to prefer and the cube wanders (T2 seed 4:
-    // pushed 21 cm towards the robot over 450 control steps, the palm 1.1-1.5 cm off its
-    // centre). It goes on while the palm stays near (the closing fingers nudge the object); the
+    // stays where it is, so the planner has nothing to prefer and the cube wanders (once pushed
+    // 21 cm towards the robot over 450 control steps, the palm 1.1-1.5 cm off its centre). It
+    // goes on while the palm stays near (the closing fingers nudge the object); the
     // hand opens again once it has clearly missed.
     // Only a finger beside it counts: one resting on its top, closed, pinches the top edges
-    // (T2 seed 0 so lifted the cube by its edges and lost it).
+    // (a hand so lifted a cube by its edges and lost it).
     // And only a finger centred on the object's face: the fingers centre it along their closing
     // axis (the palm's y) as they close, but not across it; closed 4 cm off along the palm's x,
     // the pads caught the cube's edge, turned it 37 degrees and held it by a corner until it fell
-    // (T3 seed 6's place timed out so).
+    // (the place timed out so).
     const double near = 3 * settings_.carry_grasp_distance_m;
     const double below = std::abs(palm_a[2] - palm_b[2]);
     const mjtNum* palm_x = d->site_xmat + 9 * world.scene().robot().palm_site;  // first column
@@ -93,8 +94,8 @@ class CarryStager {
                         across < settings_.carry_grasp_distance_m;
     // And once the palm is over a box between walls and low enough that the pads reach 2 cm
     // down its faces: in a crate the hand came no nearer than 2.1 cm above the cube's centre, and
-    // T7 seed 8's palm stood centred there, the fingers open around the cube, for 400 control
-    // steps, until it drifted and knocked the cube over.
+    // the palm stood centred there, the fingers open around the cube, for 400 control steps,
+    // until it drifted and knocked the cube over.
     bool around = false;
     if (c.reach_term >= 0 && c.walled) {
       const CostTerm& reach = terms[c.reach_term];  // from the palm (a) to the box (b)
@@ -135,11 +136,11 @@ void SetGrasp(World& world, PredictiveSampling& planner, const HandMode& grasp) 
 }
 
 // The yaw a hand keeps once it holds the body it squared itself to. Following the body's faces
-// instead, the hand turned with it when it slipped, and then turned further (T2 seed 2: 0.8 rad
-// over 240 control steps, until the hand jammed across the cabinet's opening). With a preferred
-// yaw (the fingers closing along the way the object goes), the hand turns the held object to it:
-// fixed at the face it closed on, up to 45 degrees off, the 20 cm hand jammed in the opening
-// instead (T2 seed 0). Else it keeps the face it closed on. Modulo the hand's half turn, the
+// instead, the hand turned with it when it slipped, and then turned further (0.8 rad over 240
+// control steps, until the hand jammed across a cabinet's opening). With a preferred yaw (the
+// fingers closing along the way the object goes), the hand turns the held object to it: fixed at
+// the face it closed on, up to 45 degrees off, the 20 cm hand jammed in the opening instead.
+// Else it keeps the face it closed on. Modulo the hand's half turn, the
 // one nearest the palm's yaw now.
 double HeldYaw(World& world, const HandMode& hand) {
   const mjData* d = world.data();
@@ -304,17 +305,16 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
   planner.SetCost(&retract);
   // The hand opens and backs off as the program held it, and only then turns to point down:
   // turned at once, a hand with a door's bar handle between its fingers hooked itself into the
-  // loop of bar and standoffs, fingers down, and stayed there (T3 seed 8: the retract after
-  // opening the door never left the handle, and the place then timed out with the palm stuck
-  // at it).
+  // loop of bar and standoffs, fingers down, and stayed there (the retract after opening a door
+  // never left the handle, and the place that followed timed out with the palm stuck at it).
   HandMode withdraw = program_hand;
   withdraw.gripper = 1;
   // Pointing down, the hand keeps the yaw it has then rather than wander: left free (the pose
   // term does not see it), the planner's sampled yaws swung the palm 2.3 rad while the wrist's
   // pitch joint sat at its limit, and the arm rolled its base and shoulder onto their limits on
-  // the way to the pose (T3 seed 8, after the door opened; the place then never reached the cube).
-  // Turned to the home yaw at once, the hand swept T1 seed 5's open door half shut: the joint leg
-  // at the end turns it home.
+  // the way to the pose (after a door was opened; the place that followed never reached the
+  // cube). Turned to the home yaw at once, the hand swept a door it had just opened half shut:
+  // the joint leg at the end turns it home.
   HandMode open_hand;
   open_hand.gripper = 1;
   open_hand.has_fixed_yaw = true;
@@ -331,8 +331,8 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
                                 palm[1] - s.retract_back_off_m * mat[5],
                                 palm[2] - s.retract_back_off_m * mat[8]};
   // The first leg holds the hand where it is until the fingers are open: withdrawing with them
-  // still closed lifted a placed cube along and dropped it (T2 seed 0 ended with the cube
-  // outside the 5 cm of its target that the task asks for).
+  // still closed lifted a placed cube along and dropped it (it ended outside the 5 cm of its
+  // target that the task asked for).
   const std::array<double, 3> here = {palm[0], palm[1], palm[2]};
   std::vector<std::array<double, 3>> waypoints = {here, back};
   const size_t legs_as_held = waypoints.size();  // then the hand points down
@@ -401,10 +401,10 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
   // Down from the clear height, the last leg is a straight line the servo tracks, not a plan:
   // planned, its palm targets wandered 20-50 cm (back towards a door that had converged at 1.50
   // of 1.57 rad, whose primary the retract holds) and its budget ran out 9-23 cm from the pose in
-  // 2 of the 10 cabinet-door seeds of tests/motion. Tracked, every leg disturbed the door instead
-  // (one seed ended at 1.36 rad). From a hand that could not rise (under a shelf, inside a
-  // cabinet) it stays planned: tracked straight out, the hand dragged the cube it had just
-  // placed out of the cabinet (T2 seed 7).
+  // 2 of 10 runs opening a cabinet door. Tracked, every leg disturbed the door instead (one run
+  // ended at 1.36 rad). From a hand that could not rise (under a shelf, inside a cabinet) it
+  // stays planned: tracked straight out, the hand dragged the cube it had just placed out of the
+  // cabinet.
   start_leg(waypoints.size() - 1);
   const bool rose = waypoints.size() > legs_as_held + 1;
   const Action current = world.controller().CurrentAction(d);
@@ -413,8 +413,8 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
   if (!leg(pose_at, s.retract_steps, rose ? &straight : nullptr, false)) return;
 
   // Last, out of whatever it reached into, the joints go straight to the pose's posture nearest
-  // home: the palm-space legs can end with the arm rolled onto its joint limits (T3 seed 7: a
-  // door pulled open with the wrist's pitch joint at its limit, then base and shoulder at theirs
+  // home: the palm-space legs can end with the arm rolled onto its joint limits (once: a door
+  // pulled open with the wrist's pitch joint at its limit, then base and shoulder at theirs
   // 30 cm from the pose), a posture from which the next program's palm never reached its cube.
   const std::vector<double> posture =
       world.controller().PostureAt(m, s.retract_position, robot.home_palm_yaw);

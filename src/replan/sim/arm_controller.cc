@@ -61,9 +61,9 @@ double TurnedExcess(const mjtNum* palm, const mjtNum* body, const std::array<dou
 // Of the two frames a half turn apart about the approach axis, the nearer one, unless turning the
 // wrist (the last joint, whose axis is the approach axis) to it would take the wrist past its
 // range and the other one is in range: then the other one, approached at most a quarter turn at
-// a time (the cross-product error fades towards a half turn). T7 seed 8's hand came down on a cube
-// 30 degrees off square with the wrist at 99 % of its range, landed on an edge and tipped it over,
-// while the other frame was 150 degrees away the other way.
+// a time (the cross-product error fades towards a half turn). Always turned to the nearer frame, a
+// hand came down on a cube 30 degrees off square with the wrist at 99 % of its range, landed on an
+// edge and tipped it over, while the other frame was 150 degrees away the other way.
 void ArmController::ChooseHalfTurn(const mjData* d, const mjtNum x[3], mjtNum xd[3],
                                    mjtNum yd[3]) const {
   const int wrist = kArmDof - 1;
