@@ -94,3 +94,9 @@ foreach(src ${REPLAN_BENCH_SOURCES})
   target_compile_options(${name} PRIVATE ${REPLAN_WARNINGS})
   target_link_libraries(${name} PRIVATE replan_core benchmark::benchmark)
 endforeach()
+
+# The benchmark runner's tests run the replan executable itself.
+if(TARGET harness_tests)
+  add_dependencies(harness_tests replan)
+  target_compile_definitions(harness_tests PRIVATE REPLAN_BINARY="$<TARGET_FILE:replan>")
+endif()

@@ -1,0 +1,123 @@
+// `replan bench`: the benchmark grid, each cell a `replan run` process, resumable; and
+// `replan report`: the success table of a results folder.
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "replan/cli/commands.h"
+#include "replan/common/error.h"
+#include "replan/harness/bench_report.h"
+#include "replan/harness/bench_runner.h"
+
+namespace {
+
+std::atomic<bool> g_bench_stop{false};
+
+void OnBenchInterrupt(int) {
+  g_bench_stop = true;
+  std::signal(SIGINT, SIG_DFL);
+}
+
+std::vector<std::string> SplitComma(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+// This executable's own path, to run the cells with.
+std::string SelfPath() {
+  char buf[4096];
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof(buf) - 1);
+  return n > 0 ? std::string(buf, static_cast<size_t>(n)) : std::string("replan");
+}
+
+struct BenchOptions {
+  std::string tasks, methods = "replan", shard = "0/1", run_args;
+  replan::BenchSettings settings;
+  bool quiet = false;
+};
+
+}  // namespace
+
+REPLAN_COMMAND(Bench) {
+  auto o = std::make_shared<BenchOptions>();
+  auto* sub = app.add_subcommand("bench", "Run the agent over tasks x methods x seeds, resumably");
+  sub->add_option("--tasks", o->tasks, "comma-separated task ids or files")->required();
+  sub->add_option("--methods", o->methods, "comma-separated methods")->capture_default_str();
+  sub->add_option("--seeds", o->settings.seeds, "seeds first-seed..N-1")->capture_default_str();
+  sub->add_option("--first-seed", o->settings.first_seed, "first seed")->capture_default_str();
+  sub->add_option("--llm", o->settings.llm, "model spec of every cell, or offline")->capture_default_str();
+  sub->add_option("--jobs", o->settings.jobs, "cells at once, one process each")->capture_default_str();
+  sub->add_option("--threads", o->settings.threads, "MPC threads per cell")->capture_default_str();
+  sub->add_option("--shard", o->shard, "i/n: run the cells with index % n == i")->capture_default_str();
+  sub->add_option("--cell-timeout", o->settings.cell_timeout_s, "wall-clock limit per cell, s")
+      ->capture_default_str();
+  sub->add_option("--run-args", o->run_args, "more `replan run` options for every cell, e.g. \"--max-depth 1\"");
+  sub->add_option("--out", o->settings.out, "results folder (records.jsonl, config.json, runs/)")->required();
+  sub->add_flag("--quiet", o->quiet, "no progress line");
+  return [o]() -> int {
+    replan::BenchSettings s = o->settings;
+    s.tasks = SplitComma(o->tasks);
+    s.methods = SplitComma(o->methods);
+    std::stringstream args(o->run_args);
+    for (std::string a; args >> a;) s.run_args.push_back(a);
+    const size_t slash = o->shard.find('/');
+    try {
+      if (slash == std::string::npos) throw std::invalid_argument("");
+      s.shard = std::stoi(o->shard.substr(0, slash));
+      s.shards = std::stoi(o->shard.substr(slash + 1));
+    } catch (const std::exception&) {
+      throw replan::InputError("--shard must be i/n, e.g. 0/4; got '" + o->shard + "'");
+    }
+    s.binary = SelfPath();
+    replan::BenchRunner runner(s);
+    g_bench_stop = false;
+    auto previous = std::signal(SIGINT, OnBenchInterrupt);
+    const bool quiet = o->quiet;
+    const int done = runner.Run(
+        [quiet](const replan::BenchProgress& p) {
+          if (quiet) return;
+          std::cerr << fmt::format("\rcells {}/{} recorded ({} before), {} running, {} failed, ETA {:.0f} min   ",
+                                   p.skipped + p.done, p.total, p.skipped, p.running, p.failed,
+                                   p.eta_s / 60)
+                    << std::flush;
+        },
+        &g_bench_stop);
+    std::signal(SIGINT, previous);
+    if (!quiet) std::cerr << "\n";
+    const auto table = replan::Tabulate(replan::ReadBenchRecords(s.out));
+    std::cout << fmt::format("{} cells recorded by this run; records in {}\n\n{}", done,
+                             replan::RecordsFile(s).string(), replan::TableMarkdown(table));
+    return g_bench_stop ? 130 : 0;
+  };
+}
+
+REPLAN_COMMAND(Report) {
+  auto dirs = std::make_shared<std::vector<std::string>>();
+  auto* sub = app.add_subcommand("report", "Write table.md and table.csv of benchmark results folders");
+  sub->add_option("dirs", *dirs, "results folders (their records*.jsonl are merged; the first gets the tables)")
+      ->required();
+  return [dirs]() -> int {
+    std::vector<nlohmann::json> records;
+    for (const auto& d : *dirs) {
+      auto r = replan::ReadBenchRecords(d);
+      if (r.empty()) throw replan::InputError("'" + d + "' holds no records*.jsonl records");
+      records.insert(records.end(), r.begin(), r.end());
+    }
+    const auto table = replan::Tabulate(records);
+    const std::string md = replan::TableMarkdown(table);
+    std::ofstream(std::filesystem::path(dirs->front()) / "table.md") << md;
+    std::ofstream(std::filesystem::path(dirs->front()) / "table.csv") << replan::TableCsv(table);
+    std::cout << md;
+    return 0;
+  };
+}

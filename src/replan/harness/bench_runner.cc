@@ -1,0 +1,293 @@
+#include "replan/harness/bench_runner.h"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <set>
+#include <thread>
+
+#include "replan/common/error.h"
+
+namespace replan {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+std::string Key(const std::string& task, const std::string& method, uint64_t seed) {
+  return fmt::format("{}|{}|{}", task, method, seed);
+}
+
+// The source tree's commit, or "unknown" outside a git checkout.
+std::string SourceCommit() {
+  std::string out;
+  const std::string cmd = fmt::format("git -C '{}' rev-parse HEAD 2>/dev/null", REPLAN_SOURCE_DIR);
+  if (FILE* p = popen(cmd.c_str(), "r")) {
+    char buf[128];
+    while (fgets(buf, sizeof(buf), p)) out += buf;
+    pclose(p);
+  }
+  while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
+  return out.empty() ? "unknown" : out;
+}
+
+struct Child {
+  BenchCell cell;
+  pid_t pid = -1;
+  fs::path run_dir;
+  std::chrono::steady_clock::time_point start;
+  bool timed_out = false;
+};
+
+// Starts `args` with stdout and stderr to `log`; the child dies with this process.
+pid_t Spawn(const std::vector<std::string>& args, const fs::path& log) {
+  const pid_t parent = getpid();
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
+  if (pid > 0) return pid;
+  prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (getppid() != parent) _exit(127);
+  const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd >= 0) {
+    dup2(fd, STDOUT_FILENO);
+    dup2(fd, STDERR_FILENO);
+    close(fd);
+  }
+  const int null = open("/dev/null", O_RDONLY);
+  if (null >= 0) dup2(null, STDIN_FILENO);
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  execv(argv[0], argv.data());
+  _exit(127);
+}
+
+}  // namespace
+
+std::string BenchCell::Name() const {
+  return fmt::format("{}-{}-s{}", fs::path(task).stem().string(), method, seed);
+}
+
+std::vector<BenchCell> BenchCells(const BenchSettings& s) {
+  std::vector<BenchCell> all;
+  for (const auto& task : s.tasks) {
+    for (const auto& method : s.methods) {
+      for (int seed = s.first_seed; seed < s.seeds; ++seed) {
+        all.push_back({task, method, static_cast<uint64_t>(seed)});
+      }
+    }
+  }
+  std::vector<BenchCell> mine;
+  for (size_t i = 0; i < all.size(); ++i) {
+    if (static_cast<int>(i % s.shards) == s.shard) mine.push_back(all[i]);
+  }
+  return mine;
+}
+
+json BenchConfig(const BenchSettings& s) {
+  return {{"tasks", s.tasks},       {"methods", s.methods},   {"seeds", s.seeds},
+          {"first_seed", s.first_seed}, {"llm", s.llm},       {"threads", s.threads},
+          {"run_args", s.run_args}, {"cell_timeout_s", s.cell_timeout_s},
+          {"commit", SourceCommit()}};
+}
+
+fs::path RecordsFile(const BenchSettings& s) {
+  return s.out / (s.shards == 1 ? std::string("records.jsonl")
+                                : fmt::format("records-{}of{}.jsonl", s.shard, s.shards));
+}
+
+std::vector<json> ReadBenchRecords(const fs::path& dir) {
+  std::vector<json> out;
+  if (!fs::is_directory(dir)) return out;
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("records", 0) == 0 && e.path().extension() == ".jsonl") files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+  for (const auto& f : files) {
+    std::ifstream in(f);
+    for (std::string line; std::getline(in, line);) {
+      json j = json::parse(line, nullptr, false);
+      if (!j.is_discarded() && j.is_object() && j.contains("task")) out.push_back(std::move(j));
+    }
+  }
+  return out;
+}
+
+void AppendBenchRecord(const fs::path& file, const json& record) {
+  const std::string line = record.dump() + "\n";
+  const int fd = open(file.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  if (fd < 0) throw std::runtime_error("cannot write the records file '" + file.string() + "'");
+  const ssize_t n = write(fd, line.data(), line.size());
+  fsync(fd);
+  close(fd);
+  if (n != static_cast<ssize_t>(line.size())) {
+    throw std::runtime_error("could not append a whole record to '" + file.string() + "'");
+  }
+}
+
+json CellRecord(const BenchCell& cell, const fs::path& run_dir, int exit_code, bool timed_out,
+                double wall_s) {
+  json r = {{"task", cell.task},  {"method", cell.method}, {"seed", cell.seed},
+            {"success", false},   {"agent_success", false}, {"run_dir", run_dir.string()},
+            {"exit_code", exit_code}, {"wall_s", wall_s}, {"sim_s", 0.0},
+            {"motion_calls", 0},  {"replans", 0},         {"role_calls", 0}};
+  bool judged = false, ended = false;
+  std::ifstream in(run_dir / "trace.jsonl");
+  double sim = 0;
+  for (std::string line; std::getline(in, line);) {
+    json e = json::parse(line, nullptr, false);
+    if (e.is_discarded() || !e.is_object()) continue;
+    const std::string kind = e.value("event", "");
+    if (kind == "motion" && e.contains("result")) sim += e["result"].value("sim_time_s", 0.0);
+    if (kind == "run_end") {
+      ended = true;
+      r["agent_success"] = e.value("agent_success", false);
+      r["stop_reason"] = e.value("stop_reason", "");
+      r["motion_calls"] = e.value("motion_calls", 0);
+      r["replans"] = e.value("replans", 0);
+      r["role_calls"] = e.value("model_calls", 0);
+      r["roles"] = e.value("roles", json::object());
+    }
+    if (kind == "task_result") {
+      judged = true;
+      r["success"] = e.value("task_success", false);
+    }
+  }
+  r["sim_s"] = sim;
+  if (timed_out) {
+    r["stop_reason"] = "cell timeout";
+  } else if (!judged) {
+    r["stop_reason"] = ended ? "not judged" : fmt::format("crashed (exit {})", exit_code);
+  }
+  return r;
+}
+
+BenchRunner::BenchRunner(BenchSettings settings) : settings_(std::move(settings)) {
+  const auto& s = settings_;
+  if (s.tasks.empty()) throw InputError("--tasks: give at least one task");
+  if (s.methods.empty()) throw InputError("--methods: give at least one method");
+  if (s.first_seed < 0 || s.first_seed >= s.seeds) {
+    throw InputError(fmt::format("--first-seed {} runs no seed of --seeds {}", s.first_seed, s.seeds));
+  }
+  if (s.shards < 1 || s.shard < 0 || s.shard >= s.shards) {
+    throw InputError(fmt::format("--shard {}/{}: the index must be in 0..{}", s.shard, s.shards,
+                                 std::max(0, s.shards - 1)));
+  }
+  if (s.jobs < 1) throw InputError("--jobs must be at least 1");
+  if (s.out.empty()) throw InputError("--out: give the results folder");
+  if (s.binary.empty() || access(s.binary.c_str(), X_OK) != 0) {
+    throw InputError("cannot run the replan executable '" + s.binary + "'");
+  }
+}
+
+int BenchRunner::Run(const std::function<void(const BenchProgress&)>& progress,
+                     const std::atomic<bool>* stop) {
+  const auto& s = settings_;
+  fs::create_directories(s.out / "runs");
+  const json config = BenchConfig(s);
+  const fs::path config_file = s.out / "config.json";
+  if (fs::exists(config_file)) {
+    std::ifstream in(config_file);
+    json before = json::parse(in, nullptr, false);
+    std::vector<std::string> differ;
+    for (const auto& [key, value] : config.items()) {
+      if (before.is_discarded() || !before.contains(key) || before[key] != value) {
+        differ.push_back(fmt::format("{} was {}, now {}",
+                                     key, before.is_discarded() || !before.contains(key) ? "absent" : before[key].dump(),
+                                     value.dump()));
+      }
+    }
+    if (!differ.empty()) {
+      throw InputError(fmt::format("{} holds a run with another configuration ({}); use another "
+                                   "--out or the same settings",
+                                   s.out.string(), fmt::join(differ, "; ")));
+    }
+  } else {
+    std::ofstream(config_file) << config.dump(2) << "\n";
+  }
+  std::set<std::string> recorded;
+  for (const auto& r : ReadBenchRecords(s.out)) {
+    recorded.insert(Key(r.value("task", ""), r.value("method", ""), r.value("seed", uint64_t{0})));
+  }
+  std::vector<BenchCell> todo;
+  BenchProgress p;
+  for (const auto& c : BenchCells(s)) {
+    ++p.total;
+    if (recorded.count(Key(c.task, c.method, c.seed))) {
+      ++p.skipped;
+    } else {
+      todo.push_back(c);
+    }
+  }
+  progress(p);
+  std::vector<Child> running;
+  size_t next = 0;
+  double spent_s = 0;
+  const fs::path records = RecordsFile(s);
+  auto stopped = [&] { return stop && stop->load(); };
+  while ((next < todo.size() && !stopped()) || !running.empty()) {
+    while (!stopped() && next < todo.size() && static_cast<int>(running.size()) < s.jobs) {
+      Child c;
+      c.cell = todo[next++];
+      c.run_dir = s.out / "runs" / c.cell.Name();
+      fs::remove_all(c.run_dir);
+      std::vector<std::string> args = {s.binary, "run", "--task", c.cell.task, "--method",
+                                       c.cell.method, "--seed", std::to_string(c.cell.seed),
+                                       "--threads", std::to_string(s.threads), "--out",
+                                       c.run_dir.string(), "--quiet", "--llm", s.llm};
+      args.insert(args.end(), s.run_args.begin(), s.run_args.end());
+      fs::create_directories(c.run_dir);
+      c.pid = Spawn(args, s.out / "runs" / (c.cell.Name() + ".log"));
+      c.start = std::chrono::steady_clock::now();
+      running.push_back(std::move(c));
+      p.running = static_cast<int>(running.size());
+      progress(p);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    for (size_t i = 0; i < running.size();) {
+      Child& c = running[i];
+      const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - c.start).count();
+      if (stopped()) kill(c.pid, SIGINT);
+      if (wall > s.cell_timeout_s && !c.timed_out) {
+        c.timed_out = true;
+        kill(c.pid, SIGKILL);
+      }
+      int status = 0;
+      if (waitpid(c.pid, &status, WNOHANG) != c.pid) {
+        ++i;
+        continue;
+      }
+      const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      // An interrupted cell is not recorded: a resumed run does it again.
+      if (!stopped() || c.timed_out) {
+        json r = CellRecord(c.cell, c.run_dir, code, c.timed_out, wall);
+        AppendBenchRecord(records, r);
+        ++p.done;
+        if (!r.value("success", false)) ++p.failed;
+        spent_s += wall;
+      }
+      running.erase(running.begin() + static_cast<long>(i));
+      p.running = static_cast<int>(running.size());
+      const size_t left = todo.size() - next + running.size();
+      p.eta_s = p.done > 0 ? spent_s / p.done * left / s.jobs : 0;
+      progress(p);
+    }
+  }
+  return p.done;
+}
+
+}  // namespace replan

@@ -1,0 +1,167 @@
+// The benchmark runner with cells that end in about a second (methods whose first step fails
+// without any motion), run as real `replan run` processes.
+#include "replan/harness/bench_runner.h"
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <thread>
+
+#include "replan/common/error.h"
+#include "replan/harness/bench_report.h"
+
+namespace replan {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path FreshDir(const std::string& name) {
+  fs::path dir = fs::temp_directory_path() / ("replan_bench_" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+BenchSettings Quick(const fs::path& out) {
+  BenchSettings s;
+  s.tasks = {"t5"};
+  s.methods = {"l2r", "no-perceiver"};  // no program for "find", no plan without eyes: no motion
+  s.seeds = 3;
+  s.jobs = 2;
+  s.out = out;
+  s.binary = REPLAN_BINARY;
+  return s;
+}
+
+std::set<std::string> CellKeys(const std::vector<nlohmann::json>& records) {
+  std::set<std::string> keys;
+  for (const auto& r : records) {
+    keys.insert(r["task"].get<std::string>() + "/" + r["method"].get<std::string>() + "/" +
+                std::to_string(r["seed"].get<uint64_t>()));
+  }
+  return keys;
+}
+
+TEST(BenchCells, ShardsPartitionTheGrid) {
+  BenchSettings s = Quick("/tmp/unused");
+  s.tasks = {"t1", "t2", "t3"};
+  s.seeds = 5;
+  const size_t all = BenchCells(s).size();
+  EXPECT_EQ(all, 3u * 2u * 5u);
+  std::set<std::string> seen;
+  size_t total = 0;
+  s.shards = 4;
+  for (s.shard = 0; s.shard < 4; ++s.shard) {
+    for (const auto& c : BenchCells(s)) {
+      seen.insert(c.Name());
+      ++total;
+    }
+  }
+  EXPECT_EQ(total, all);
+  EXPECT_EQ(seen.size(), all);
+}
+
+TEST(BenchRecords, ATornLastLineIsSkipped) {
+  const fs::path dir = FreshDir("torn");
+  fs::create_directories(dir);
+  AppendBenchRecord(dir / "records.jsonl", {{"task", "t1"}, {"method", "replan"}, {"seed", 0}});
+  std::ofstream(dir / "records.jsonl", std::ios::app) << "{\"task\": \"t1\", \"meth";
+  EXPECT_EQ(ReadBenchRecords(dir).size(), 1u);
+}
+
+TEST(BenchRunner, RecordsEachCellOnceAndResumes) {
+  const fs::path dir = FreshDir("resume");
+  BenchRunner runner(Quick(dir));
+  EXPECT_EQ(runner.Run([](const BenchProgress&) {}), 6);
+  auto records = ReadBenchRecords(dir);
+  ASSERT_EQ(records.size(), 6u);
+  EXPECT_EQ(CellKeys(records).size(), 6u);
+  for (const auto& r : records) {
+    EXPECT_FALSE(r["success"].get<bool>());
+    EXPECT_TRUE(fs::exists(fs::path(r["run_dir"].get<std::string>()) / "trace.jsonl"));
+  }
+  // The same command again finds every cell recorded.
+  BenchProgress last;
+  EXPECT_EQ(BenchRunner(Quick(dir)).Run([&](const BenchProgress& p) { last = p; }), 0);
+  EXPECT_EQ(last.skipped, 6);
+  EXPECT_EQ(ReadBenchRecords(dir).size(), 6u);
+  const auto table = Tabulate(ReadBenchRecords(dir));
+  EXPECT_EQ(table.cells.size(), 2u);
+  EXPECT_EQ(table.cells[0][0], (std::pair<int, int>{0, 3}));
+}
+
+TEST(BenchRunner, ResumingWithAnotherConfigurationIsRefused) {
+  const fs::path dir = FreshDir("config");
+  BenchSettings s = Quick(dir);
+  s.seeds = 1;
+  s.methods = {"l2r"};
+  BenchRunner(s).Run([](const BenchProgress&) {});
+  s.threads = 2;
+  try {
+    BenchRunner(s).Run([](const BenchProgress&) {});
+    FAIL() << "expected a refusal";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("threads"), std::string::npos) << e.what();
+  }
+}
+
+TEST(BenchRunner, AHungCellBecomesARecordedTimeout) {
+  const fs::path dir = FreshDir("timeout");
+  BenchSettings s = Quick(dir);
+  s.tasks = {"t1"};
+  s.methods = {"replan"};  // opens a door: far longer than the limit
+  s.seeds = 1;
+  s.cell_timeout_s = 1.0;
+  EXPECT_EQ(BenchRunner(s).Run([](const BenchProgress&) {}), 1);
+  auto records = ReadBenchRecords(dir);
+  ASSERT_EQ(records.size(), 1u);
+  EXPECT_EQ(records[0]["stop_reason"], "cell timeout");
+  EXPECT_FALSE(records[0]["success"].get<bool>());
+}
+
+TEST(BenchRunner, KillMinus9LosesOnlyTheCellsInFlightAndDuplicatesNone) {
+  const fs::path dir = FreshDir("kill");
+  BenchSettings s = Quick(dir);
+  s.seeds = 6;
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    execl(REPLAN_BINARY, REPLAN_BINARY, "bench", "--tasks", "t5", "--methods", "l2r,no-perceiver",
+          "--seeds", "6", "--jobs", "2", "--out", dir.c_str(), "--quiet", nullptr);
+    _exit(127);
+  }
+  // Kill it once a few cells are recorded, in the middle of others.
+  const auto start = std::chrono::steady_clock::now();
+  while (ReadBenchRecords(dir).size() < 3 &&
+         std::chrono::steady_clock::now() - start < std::chrono::seconds(120)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  kill(pid, SIGKILL);
+  waitpid(pid, nullptr, 0);
+  const size_t before = ReadBenchRecords(dir).size();
+  ASSERT_GE(before, 3u);
+  ASSERT_LT(before, 12u) << "the bench finished before it was killed";
+  // Resumed: every cell recorded exactly once.
+  const int resumed = BenchRunner(s).Run([](const BenchProgress&) {});
+  const auto records = ReadBenchRecords(dir);
+  EXPECT_EQ(records.size(), 12u);
+  EXPECT_EQ(CellKeys(records).size(), 12u);
+  EXPECT_EQ(before + static_cast<size_t>(resumed), 12u);
+}
+
+TEST(BenchReport, WilsonIntervalsBracketTheRate) {
+  auto [lo, hi] = WilsonInterval(9, 10);
+  EXPECT_NEAR(lo, 0.596, 0.01);
+  EXPECT_NEAR(hi, 0.982, 0.01);
+  std::tie(lo, hi) = WilsonInterval(0, 10);
+  EXPECT_EQ(lo, 0.0);
+  EXPECT_NEAR(hi, 0.278, 0.01);
+}
+
+}  // namespace
+}  // namespace replan
