@@ -83,6 +83,8 @@ TEST(BenchRunner, RecordsEachCellOnceAndResumes) {
   EXPECT_EQ(CellKeys(records).size(), 6u);
   for (const auto& r : records) {
     EXPECT_FALSE(r["success"].get<bool>());
+    // l2r has no program for "find"; without a perceiver the cube is believed in sight: no plan.
+    EXPECT_EQ(r["failure_cause"], r["method"] == "l2r" ? "no valid program" : "no plan") << r.dump();
     EXPECT_TRUE(fs::exists(fs::path(r["run_dir"].get<std::string>()) / "trace.jsonl"));
   }
   // The same command again finds every cell recorded.

@@ -94,9 +94,11 @@ REPLAN_COMMAND(Bench) {
         &g_bench_stop);
     std::signal(SIGINT, previous);
     if (!quiet) std::cerr << "\n";
-    const auto table = replan::Tabulate(replan::ReadBenchRecords(s.out));
-    std::cout << fmt::format("{} cells recorded by this run; records in {}\n\n{}", done,
-                             replan::RecordsFile(s).string(), replan::TableMarkdown(table));
+    const auto records = replan::ReadBenchRecords(s.out);
+    std::cout << fmt::format("{} cells recorded by this run; records in {}\n\n{}\n{}", done,
+                             replan::RecordsFile(s).string(),
+                             replan::TableMarkdown(replan::Tabulate(records)),
+                             replan::FailureCausesMarkdown(records));
     return g_bench_stop ? 130 : 0;
   };
 }
@@ -114,7 +116,7 @@ REPLAN_COMMAND(Report) {
       records.insert(records.end(), r.begin(), r.end());
     }
     const auto table = replan::Tabulate(records);
-    const std::string md = replan::TableMarkdown(table);
+    const std::string md = replan::TableMarkdown(table) + "\n" + replan::FailureCausesMarkdown(records);
     std::ofstream(std::filesystem::path(dirs->front()) / "table.md") << md;
     std::ofstream(std::filesystem::path(dirs->front()) / "table.csv") << replan::TableCsv(table);
     std::cout << md;

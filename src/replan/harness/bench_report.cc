@@ -68,6 +68,27 @@ std::string TableMarkdown(const BenchTable& t) {
   return out + "\nEach cell: success % (successes/runs, Wilson 95 % interval); avg: mean over the tasks run.\n";
 }
 
+std::string FailureCausesMarkdown(const std::vector<nlohmann::json>& records) {
+  std::map<std::string, bool> last;
+  std::map<std::string, std::string> cause_of;
+  for (const auto& r : records) {
+    const std::string key = fmt::format("{}|{}|{}", r.value("method", ""), r.value("task", ""),
+                                        r.value("seed", uint64_t{0}));
+    last[key] = r.value("success", false);
+    cause_of[key] = r.value("failure_cause", std::string("unknown"));
+  }
+  std::map<std::string, std::map<std::string, int>> counts;  // method -> cause -> cells
+  for (const auto& [key, ok] : last) {
+    if (!ok) counts[key.substr(0, key.find('|'))][cause_of[key]]++;
+  }
+  if (counts.empty()) return "No cell failed.\n";
+  std::string out = "| method | failure cause | cells |\n|---|---|---|\n";
+  for (const auto& [method, causes] : counts) {
+    for (const auto& [cause, n] : causes) out += fmt::format("| {} | {} | {} |\n", method, cause, n);
+  }
+  return out;
+}
+
 std::string TableCsv(const BenchTable& t) {
   std::string out = "method,task,successes,runs,success,wilson_low,wilson_high\n";
   for (size_t m = 0; m < t.methods.size(); ++m) {

@@ -20,5 +20,7 @@ struct BenchTable {
 BenchTable Tabulate(const std::vector<nlohmann::json>& records);
 std::string TableMarkdown(const BenchTable& table);
 std::string TableCsv(const BenchTable& table);
+// Failed cells per method and failure cause (the records' failure_cause), as Markdown.
+std::string FailureCausesMarkdown(const std::vector<nlohmann::json>& records);
 
 }  // namespace replan

@@ -147,10 +147,19 @@ json CellRecord(const BenchCell& cell, const fs::path& run_dir, int exit_code, b
   bool judged = false, ended = false;
   std::ifstream in(run_dir / "trace.jsonl");
   double sim = 0;
+  std::string last_failure;  // the last thing that went wrong, in the trace's order
   for (std::string line; std::getline(in, line);) {
     json e = json::parse(line, nullptr, false);
     if (e.is_discarded() || !e.is_object()) continue;
     const std::string kind = e.value("event", "");
+    if (kind == "no_plan") last_failure = "no plan";
+    if (kind == "plan_verdict" && !e.value("accept", true)) last_failure = "plan rejected";
+    if (kind == "program" && !e.value("valid", true)) last_failure = "no valid program";
+    if (kind == "program_verdict" && !e.value("accept", true)) last_failure = "program rejected";
+    if (kind == "motion" && e.contains("result") && !e["result"].value("success", false)) {
+      last_failure = "motion failed";
+    }
+    if (kind == "goal_confirmation" && !e.value("accept", true)) last_failure = "goal not confirmed";
     if (kind == "motion" && e.contains("result")) sim += e["result"].value("sim_time_s", 0.0);
     if (kind == "run_end") {
       ended = true;
@@ -172,6 +181,20 @@ json CellRecord(const BenchCell& cell, const fs::path& run_dir, int exit_code, b
   } else if (!judged) {
     r["stop_reason"] = ended ? "not judged" : fmt::format("crashed (exit {})", exit_code);
   }
+  // Why a cell failed: how the run stopped, else the agent's wrong belief, else the last thing
+  // that went wrong.
+  std::string cause;
+  if (!r["success"].get<bool>()) {
+    const std::string stop = r.value("stop_reason", "");
+    if (!stop.empty()) {
+      cause = stop;
+    } else if (r["agent_success"].get<bool>()) {
+      cause = "agent believed it succeeded";
+    } else {
+      cause = last_failure.empty() ? "unknown" : last_failure;
+    }
+  }
+  r["failure_cause"] = cause;
   return r;
 }
 
