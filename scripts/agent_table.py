@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Summarises agent run folders (trace.jsonl of `replan run`) as a Markdown table.
 
-usage: scripts/agent_table.py RUN_DIR... > table.md
+usage: scripts/agent_table.py [--jsonl] RUN_DIR... > table.md
+
+With --jsonl: one JSON line per finished run instead of the tables.
 
 One row per run: task, seed, method, success by the task's predicate, the agent's verdict,
 role calls (planner/perceiver/translator/verifier), motion calls, replans, whether a diagnosis
@@ -44,6 +46,9 @@ def summarise(run_dir):
 
 
 def main(dirs):
+    as_jsonl = bool(dirs) and dirs[0] == "--jsonl"
+    if as_jsonl:
+        dirs = dirs[1:]
     rows = []
     for d in dirs:
         try:
@@ -52,6 +57,13 @@ def main(dirs):
             print(f"skipping {d}: {err}", file=sys.stderr)
     rows = [r for r in rows if r["done"]]
     rows.sort(key=lambda r: (r["task"], r["method"], r["seed"]))
+    if as_jsonl:
+        for r in rows:
+            r = dict(r)
+            r.pop("done", None)
+            r["dir"] = r["dir"].rstrip("/").split("/")[-1]
+            print(json.dumps(r, sort_keys=True))
+        return
     print("| task | seed | method | success | agent says | role calls (plan/perceive/translate/verify) "
           "| motion calls | replans | diagnosis | sim s | wall s | commit |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
