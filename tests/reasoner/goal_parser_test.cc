@@ -60,6 +60,19 @@ TEST(GoalParser, ScenesWithSeveralContainers) {
   EXPECT_EQ(GoalText("pull the red lever", lever), "actuated(red_lever)");
 }
 
+TEST(GoalParser, SizeWordsAreSettledByPerceivedSizes) {
+  const auto objects = ObjectsOf("t8");
+  Catalogue catalogue(objects, Kb());
+  GoalParser parser(catalogue);
+  const Sizes sizes = {{"hinge_cabinet", 0.62}, {"slide_cabinet", 0.81}, {"microwave", 0.50}};
+  EXPECT_EQ(parser.Parse("Open the small cabinet", &sizes).Text(), "open(hinge_cabinet)");
+  EXPECT_EQ(parser.Parse("open the biggest cabinet", &sizes).Text(), "open(slide_cabinet)");
+  // Without eyes, or when the sizes hardly differ, it stays ambiguous.
+  EXPECT_THROW(parser.Parse("Open the small cabinet"), InputError);
+  const Sizes close = {{"hinge_cabinet", 0.62}, {"slide_cabinet", 0.64}};
+  EXPECT_THROW(parser.Parse("Open the small cabinet", &close), InputError);
+}
+
 TEST(GoalParser, UnreadableInstructionsSayWhatIsNotUnderstood) {
   const auto objects = ObjectsOf("t3");
   Catalogue catalogue(objects, Kb());

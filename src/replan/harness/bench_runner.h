@@ -19,7 +19,7 @@ struct BenchCell {
   std::string task;    // id or task file
   std::string method;  // replan, no-verifier, ...
   uint64_t seed = 0;
-  // "t3-replan-s0" (a task file's name without its folder and extension).
+  // "<task>-<method>-s<seed>", e.g. "buried_cube-replan-s0" (the task file's stem).
   std::string Name() const;
 };
 

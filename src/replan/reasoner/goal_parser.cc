@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "replan/common/error.h"
@@ -123,7 +124,7 @@ std::vector<std::string> GoalParser::Candidates(const WordList& words, std::stri
   return out;
 }
 
-std::string GoalParser::Ground(const WordList& input, std::string* why) const {
+std::string GoalParser::Ground(const WordList& input, std::string* why, const Sizes* sizes) const {
   const KnowledgeBase& kb = catalogue_.kb();
   WordList words;
   for (const auto& w : input) {
@@ -196,13 +197,29 @@ std::string GoalParser::Ground(const WordList& input, std::string* why) const {
   }
   std::vector<std::string> matches = Candidates(words, why);
   if (matches.size() == 1) return matches.front();
+  // "the small cabinet": the smallest of those that fit, when the eyes measured them all and it
+  // is clearly (10 %) the smallest; likewise the largest.
+  const bool small = std::any_of(words.begin(), words.end(), [&](const auto& w) { return kb.small_words.count(w) > 0; });
+  const bool large = std::any_of(words.begin(), words.end(), [&](const auto& w) { return kb.large_words.count(w) > 0; });
+  if (matches.size() > 1 && sizes && small != large) {
+    std::vector<std::pair<double, std::string>> measured;
+    for (const auto& m : matches) {
+      auto it = sizes->find(catalogue_.ObjectOf(m));
+      if (it != sizes->end()) measured.emplace_back(small ? it->second : -it->second, m);
+    }
+    std::sort(measured.begin(), measured.end());
+    if (measured.size() == matches.size()) {
+      const double best = std::abs(measured[0].first), next = std::abs(measured[1].first);
+      if (small ? next > 1.1 * best : best > 1.1 * next) return measured.front().second;
+    }
+  }
   if (matches.size() > 1 && why) {
     *why = fmt::format("'{}' could be {}", Joined(words), fmt::join(matches, " or "));
   }
   return "";
 }
 
-Goal GoalParser::Parse(const std::string& instruction) const {
+Goal GoalParser::Parse(const std::string& instruction, const Sizes* sizes) const {
   const KnowledgeBase& kb = catalogue_.kb();
   WordList words = Words(instruction);
   // Leading politeness: "please", "could you".
@@ -220,7 +237,7 @@ Goal GoalParser::Parse(const std::string& instruction) const {
       const WordList rest = Slice(words, v.size(), words.size());
       if (form.joins.empty()) {
         std::string why;
-        std::string name = Ground(rest, &why);
+        std::string name = Ground(rest, &why, sizes);
         if (name.empty()) {
           if (best_why.empty()) best_why = why;
           continue;
@@ -234,8 +251,8 @@ Goal GoalParser::Parse(const std::string& instruction) const {
           WordList j = Words(join);
           if (FindPhrase(rest, j, pos) != pos) continue;
           std::string why_a, why_b;
-          std::string a = Ground(Slice(rest, 0, pos), &why_a);
-          std::string b = Ground(Slice(rest, pos + j.size(), rest.size()), &why_b);
+          std::string a = Ground(Slice(rest, 0, pos), &why_a, sizes);
+          std::string b = Ground(Slice(rest, pos + j.size(), rest.size()), &why_b, sizes);
           if (!a.empty() && !b.empty()) {
             auto atom = ParseAtom(fmt::format(fmt::runtime(form.goal), a, b));
             return Goal{{*atom}};

@@ -4,6 +4,7 @@
 // crate", "the cube whose colour differs from the crate", "the cube that is not red").
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,10 @@
 #include "replan/reasoner/facts.h"
 
 namespace replan::reasoner {
+
+// Perceived sizes (metres along an object's longest axis) by object, to tell "the small
+// cabinet" from a large one.
+using Sizes = std::map<std::string, double>;
 
 struct Goal {
   std::vector<Atom> atoms;  // all must hold
@@ -25,11 +30,13 @@ class GoalParser {
 
   // The goal `instruction` asks for. Throws InputError saying which words were not understood
   // and what is known (verbs, object names, the closest names).
-  Goal Parse(const std::string& instruction) const;
+  // `sizes` (may be null) settles size words among candidates that fit otherwise.
+  Goal Parse(const std::string& instruction, const Sizes* sizes = nullptr) const;
 
   // The catalogue name (object, articulation or part) a noun phrase means; "" when none or
   // when it is ambiguous (then `why` says so).
-  std::string Ground(const std::vector<std::string>& words, std::string* why = nullptr) const;
+  std::string Ground(const std::vector<std::string>& words, std::string* why = nullptr,
+                     const Sizes* sizes = nullptr) const;
 
  private:
   // Candidates every word of `words` fits, best first, with how many words each matched.

@@ -298,7 +298,9 @@ PerceiverAnswer Reasoner::AnswerInView(const std::string& question, const ViewGe
 
 bool Reasoner::GoalHoldsInView(const std::string& goal_text, const ViewGeometry& g,
                                std::string* why) {
-  Goal goal = planner_->GoalOf(goal_text);
+  Sizes sizes;
+  for (const auto& [name, cloud] : g.objects) sizes[name] = cloud.extent_m;
+  Goal goal = planner_->GoalOf(goal_text, &sizes);
   const Catalogue& cat = *catalogue_;
   for (const Atom& atom : goal.atoms) {
     const auto& x = atom.args;
@@ -342,8 +344,9 @@ std::vector<std::string> OfflinePlanner::Plan(const std::string& task, const Kno
                   std::vector<std::string> plan;
                   try {
                     const SymbolicPlanner& p = r_.planner();
-                    const Goal goal = p.GoalOf(task);
                     FactSet state = p.StateFrom(knowledge);
+                    const Sizes sizes = SymbolicPlanner::SizesOf(state);
+                    const Goal goal = p.GoalOf(task, &sizes);
                     output["goal"] = goal.Text();
                     output["state"] = Texts({state.all().begin(), state.all().end()});
                     for (const Step& step : p.Search(state, goal)) {
@@ -383,7 +386,6 @@ std::vector<std::string> OfflinePlanner::Plan(const std::string& task, const Kno
 
 std::vector<std::string> OfflinePlanner::WhyFailed(const std::string& subtask,
                                                    const Knowledge& knowledge) {
-  (void)knowledge;
   return Record(context_, "planner", "offline why_failed", {{"subtask", subtask}},
                 [&](json& output, std::string& error) {
                   std::vector<std::string> questions;
@@ -406,7 +408,8 @@ std::vector<std::string> OfflinePlanner::WhyFailed(const std::string& subtask,
                     // the goal names is.
                     std::vector<std::string> names;
                     try {
-                      for (const Atom& a : r_.planner().GoalOf(subtask).atoms) {
+                      const Sizes sizes = SymbolicPlanner::SizesOf(r_.planner().StateFrom(knowledge));
+                      for (const Atom& a : r_.planner().GoalOf(subtask, &sizes).atoms) {
                         for (const auto& arg : a.args) {
                           const std::string o = r_.catalogue().ObjectOf(arg);
                           if (!o.empty() && std::find(names.begin(), names.end(), o) == names.end()) {
@@ -522,8 +525,9 @@ Verdict OfflineVerifier::CheckPlan(const std::string& task, const std::vector<st
                   Verdict v;
                   const SymbolicPlanner& p = r_.planner();
                   try {
-                    const Goal goal = p.GoalOf(task);
                     FactSet state = p.StateFrom(knowledge);
+                    const Sizes sizes = SymbolicPlanner::SizesOf(state);
+                    const Goal goal = p.GoalOf(task, &sizes);
                     for (size_t i = 0; i < subtasks.size() && v.accept; ++i) {
                       auto step = p.Read(subtasks[i]);
                       if (!step) {

@@ -316,7 +316,18 @@ std::optional<Step> SymbolicPlanner::Read(const std::string& subtask) const {
   return std::nullopt;
 }
 
-Goal SymbolicPlanner::GoalOf(const std::string& task) const {
+Sizes SymbolicPlanner::SizesOf(const FactSet& state) {
+  Sizes sizes;
+  for (const auto& f : state.Match("extent", {"*", "*"})) {
+    try {
+      sizes[f.args[0]] = std::stod(f.args[1]);
+    } catch (const std::exception&) {
+    }
+  }
+  return sizes;
+}
+
+Goal SymbolicPlanner::GoalOf(const std::string& task, const Sizes* sizes) const {
   if (auto step = Read(task)) {
     Goal goal;
     for (const Atom& a : step->op->add) goal.atoms.push_back(Bind(a, step->binding));
@@ -330,7 +341,7 @@ Goal SymbolicPlanner::GoalOf(const std::string& task) const {
     }
     return goal;
   }
-  return parser_.Parse(task);
+  return parser_.Parse(task, sizes);
 }
 
 void SymbolicPlanner::ApplyDiagnosis(const Diagnosis& diagnosis, FactSet& state) const {

@@ -36,11 +36,14 @@ class SymbolicPlanner {
   FactSet StateFrom(const Knowledge& knowledge) const;
   // The goal `task` asks for: a subtask in the operators' phrasing means that step's effects;
   // anything else is an instruction for the goal parser (which throws InputError).
-  Goal GoalOf(const std::string& task) const;
+  // `sizes` (may be null): perceived sizes for size words (SizesOf).
+  Goal GoalOf(const std::string& task, const Sizes* sizes = nullptr) const;
   // The shortest sequence of steps from `state` to `goal`; empty when none is found within
   // the search's bounds (or the goal already holds).
   std::vector<Step> Search(const FactSet& state, const Goal& goal) const;
 
+  // The extent(x, metres) facts of `state`.
+  static Sizes SizesOf(const FactSet& state);
   // Whether a fact holds in `state`, with the derived predicates (operators.yaml).
   bool Holds(const Atom& atom, const FactSet& state) const;
   // Whether a goal atom holds: as Holds, but on(x, s) is met by x inside s too.
