@@ -14,6 +14,7 @@
 #include "replan/common/error.h"
 #include "replan/harness/bench_report.h"
 #include "replan/harness/bench_runner.h"
+#include "replan/harness/run_page.h"
 
 namespace {
 
@@ -105,10 +106,17 @@ REPLAN_COMMAND(Bench) {
 
 REPLAN_COMMAND(Report) {
   auto dirs = std::make_shared<std::vector<std::string>>();
-  auto* sub = app.add_subcommand("report", "Write table.md and table.csv of benchmark results folders");
-  sub->add_option("dirs", *dirs, "results folders (their records*.jsonl are merged; the first gets the tables)")
+  auto* sub = app.add_subcommand(
+      "report", "Write table.md and table.csv of benchmark results folders, or a run folder's report.html");
+  sub->add_option("dirs", *dirs,
+                  "results folders (their records*.jsonl are merged; the first gets the tables), "
+                  "or run folders (each gets its report.html)")
       ->required();
   return [dirs]() -> int {
+    if (std::filesystem::exists(std::filesystem::path(dirs->front()) / "trace.jsonl")) {
+      for (const auto& d : *dirs) std::cout << replan::WriteRunPage(d).string() << "\n";
+      return 0;
+    }
     std::vector<nlohmann::json> records;
     for (const auto& d : *dirs) {
       auto r = replan::ReadBenchRecords(d);

@@ -19,6 +19,7 @@
 #include "replan/cli/commands.h"
 #include "replan/common/error.h"
 #include "replan/harness/roles_factory.h"
+#include "replan/harness/run_page.h"
 #include "replan/llm/accounting.h"
 #include "replan/llm/cache.h"
 #include "replan/llm/factory.h"
@@ -328,6 +329,7 @@ REPLAN_COMMAND(Run) {
                  {"task_success", s.task_success},
                  {"judged_by", judged ? "task predicate" : "the agent's own verdict"}});
     if (video) video->Close();
+    const std::filesystem::path page = replan::WriteRunPage(run_dir);
 
     std::cout << "plan tree:\n  goal: " << task.instruction << "\n" << PlanTree(events);
     std::cout << fmt::format(
@@ -339,6 +341,7 @@ REPLAN_COMMAND(Run) {
         "{}"
         "  wall time {:.1f} s\n"
         "  trace: {}/trace.jsonl\n"
+        "  page: {}\n"
         "{}",
         judged ? "task " + task.id : "goal", o->seed, o->method, offline ? "offline" : o->llm,
         judged ? "task predicate" : "no task file: the agent's own verdict",
@@ -349,7 +352,7 @@ REPLAN_COMMAND(Run) {
                 : fmt::format("  tokens in {}, out {}, cost {}\n", s.input_tokens, s.output_tokens,
                               model_options.prices ? fmt::format("${:.4f}", s.cost_usd)
                                                    : std::string("unknown (no --prices)")),
-        s.wall_time_s, run_dir, video ? "  video: " + o->video + "\n" : "");
+        s.wall_time_s, run_dir, page.string(), video ? "  video: " + o->video + "\n" : "");
     if (s.stop_reason == "interrupted") return 130;
     return s.task_success ? 0 : 1;
   };
