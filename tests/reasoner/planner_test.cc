@@ -137,6 +137,18 @@ TEST(SymbolicPlanner, AFullContainerIsEmptiedFirst) {
                                       "put red_cube on crate"}));
 }
 
+TEST(SymbolicPlanner, WithoutPerceptionWhatIsToBeFoundIsLookedFor) {
+  // The object list only (the no-perceiver ablation, or no-replan's first plan): nothing is
+  // known to be in sight, so finding the cube opens the nearest closed container.
+  PlannerFixture f("t5");
+  EXPECT_EQ(f.Plan("Find the blue cube.", Knowledge{}),
+            (std::vector<std::string>{"open wooden_cabinet_right_door"}));
+  PlannerFixture cabinet("t2");
+  const auto plan = cabinet.Plan("Place the yellow cube inside the wooden cabinet.", Knowledge{});
+  ASSERT_EQ(plan.size(), 2u);
+  EXPECT_EQ(plan[0], "open wooden_cabinet_right_door");
+}
+
 TEST(SymbolicPlanner, SubtasksReadBackWithTheirClauses) {
   PlannerFixture f("t8");
   auto step = f.planner.Read("put weight on green_sensor_pad, keeping hinge_cabinet_door open");

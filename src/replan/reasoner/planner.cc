@@ -250,6 +250,14 @@ std::string SymbolicPlanner::Write(Step step, const FactSet& state) const {
         if (state.Has({"open", {a->name}})) step.holds.push_back(a->name);
       }
     }
+    // The door it was believed behind, now open.
+    for (const auto& f : state.Match("behind", {step.binding.at("x"), "*"})) {
+      const std::string& a = f.args[1];
+      if (state.Has({"open", {a}}) &&
+          std::find(step.holds.begin(), step.holds.end(), a) == step.holds.end()) {
+        step.holds.push_back(a);
+      }
+    }
   }
   if (!step.distance_m) {
     if (step.op->name == "remove_blocker") {
@@ -417,11 +425,9 @@ void SymbolicPlanner::ApplyHypotheses(const Step& failed, FactSet& state) const 
 }
 
 void SymbolicPlanner::AssumeHiddenObjects(FactSet& state) const {
-  // Beliefs from an earlier look that the object is somewhere it was not seen are dropped when
-  // a fresh look did not find it.
   for (const auto& o : catalogue_.objects()) {
     if (!o.movable || Holds({"visible", {o.name}}, state)) continue;
-    if (!state.Match("inside", {o.name, "*"}).empty() && !state.Has({"assumed", {o.name}})) continue;
+    if (!state.Match("inside", {o.name, "*"}).empty()) continue;  // seen in something earlier
     // The nearest container with a door neither open nor believed locked, and that door.
     std::string best, door;
     double best_range = 1e9;
@@ -437,11 +443,11 @@ void SymbolicPlanner::AssumeHiddenObjects(FactSet& state) const {
         break;
       }
     }
-    for (const auto& f : state.Match("inside", {o.name, "*"})) state.Remove(f);
     for (const auto& f : state.Match("behind", {o.name, "*"})) state.Remove(f);
     state.Remove({"assumed", {o.name}});
     if (best.empty()) continue;
-    state.Add({"inside", {o.name, best}});
+    // Behind the door, not "inside": where it is exactly is not known, and a goal of putting it
+    // into that container must not look done.
     state.Add({"behind", {o.name, door}});
     state.Add({"assumed", {o.name}});
   }
@@ -450,8 +456,11 @@ void SymbolicPlanner::AssumeHiddenObjects(FactSet& state) const {
 FactSet SymbolicPlanner::StateFrom(const Knowledge& knowledge) const {
   FactSet state;
   if (knowledge.seen_objects.empty() && knowledge.scene_facts.empty()) {
-    // No perception: the object list is all there is; everything is where it can be reached.
-    for (const auto& o : catalogue_.objects()) state.Add({"visible", {o.name}});
+    // No perception: the object list is all there is. Doors are taken as closed, and no
+    // movable object is known to be in sight: each is looked for like an unseen one.
+    for (const auto& o : catalogue_.objects()) {
+      if (!o.movable) state.Add({"visible", {o.name}});
+    }
     for (const auto& a : catalogue_.articulations()) state.Add({"closed", {a.name}});
   } else {
     for (const auto& text : knowledge.scene_facts) {

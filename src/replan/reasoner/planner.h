@@ -29,8 +29,8 @@ class SymbolicPlanner {
   SymbolicPlanner(const Catalogue& catalogue, const GoalParser& parser)
       : catalogue_(catalogue), parser_(parser) {}
 
-  // What `knowledge` implies: the first perception (or, without one, every object visible and
-  // every articulation closed), then in order of time each successful attempt's effects and
+  // What `knowledge` implies: the first perception (or, without one, every articulation closed
+  // and no movable object known to be in sight), then in order of time each successful attempt's effects and
   // each diagnosis' facts with the hypotheses they support; last, every unseen object is
   // assumed in the nearest closed container that is not believed locked.
   FactSet StateFrom(const Knowledge& knowledge) const;
