@@ -134,6 +134,32 @@ TEST(OfflinePerceiver, ADoorsStateComesFromItsGeometry) {
   EXPECT_FALSE(look.verifier.ConfirmGoal("Open the wooden cabinet.", look.Observe()).accept);
 }
 
+TEST(OfflineVerifier, ADiagnosisMustNameAMovableCauseTheViewsAgreeOn) {
+  Look look("t3");
+  const Observation obs = look.Observe();
+  Diagnosis d;
+  d.subtask = "open wooden_cabinet_right_door";
+  d.answers.push_back(look.perceiver.Answer("what is blocking wooden_cabinet_right_door?", obs, {}));
+  const auto objects = look.executor.Objects();
+  EXPECT_TRUE(look.verifier.CheckDiagnosis(d, objects).accept);
+  auto with = [&](PerceiverAnswer a) {
+    Diagnosis x = d;
+    x.answers = {std::move(a)};
+    return x;
+  };
+  PerceiverAnswer wrong = d.answers.front();
+  wrong.facts = {"blocks(wooden_cabinet, wooden_cabinet_right_door)"};
+  wrong.objects = {"wooden_cabinet"};
+  EXPECT_FALSE(look.verifier.CheckDiagnosis(with(wrong), objects).accept);
+  PerceiverAnswer split = d.answers.front();
+  split.agreeing_variants = 3;
+  split.variants = 6;
+  EXPECT_FALSE(look.verifier.CheckDiagnosis(with(split), objects).accept);
+  PerceiverAnswer invented = d.answers.front();
+  invented.objects = {"purple_elephant"};
+  EXPECT_FALSE(look.verifier.CheckDiagnosis(with(invented), objects).accept);
+}
+
 TEST(OfflinePerceiver, EveryCallIsCountedAndTraced) {
   Look look("t2");
   const Observation obs = look.Observe();

@@ -586,6 +586,19 @@ Verdict OfflineVerifier::CheckDiagnosis(const Diagnosis& diagnosis,
                                               a.question, fmt::join(unknown, ", "))};
                       break;
                     }
+                    // A cause in the way must be a thing the arm can move, seen in the answer.
+                    bool cause_ok = true;
+                    for (const auto& text : a.facts) {
+                      auto fact = ParseAtom(text);
+                      if (!fact || fact->pred != "blocks" || fact->args.size() != 2) continue;
+                      const bool named = std::find(a.objects.begin(), a.objects.end(), fact->args[0]) != a.objects.end();
+                      if (!named || !r_.catalogue().Is(fact->args[0], "movable")) {
+                        v = {false, fmt::format("the answer to \"{}\" blames {}, which it does not show as a "
+                                                "movable object in the way", a.question, fact->args[0])};
+                        cause_ok = false;
+                      }
+                    }
+                    if (!cause_ok) break;
                     if (a.variants > 0 && 2 * a.agreeing_variants <= a.variants) {
                       v = {false, fmt::format("only {} of {} views agree on \"{}\"", a.agreeing_variants,
                                               a.variants, a.question)};
