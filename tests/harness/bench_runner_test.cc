@@ -30,7 +30,9 @@ fs::path FreshDir(const std::string& name) {
 BenchSettings Quick(const fs::path& out) {
   BenchSettings s;
   s.tasks = {"t5"};
-  s.methods = {"l2r", "no-perceiver"};  // no program for "find", no plan without eyes: no motion
+  // l2r has no program for "find"; replan stops at its second role call. No motion either way.
+  s.methods = {"l2r", "replan"};
+  s.run_args = {"--max-model-calls", "1"};
   s.seeds = 3;
   s.jobs = 2;
   s.out = out;
@@ -83,8 +85,8 @@ TEST(BenchRunner, RecordsEachCellOnceAndResumes) {
   EXPECT_EQ(CellKeys(records).size(), 6u);
   for (const auto& r : records) {
     EXPECT_FALSE(r["success"].get<bool>());
-    // l2r has no program for "find"; without a perceiver the cube is believed in sight: no plan.
-    EXPECT_EQ(r["failure_cause"], r["method"] == "l2r" ? "no valid program" : "no plan") << r.dump();
+    EXPECT_EQ(r["failure_cause"], r["method"] == "l2r" ? "no valid program" : "model call limit")
+        << r.dump();
     EXPECT_TRUE(fs::exists(fs::path(r["run_dir"].get<std::string>()) / "trace.jsonl"));
   }
   // The same command again finds every cell recorded.
@@ -117,6 +119,7 @@ TEST(BenchRunner, AHungCellBecomesARecordedTimeout) {
   BenchSettings s = Quick(dir);
   s.tasks = {"t1"};
   s.methods = {"replan"};  // opens a door: far longer than the limit
+  s.run_args = {};
   s.seeds = 1;
   s.cell_timeout_s = 1.0;
   EXPECT_EQ(BenchRunner(s).Run([](const BenchProgress&) {}), 1);
@@ -133,8 +136,9 @@ TEST(BenchRunner, KillMinus9LosesOnlyTheCellsInFlightAndDuplicatesNone) {
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
-    execl(REPLAN_BINARY, REPLAN_BINARY, "bench", "--tasks", "t5", "--methods", "l2r,no-perceiver",
-          "--seeds", "6", "--jobs", "2", "--out", dir.c_str(), "--quiet", nullptr);
+    execl(REPLAN_BINARY, REPLAN_BINARY, "bench", "--tasks", "t5", "--methods", "l2r,replan",
+          "--seeds", "6", "--jobs", "2", "--run-args", "--max-model-calls 1", "--out", dir.c_str(),
+          "--quiet", nullptr);
     _exit(127);
   }
   // Kill it once a few cells are recorded, in the middle of others.
