@@ -12,6 +12,7 @@
 
 #include "replan/cli/commands.h"
 #include "replan/common/error.h"
+#include "replan/common/strings.h"
 #include "replan/harness/bench_report.h"
 #include "replan/harness/bench_runner.h"
 #include "replan/harness/run_page.h"
@@ -23,15 +24,6 @@ std::atomic<bool> g_bench_stop{false};
 void OnBenchInterrupt(int) {
   g_bench_stop = true;
   std::signal(SIGINT, SIG_DFL);
-}
-
-std::vector<std::string> SplitComma(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream ss(text);
-  for (std::string item; std::getline(ss, item, ',');) {
-    if (!item.empty()) out.push_back(item);
-  }
-  return out;
 }
 
 // This executable's own path, to run the cells with.
@@ -67,8 +59,8 @@ REPLAN_COMMAND(Bench) {
   sub->add_flag("--quiet", o->quiet, "no progress line");
   return [o]() -> int {
     replan::BenchSettings s = o->settings;
-    s.tasks = SplitComma(o->tasks);
-    s.methods = SplitComma(o->methods);
+    s.tasks = replan::SplitCommaList(o->tasks);
+    s.methods = replan::SplitCommaList(o->methods);
     std::stringstream args(o->run_args);
     for (std::string a; args >> a;) s.run_args.push_back(a);
     const size_t slash = o->shard.find('/');

@@ -35,15 +35,6 @@ struct SuiteOptions {
   bool quiet = false;
 };
 
-std::vector<std::string> SplitList(const std::string& text) {
-  std::vector<std::string> items;
-  std::stringstream ss(text);
-  for (std::string item; std::getline(ss, item, ',');) {
-    if (!item.empty()) items.push_back(item);
-  }
-  return items;
-}
-
 // The command line as the process got it.
 std::string CommandLine() {
   std::ifstream in("/proc/self/cmdline", std::ios::binary);
@@ -119,7 +110,7 @@ int Run(const SuiteOptions& opts) {
     throw replan::InputError(fmt::format(
         "--first-seed {} runs no seed: it must be below --seeds {}", opts.first_seed, opts.seeds));
   }
-  std::vector<std::string> ids = SplitList(opts.tasks);
+  std::vector<std::string> ids = replan::SplitCommaList(opts.tasks);
   if (opts.tasks.empty()) {
     for (const auto& file : replan::ListTaskFiles(replan::TaskDirs())) {
       const std::string stem = file.stem().string();

@@ -14,6 +14,9 @@ int EditDistance(std::string_view a, std::string_view b);
 std::vector<std::string> ClosestNames(std::string_view name, const std::vector<std::string>& candidates,
                                       int count = 3);
 
+// The non-empty items of a comma-separated list: "a,,b" -> a, b.
+std::vector<std::string> SplitCommaList(const std::string& text);
+
 // "a, b, c" from a list.
 std::string JoinNames(const std::vector<std::string>& names, std::string_view sep = ", ");
 

@@ -459,10 +459,9 @@ std::vector<std::string> OfflinePerceiver::Facts(const Observation& observation)
                   std::vector<std::string> facts;
                   if (observation.empty()) {
                     error = "no view to look at";
-                    return facts;
+                  } else {
+                    facts = Texts(r_.perception().Facts(Measure(observation.views.front())));
                   }
-                  const ViewGeometry g = Measure(observation.views.front());
-                  facts = Texts(r_.perception().Facts(g));
                   output["facts"] = facts;
                   return facts;
                 });
