@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <sys/prctl.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -198,6 +199,48 @@ json CellRecord(const BenchCell& cell, const fs::path& run_dir, int exit_code, b
   return r;
 }
 
+void WriteBenchConfig(const BenchSettings& s) {
+  fs::create_directories(s.out);
+  const json config = BenchConfig(s);
+  const fs::path file = s.out / "config.json";
+  // Written whole under a name of its own, then linked into place: a reader sees a whole file
+  // or none, and of writers racing to create it exactly one succeeds; the others compare.
+  std::string temp = (s.out / ".config.json.XXXXXX").string();
+  const int fd = mkstemp(temp.data());
+  if (fd < 0) throw std::runtime_error("cannot write into '" + s.out.string() + "'");
+  const std::string text = config.dump(2) + "\n";
+  const bool written = fchmod(fd, 0644) == 0 &&
+                       write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
+  close(fd);
+  if (!written) {
+    fs::remove(temp);
+    throw std::runtime_error("cannot write '" + temp + "'");
+  }
+  const int linked = link(temp.c_str(), file.c_str());
+  const int link_errno = errno;
+  fs::remove(temp);
+  if (linked == 0) return;
+  if (link_errno != EEXIST) {
+    throw std::runtime_error(
+        fmt::format("cannot create '{}': {}", file.string(), std::strerror(link_errno)));
+  }
+  std::ifstream in(file);
+  const json before = json::parse(in, nullptr, false);
+  std::vector<std::string> differ;
+  for (const auto& [key, value] : config.items()) {
+    const bool absent = before.is_discarded() || !before.contains(key);
+    if (absent || before[key] != value) {
+      differ.push_back(fmt::format("{} was {}, now {}", key, absent ? "absent" : before[key].dump(),
+                                   value.dump()));
+    }
+  }
+  if (!differ.empty()) {
+    throw InputError(fmt::format("{} holds a run with another configuration ({}); use another "
+                                 "--out or the same settings",
+                                 s.out.string(), fmt::join(differ, "; ")));
+  }
+}
+
 BenchRunner::BenchRunner(BenchSettings settings) : settings_(std::move(settings)) {
   const auto& s = settings_;
   if (s.tasks.empty()) throw InputError("--tasks: give at least one task");
@@ -220,27 +263,7 @@ int BenchRunner::Run(const std::function<void(const BenchProgress&)>& progress,
                      const std::atomic<bool>* stop) {
   const auto& s = settings_;
   fs::create_directories(s.out / "runs");
-  const json config = BenchConfig(s);
-  const fs::path config_file = s.out / "config.json";
-  if (fs::exists(config_file)) {
-    std::ifstream in(config_file);
-    json before = json::parse(in, nullptr, false);
-    std::vector<std::string> differ;
-    for (const auto& [key, value] : config.items()) {
-      if (before.is_discarded() || !before.contains(key) || before[key] != value) {
-        differ.push_back(fmt::format("{} was {}, now {}",
-                                     key, before.is_discarded() || !before.contains(key) ? "absent" : before[key].dump(),
-                                     value.dump()));
-      }
-    }
-    if (!differ.empty()) {
-      throw InputError(fmt::format("{} holds a run with another configuration ({}); use another "
-                                   "--out or the same settings",
-                                   s.out.string(), fmt::join(differ, "; ")));
-    }
-  } else {
-    std::ofstream(config_file) << config.dump(2) << "\n";
-  }
+  WriteBenchConfig(s);
   std::set<std::string> recorded;
   for (const auto& r : ReadBenchRecords(s.out)) {
     recorded.insert(Key(r.value("task", ""), r.value("method", ""), r.value("seed", uint64_t{0})));

@@ -43,6 +43,10 @@ std::vector<BenchCell> BenchCells(const BenchSettings& settings);
 // What a resumed run must share with the first: tasks, methods, seeds, llm, threads, run
 // arguments and the source commit (not jobs or the shard).
 nlohmann::json BenchConfig(const BenchSettings& settings);
+// Creates <out>/config.json holding BenchConfig(settings) if there is none (atomically: readers
+// and concurrent shards see a whole file or none); else throws InputError saying what differs
+// from the configuration there.
+void WriteBenchConfig(const BenchSettings& settings);
 // The records file of this shard: records.jsonl, or records-<i>of<n>.jsonl when sharded.
 std::filesystem::path RecordsFile(const BenchSettings& settings);
 
@@ -71,8 +75,8 @@ class BenchRunner {
  public:
   // Checks the settings; throws InputError naming what is wrong.
   explicit BenchRunner(BenchSettings settings);
-  // Writes config.json on the first run and refuses (InputError saying what differs) to resume
-  // with another configuration; then runs every unrecorded cell, `jobs` at a time, calling
+  // Writes config.json on the first run and refuses (WriteBenchConfig) to resume with another
+  // configuration; then runs every unrecorded cell, `jobs` at a time, calling
   // `progress` whenever something changes. Returns the number of cells recorded by this run.
   // `stop` (may be null) set: no new cell starts, running ones are stopped and not recorded.
   int Run(const std::function<void(const BenchProgress&)>& progress,
