@@ -15,6 +15,7 @@
 #include "replan/common/strings.h"
 #include "replan/harness/bench_report.h"
 #include "replan/harness/bench_runner.h"
+#include "replan/harness/bench_slurm.h"
 #include "replan/harness/run_page.h"
 
 namespace {
@@ -36,6 +37,7 @@ std::string SelfPath() {
 struct BenchOptions {
   std::string tasks, methods = "replan", shard = "0/1", run_args;
   replan::BenchSettings settings;
+  int slurm_shards = 0;  // > 0: write a Slurm array script of this many shards instead of running
   bool quiet = false;
 };
 
@@ -51,12 +53,17 @@ REPLAN_COMMAND(Bench) {
   sub->add_option("--llm", o->settings.llm, "model spec of every cell, or offline")->capture_default_str();
   sub->add_option("--jobs", o->settings.jobs, "cells at once, one process each")->capture_default_str();
   sub->add_option("--threads", o->settings.threads, "MPC threads per cell")->capture_default_str();
-  sub->add_option("--shard", o->shard, "i/n: run the cells with index % n == i")->capture_default_str();
+  auto* shard =
+      sub->add_option("--shard", o->shard, "i/n: run the cells with index % n == i")->capture_default_str();
   sub->add_option("--cell-timeout", o->settings.cell_timeout_s, "wall-clock limit per cell, s")
       ->capture_default_str();
   sub->add_option("--run-args", o->run_args, "more `replan run` options for every cell, e.g. \"--max-depth 1\"");
   sub->add_option("--out", o->settings.out, "results folder (records.jsonl, config.json, runs/)")->required();
   sub->add_flag("--quiet", o->quiet, "no progress line");
+  sub->add_option("--slurm", o->slurm_shards,
+                  "N: instead of running, write <out>/bench.sbatch, a Slurm job array of N shards")
+      ->check(CLI::Range(1, 1 << 20))
+      ->excludes(shard);
   return [o]() -> int {
     replan::BenchSettings s = o->settings;
     s.tasks = replan::SplitCommaList(o->tasks);
@@ -72,6 +79,17 @@ REPLAN_COMMAND(Bench) {
       throw replan::InputError("--shard must be i/n, e.g. 0/4; got '" + o->shard + "'");
     }
     s.binary = SelfPath();
+    if (o->slurm_shards > 0) {
+      s.shard = 0;
+      s.shards = o->slurm_shards;
+      replan::BenchRunner check(s);  // the same checks as a run
+      const auto script = replan::WriteSlurmScript(s);
+      std::cout << fmt::format(
+          "wrote {}: a job array of {} shards, --cpus-per-task {} (jobs x threads); submit it with\n"
+          "  sbatch {}\n",
+          script.string(), s.shards, s.jobs * s.threads, replan::ShellQuote(script.string()));
+      return 0;
+    }
     replan::BenchRunner runner(s);
     g_bench_stop = false;
     auto previous = std::signal(SIGINT, OnBenchInterrupt);
