@@ -160,6 +160,38 @@ TEST(BenchRunner, KillMinus9LosesOnlyTheCellsInFlightAndDuplicatesNone) {
   EXPECT_EQ(before + static_cast<size_t>(resumed), 12u);
 }
 
+TEST(BenchRunner, ATerminatedBenchRecordsNoneOfTheCellsInFlight) {
+  // SIGTERM to the bench and its cells at once, as a scheduler cancelling the job sends it.
+  const fs::path dir = FreshDir("term");
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    setpgid(0, 0);
+    // Opening a door: cells far longer than the test.
+    execl(REPLAN_BINARY, REPLAN_BINARY, "bench", "--tasks", "t1", "--methods", "replan", "--seeds",
+          "2", "--jobs", "2", "--out", dir.c_str(), "--quiet", nullptr);
+    _exit(127);
+  }
+  setpgid(pid, pid);
+  const auto start = std::chrono::steady_clock::now();
+  auto logs = [&] {
+    int n = 0;
+    if (fs::is_directory(dir / "runs")) {
+      for (const auto& e : fs::directory_iterator(dir / "runs")) n += e.path().extension() == ".log";
+    }
+    return n;
+  };
+  while (logs() < 2 && std::chrono::steady_clock::now() - start < std::chrono::seconds(60)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  kill(-pid, SIGTERM);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 130) << "status " << status;
+  EXPECT_TRUE(ReadBenchRecords(dir).empty());
+}
+
 TEST(BenchReport, WilsonIntervalsBracketTheRate) {
   auto [lo, hi] = WilsonInterval(9, 10);
   EXPECT_NEAR(lo, 0.596, 0.01);

@@ -92,7 +92,10 @@ REPLAN_COMMAND(Bench) {
     }
     replan::BenchRunner runner(s);
     g_bench_stop = false;
-    auto previous = std::signal(SIGINT, OnBenchInterrupt);
+    // Ctrl-C, or SIGTERM from a scheduler cancelling the job or ending its time: stop, and record
+    // none of the cells in flight.
+    auto previous_int = std::signal(SIGINT, OnBenchInterrupt);
+    auto previous_term = std::signal(SIGTERM, OnBenchInterrupt);
     const bool quiet = o->quiet;
     const int done = runner.Run(
         [quiet](const replan::BenchProgress& p) {
@@ -103,7 +106,8 @@ REPLAN_COMMAND(Bench) {
                     << std::flush;
         },
         &g_bench_stop);
-    std::signal(SIGINT, previous);
+    std::signal(SIGINT, previous_int);
+    std::signal(SIGTERM, previous_term);
     if (!quiet) std::cerr << "\n";
     const auto records = replan::ReadBenchRecords(s.out);
     std::cout << fmt::format("{} cells recorded by this run; records in {}\n\n{}\n{}", done,
