@@ -85,6 +85,11 @@ foreach(dir ${REPLAN_TEST_DIRS})
   endif()
 endforeach()
 
+# `replan bench --slurm` against a real single-node Slurm started by the script (about 10 s, 30 s
+# when it installs slurm-wlm and munge); skipped (exit 77) when not root or apt cannot install.
+add_test(NAME slurm_array COMMAND ${CMAKE_SOURCE_DIR}/scripts/slurm-test.sh $<TARGET_FILE:replan>)
+set_tests_properties(slurm_array PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
+
 # Benchmarks: one program per file under benchmarks/.
 find_package(benchmark REQUIRED)
 file(GLOB REPLAN_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/benchmarks/*.cc)
