@@ -77,7 +77,8 @@ json ToJson(const RunSummary& s) {
           {"replans", s.replans},           {"motion_calls", s.motion_calls},
           {"model_calls", s.model_calls},   {"input_tokens", s.input_tokens},
           {"output_tokens", s.output_tokens}, {"cost_usd", s.cost_usd},
-          {"wall_time_s", s.wall_time_s},   {"roles", roles}};
+          {"wall_time_s", s.wall_time_s},   {"motion_time_s", s.motion_time_s},
+          {"observe_time_s", s.observe_time_s}, {"roles", roles}};
 }
 
 ReplanLoop::ReplanLoop(LoopSettings settings, Roles roles, Executor& executor,
@@ -107,7 +108,9 @@ Observation ReplanLoop::Look(const std::string& why) {
   ObservationRequest request;
   if (Enabled(Role::kPerceiver)) request = Merge(request, roles_.perceiver->Wants());
   if (Enabled(Role::kVerifier)) request = Merge(request, roles_.verifier->Wants());
+  const auto start = std::chrono::steady_clock::now();
   Observation observation = executor_.Observe(request);
+  observe_time_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   Event({{"event", "image"}, {"file", context_.trace().WriteImage(observation.Png(), "scene")},
          {"why", why}});
   return observation;
@@ -125,6 +128,7 @@ RunSummary ReplanLoop::Run(const std::string& goal) {
   knowledge_.objects = executor_.Objects();
   names_ = executor_.Names();
   subtasks_ = replans_ = motion_calls_ = 0;
+  motion_time_s_ = observe_time_s_ = 0;
   RunSummary summary;
   bool solved = false;
   try {
@@ -173,6 +177,8 @@ RunSummary ReplanLoop::Run(const std::string& goal) {
   summary.subtasks = subtasks_;
   summary.replans = replans_;
   summary.motion_calls = motion_calls_;
+  summary.motion_time_s = motion_time_s_;
+  summary.observe_time_s = observe_time_s_;
   summary.model_calls = context_.role_calls();
   summary.roles = context_.stats();
   for (const auto& [name, r] : summary.roles) {
@@ -215,6 +221,7 @@ bool ReplanLoop::SolveL2r(const std::string& goal) {
   }
   ++motion_calls_;
   MotionResult result = executor_.Execute(parsed.program());
+  motion_time_s_ += result.wall_time_s;
   knowledge_.attempts.push_back({goal, 0, result.success, SummarizeMotion(result)});
   Event({{"event", "motion"}, {"subtask", goal}, {"depth", 0}, {"result", ToJson(result)},
          {"summary", knowledge_.attempts.back().summary}});
@@ -338,6 +345,7 @@ bool ReplanLoop::Execute(const std::string& subtask, int depth) {
   }
   ++motion_calls_;
   MotionResult result = executor_.Execute(*program);
+  motion_time_s_ += result.wall_time_s;
   knowledge_.attempts.push_back({subtask, depth, result.success, SummarizeMotion(result)});
   Event({{"event", "motion"}, {"subtask", subtask}, {"depth", depth}, {"result", ToJson(result)},
          {"summary", knowledge_.attempts.back().summary}});

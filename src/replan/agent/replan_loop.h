@@ -79,6 +79,8 @@ struct RunSummary {
   int64_t input_tokens = 0, output_tokens = 0;
   double cost_usd = 0;
   double wall_time_s = 0;
+  double motion_time_s = 0;     // wall time inside the motion controller
+  double observe_time_s = 0;    // wall time rendering what the roles look at
   std::map<std::string, RoleStats> roles;  // by role name
   Knowledge knowledge;                     // everything learnt
 };
@@ -119,6 +121,8 @@ class ReplanLoop {
   int subtasks_ = 0;
   int replans_ = 0;
   int motion_calls_ = 0;
+  double motion_time_s_ = 0;
+  double observe_time_s_ = 0;
 };
 
 // "timeout after 2 attempts, 1000 steps; primary cost 0.80 -> 0.79; touched blue_mug".

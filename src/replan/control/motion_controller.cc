@@ -149,7 +149,19 @@ double HeldYaw(World& world, const HandMode& hand) {
   return hand.preferred_yaw + M_PI * std::round((now - hand.preferred_yaw) / M_PI);
 }
 
+// Points of a motion's cost curve in its result: enough for a plot, small in a trace.
+constexpr size_t kCostCurvePoints = 200;
+
 }  // namespace
+
+std::vector<CostSample> ThinCurve(const std::vector<CostSample>& curve, size_t max_points) {
+  if (curve.size() <= max_points || max_points < 2) return curve;
+  std::vector<CostSample> out;
+  out.reserve(max_points);
+  const double stride = static_cast<double>(curve.size() - 1) / static_cast<double>(max_points - 1);
+  for (size_t i = 0; i < max_points; ++i) out.push_back(curve[static_cast<size_t>(i * stride + 0.5)]);
+  return out;
+}
 
 const char* MotionReasonName(MotionReason reason) {
   switch (reason) {
@@ -208,6 +220,7 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
                          std::min(max_steps, static_cast<int>(*program.duration_s / control_dt)));
   }
   const double sim_start = d->time;
+  std::vector<CostSample> curve;
   bool done = false;
   for (int attempt = 1; attempt <= s.max_attempts && !done; ++attempt) {
     result.attempts = attempt;
@@ -243,13 +256,14 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
       const double primary = cost.primary_index() >= 0
                                  ? cost.UnweightedTermCost(d, cost.primary_index())
                                  : cost.Evaluate(d);
+      const double total = cost.Evaluate(d);
       best = std::min(best, primary);
       best_so_far.push_back(best);
+      curve.push_back({d->time - sim_start, primary, total});
       if (frame) frame(world);
       if (progress) {
         double wall = Seconds(attempt_wall);
-        progress({attempt, step, primary, cost.Evaluate(d),
-                  wall > 0 ? (d->time - attempt_sim) / wall : 0, false});
+        progress({attempt, step, primary, total, wall > 0 ? (d->time - attempt_sim) / wall : 0, false});
       }
       if (step + 1 >= s.warmup_steps && primary <= s.success_cost) {
         result.success = true;
@@ -267,6 +281,7 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
     result.reason = MotionReason::kTimeout;
   }
   result.sim_time_s = d->time - sim_start;
+  result.cost_curve = ThinCurve(curve, kCostCurvePoints);
   mj_kinematics(m, d);
   for (int i = 0; i < static_cast<int>(cost.terms().size()); ++i) {
     result.terms[i].end_cost = cost.UnweightedTermCost(d, i);

@@ -55,6 +55,16 @@ struct TermReport {
   double end_cost = 0;
 };
 
+// One point of a motion's cost curve: simulated time since the motion began, the primary term's
+// unweighted cost and the weighted total.
+struct CostSample {
+  double t = 0;
+  double primary = 0;
+  double total = 0;
+};
+// Keeps at most `max_points` of `curve`, evenly spread, first and last always kept.
+std::vector<CostSample> ThinCurve(const std::vector<CostSample>& curve, size_t max_points);
+
 struct MotionResult {
   bool success = false;
   MotionReason reason = MotionReason::kTimeout;
@@ -67,6 +77,7 @@ struct MotionResult {
   std::vector<std::string> touched;  // catalogue objects the robot touched
   double max_speed_ratio = 0;    // peak |joint speed| / limit over the run
   long rollout_steps = 0;        // physics steps inside the planner
+  std::vector<CostSample> cost_curve;  // every attempt's control steps, thinned to a few hundred
 };
 
 // Per-control-step progress: step, primary cost, total cost, sim-time factor (sim s / wall s).

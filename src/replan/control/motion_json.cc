@@ -15,6 +15,10 @@ nlohmann::json ToJson(const MotionResult& r) {
     terms.push_back({{"label", t.label}, {"primary", t.primary}, {"start_cost", t.start_cost},
                      {"end_cost", t.end_cost}});
   }
+  // [t, primary, total] triples, rounded: a plot needs no more digits.
+  nlohmann::json curve = nlohmann::json::array();
+  auto round = [](double v) { return std::round(v * 1e4) / 1e4; };
+  for (const auto& c : r.cost_curve) curve.push_back({round(c.t), round(c.primary), round(c.total)});
   return {{"success", r.success},
           {"reason", MotionReasonName(r.reason)},
           {"detail", r.detail},
@@ -25,7 +29,8 @@ nlohmann::json ToJson(const MotionResult& r) {
           {"terms", terms},
           {"touched", r.touched},
           {"max_speed_ratio", r.max_speed_ratio},
-          {"rollout_steps", r.rollout_steps}};
+          {"rollout_steps", r.rollout_steps},
+          {"cost_curve", curve}};
 }
 
 std::string Summary(const MotionResult& r) {

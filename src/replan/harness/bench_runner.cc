@@ -147,7 +147,7 @@ json CellRecord(const BenchCell& cell, const fs::path& run_dir, int exit_code, b
             {"motion_calls", 0},  {"replans", 0},         {"role_calls", 0}};
   bool judged = false, ended = false;
   std::ifstream in(run_dir / "trace.jsonl");
-  double sim = 0;
+  double sim = 0, motion_wall = 0;
   std::string last_failure;  // the last thing that went wrong, in the trace's order
   for (std::string line; std::getline(in, line);) {
     json e = json::parse(line, nullptr, false);
@@ -161,7 +161,10 @@ json CellRecord(const BenchCell& cell, const fs::path& run_dir, int exit_code, b
       last_failure = "motion failed";
     }
     if (kind == "goal_confirmation" && !e.value("accept", true)) last_failure = "goal not confirmed";
-    if (kind == "motion" && e.contains("result")) sim += e["result"].value("sim_time_s", 0.0);
+    if (kind == "motion" && e.contains("result")) {
+      sim += e["result"].value("sim_time_s", 0.0);
+      motion_wall += e["result"].value("wall_time_s", 0.0);
+    }
     if (kind == "run_end") {
       ended = true;
       r["agent_success"] = e.value("agent_success", false);
@@ -170,6 +173,9 @@ json CellRecord(const BenchCell& cell, const fs::path& run_dir, int exit_code, b
       r["replans"] = e.value("replans", 0);
       r["role_calls"] = e.value("model_calls", 0);
       r["roles"] = e.value("roles", json::object());
+      for (const char* key : {"input_tokens", "output_tokens", "cost_usd", "observe_time_s"}) {
+        if (e.contains(key)) r[key] = e[key];
+      }
     }
     if (kind == "task_result") {
       judged = true;
@@ -177,6 +183,7 @@ json CellRecord(const BenchCell& cell, const fs::path& run_dir, int exit_code, b
     }
   }
   r["sim_s"] = sim;
+  r["motion_time_s"] = motion_wall;
   if (timed_out) {
     r["stop_reason"] = "cell timeout";
   } else if (!judged) {
