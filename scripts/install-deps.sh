@@ -6,7 +6,7 @@ packages=(
   libmujoco-dev libqhull-dev libgl-dev libopengl-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
   nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev libyaml-cpp-dev
   libcurl4-openssl-dev libcpp-httplib-dev libstb-dev
-  libgtest-dev libgmock-dev libbenchmark-dev ffmpeg
+  libgtest-dev libgmock-dev libbenchmark-dev ffmpeg gnuplot-nox
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -28,8 +28,10 @@ TEST(RunPage, ShowsPlansProgramsMotionsAnswersAndTheVideo) {
     trace.Write({{"event", "subtask"}, {"subtask", "open door"}, {"depth", 0}});
     trace.Write({{"event", "program"}, {"valid", true}, {"program", "set_joint_fraction_reward(\"door\", 1)"}});
     trace.Write({{"event", "motion"}, {"summary", "timeout after 2 attempts"},
-                 {"result", {{"success", false}, {"terms", {{{"label", "door"}, {"primary", true},
-                                                             {"start_cost", 1.5}, {"end_cost", 1.4}}}}}}});
+                 {"result", {{"success", false},
+                             {"terms", {{{"label", "door"}, {"primary", true}, {"start_cost", 1.5},
+                                         {"end_cost", 1.4}}}},
+                             {"cost_curve", {{0.0, 1.5, 2.0}, {1.0, 1.45, 1.8}, {2.0, 1.4, 1.7}}}}}});
     trace.Write({{"event", "replan"}, {"subtask", "open door"}, {"stage", 1}, {"depth", 0}});
     trace.Write({{"event", "questions"}, {"questions", {"what is blocking door?"}}});
     trace.Write({{"event", "consensus"}, {"question", "what is blocking door?"}, {"answer", "red_block"},
@@ -45,6 +47,8 @@ TEST(RunPage, ShowsPlansProgramsMotionsAnswersAndTheVideo) {
   EXPECT_NE(html.find("set_joint_fraction_reward(&quot;door&quot;, 1)"), std::string::npos);
   EXPECT_NE(html.find("timeout after 2 attempts"), std::string::npos);
   EXPECT_NE(html.find("5 of 6 views agree"), std::string::npos);
+  EXPECT_NE(html.find("<polyline"), std::string::npos) << "the motion's cost curve";
+  EXPECT_NE(html.find("cost over 2.0 s simulated"), std::string::npos);
   EXPECT_NE(html.find("<video controls src=\"run.mp4\">"), std::string::npos);
   EXPECT_NE(html.find("img_0000_scene.png"), std::string::npos);
   EXPECT_NE(html.find("by the task's predicate"), std::string::npos);

@@ -15,6 +15,7 @@
 #include "replan/common/strings.h"
 #include "replan/harness/bench_report.h"
 #include "replan/harness/bench_runner.h"
+#include "replan/harness/results_page.h"
 #include "replan/harness/bench_slurm.h"
 #include "replan/harness/run_page.h"
 
@@ -119,29 +120,53 @@ REPLAN_COMMAND(Bench) {
 }
 
 REPLAN_COMMAND(Report) {
-  auto dirs = std::make_shared<std::vector<std::string>>();
+  struct Options {
+    std::vector<std::string> dirs;
+    std::string published;
+    bool no_published = false;
+  };
+  auto o = std::make_shared<Options>();
   auto* sub = app.add_subcommand(
-      "report", "Write table.md and table.csv of benchmark results folders, or a run folder's report.html");
-  sub->add_option("dirs", *dirs,
-                  "results folders (their records*.jsonl are merged; the first gets the tables), "
-                  "or run folders (each gets its report.html)")
+      "report",
+      "Write table.md, table.csv, plots and index.html of benchmark results folders, or a run folder's "
+      "report.html");
+  sub->add_option("dirs", o->dirs,
+                  "results folders (their records*.jsonl are merged; the first gets the tables and "
+                  "pages), or run folders (each gets its report.html)")
       ->required();
-  return [dirs]() -> int {
-    if (std::filesystem::exists(std::filesystem::path(dirs->front()) / "trace.jsonl")) {
-      for (const auto& d : *dirs) std::cout << replan::WriteRunPage(d).string() << "\n";
+  sub->add_option("--published", o->published,
+                  "CSV of published success rates (method,task,success_percent) to show beside ours; "
+                  "default: published.csv of the task folders");
+  sub->add_flag("--no-published", o->no_published, "show no published figures");
+  return [o]() -> int {
+    const auto& dirs = o->dirs;
+    if (std::filesystem::exists(std::filesystem::path(dirs.front()) / "trace.jsonl")) {
+      for (const auto& d : dirs) std::cout << replan::WriteRunPage(d).string() << "\n";
       return 0;
     }
     std::vector<nlohmann::json> records;
-    for (const auto& d : *dirs) {
+    for (const auto& d : dirs) {
       auto r = replan::ReadBenchRecords(d);
       if (r.empty()) throw replan::InputError("'" + d + "' holds no records*.jsonl records");
       records.insert(records.end(), r.begin(), r.end());
     }
+    const replan::PublishedFigures published =
+        o->no_published ? replan::PublishedFigures{}
+        : o->published.empty() ? replan::DefaultPublishedFigures()
+                               : replan::LoadPublishedFigures(o->published);
+    const std::filesystem::path out = dirs.front();
+    replan::FillFromTraces(records, out);
     const auto table = replan::Tabulate(records);
-    const std::string md = replan::TableMarkdown(table) + "\n" + replan::FailureCausesMarkdown(records);
-    std::ofstream(std::filesystem::path(dirs->front()) / "table.md") << md;
-    std::ofstream(std::filesystem::path(dirs->front()) / "table.csv") << replan::TableCsv(table);
-    std::cout << md;
+    const std::string md = replan::TableMarkdown(table, published) + "\n" +
+                           replan::FailureCausesMarkdown(records) + "\n" +
+                           replan::CellStatsMarkdown(replan::CellStatistics(records));
+    std::ofstream(out / "table.md") << md;
+    std::ofstream(out / "table.csv") << replan::TableCsv(table);
+    const auto page = replan::WriteResultsPage(out, records, published);
+    std::cout << md << "\n";
+    for (const auto& w : page.warnings) std::cerr << "warning: " << w << "\n";
+    std::cout << "wrote " << (out / "table.md").string() << ", table.csv, " << page.plots.size()
+              << " plots and " << page.index.string() << "\n";
     return 0;
   };
 }

@@ -4,9 +4,78 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <map>
 
+#include "replan/common/error.h"
+#include "replan/common/search_path.h"
+#include "replan/common/strings.h"
+
 namespace replan {
+
+namespace {
+
+std::string CellKey(const nlohmann::json& r) {
+  return fmt::format("{}|{}|{}", r.value("method", ""), r.value("task", ""), r.value("seed", uint64_t{0}));
+}
+
+double Number(const nlohmann::json& r, const char* key) {
+  return r.contains(key) && r[key].is_number() ? r[key].get<double>() : 0.0;
+}
+
+}  // namespace
+
+std::vector<nlohmann::json> LatestRecords(const std::vector<nlohmann::json>& records) {
+  std::vector<nlohmann::json> out;
+  std::map<std::string, size_t> slot;
+  for (const auto& r : records) {
+    const auto [it, fresh] = slot.emplace(CellKey(r), out.size());
+    if (fresh) {
+      out.push_back(r);
+    } else {
+      out[it->second] = r;
+    }
+  }
+  return out;
+}
+
+PublishedFigures LoadPublishedFigures(const std::filesystem::path& csv) {
+  std::ifstream in(csv);
+  if (!in) throw InputError("cannot read the published figures '" + csv.string() + "'");
+  PublishedFigures out;
+  int line_no = 0;
+  bool header_seen = false;
+  for (std::string line; std::getline(in, line);) {
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    const auto fields = SplitCommaList(line);
+    if (!header_seen) {
+      if (fields != std::vector<std::string>{"method", "task", "success_percent"}) {
+        throw InputError(fmt::format("{}:{}: the header must be 'method,task,success_percent'",
+                                     csv.string(), line_no));
+      }
+      header_seen = true;
+      continue;
+    }
+    char* end = nullptr;
+    const double pct = fields.size() == 3 ? std::strtod(fields[2].c_str(), &end) : -1;
+    if (fields.size() != 3 || end == fields[2].c_str() || *end != '\0' || !(pct >= 0 && pct <= 100)) {
+      throw InputError(fmt::format("{}:{}: expected 'method,task,success_percent' with a percentage "
+                                   "in 0..100, got '{}'",
+                                   csv.string(), line_no, line));
+    }
+    out[fields[0]][fields[1]] = pct;
+  }
+  return out;
+}
+
+PublishedFigures DefaultPublishedFigures() {
+  for (const auto& dir : SearchPath("REPLAN_TASKS", "tasks/rc")) {
+    if (std::filesystem::exists(dir / "published.csv")) return LoadPublishedFigures(dir / "published.csv");
+  }
+  return {};
+}
 
 std::pair<double, double> WilsonInterval(int k, int n) {
   if (n <= 0) return {0.0, 1.0};
@@ -19,36 +88,33 @@ std::pair<double, double> WilsonInterval(int k, int n) {
 
 BenchTable Tabulate(const std::vector<nlohmann::json>& records) {
   BenchTable t;
-  std::map<std::string, bool> last;  // cell key -> success
   auto index = [](std::vector<std::string>& list, const std::string& name) {
     auto it = std::find(list.begin(), list.end(), name);
     if (it != list.end()) return static_cast<size_t>(it - list.begin());
     list.push_back(name);
     return list.size() - 1;
   };
-  for (const auto& r : records) {
-    const std::string task = r.value("task", ""), method = r.value("method", "");
-    index(t.tasks, task);
-    index(t.methods, method);
-    last[fmt::format("{}|{}|{}", method, task, r.value("seed", uint64_t{0}))] = r.value("success", false);
+  const auto latest = LatestRecords(records);
+  for (const auto& r : latest) {
+    index(t.tasks, r.value("task", ""));
+    index(t.methods, r.value("method", ""));
   }
   t.cells.assign(t.methods.size(), std::vector<std::pair<int, int>>(t.tasks.size(), {0, 0}));
-  for (const auto& [key, ok] : last) {
-    const size_t a = key.find('|'), b = key.find('|', a + 1);
-    const size_t m = index(t.methods, key.substr(0, a));
-    const size_t k = index(t.tasks, key.substr(a + 1, b - a - 1));
-    t.cells[m][k].first += ok;
-    t.cells[m][k].second += 1;
+  for (const auto& r : latest) {
+    auto& cell = t.cells[index(t.methods, r.value("method", ""))][index(t.tasks, r.value("task", ""))];
+    cell.first += r.value("success", false);
+    cell.second += 1;
   }
   return t;
 }
 
-std::string TableMarkdown(const BenchTable& t) {
+std::string TableMarkdown(const BenchTable& t, const PublishedFigures& published) {
   std::string out = "| method |";
   for (const auto& task : t.tasks) out += " " + task + " |";
   out += " avg |\n|---|";
   for (size_t i = 0; i <= t.tasks.size(); ++i) out += "---|";
   out += "\n";
+  bool any_published = false;
   for (size_t m = 0; m < t.methods.size(); ++m) {
     out += "| " + t.methods[m] + " |";
     double sum = 0;
@@ -64,29 +130,91 @@ std::string TableMarkdown(const BenchTable& t) {
       ++counted;
     }
     out += counted ? fmt::format(" {:.1f} |\n", sum / counted) : " – |\n";
+    const auto row = published.find(t.methods[m]);
+    if (row == published.end()) continue;
+    any_published = true;
+    out += "| ↳ published |";
+    double psum = 0;
+    int pcount = 0;
+    for (const auto& task : t.tasks) {
+      const auto v = row->second.find(task);
+      if (v == row->second.end()) {
+        out += " – |";
+        continue;
+      }
+      out += fmt::format(" {:.0f} |", v->second);
+      psum += v->second;
+      ++pcount;
+    }
+    out += pcount ? fmt::format(" {:.1f} |\n", psum / pcount) : " – |\n";
   }
-  return out + "\nEach cell: success % (successes/runs, Wilson 95 % interval); avg: mean over the tasks run.\n";
+  out += "\nEach cell: success % (successes/runs, Wilson 95 % interval); avg: mean over the tasks run.\n";
+  if (any_published) out += "↳ published: the published success % of the same method and task (avg over those given).\n";
+  return out;
+}
+
+std::map<std::string, std::map<std::string, int>> FailureCauseCounts(const std::vector<nlohmann::json>& records) {
+  std::map<std::string, std::map<std::string, int>> counts;  // method -> cause -> cells
+  for (const auto& r : LatestRecords(records)) {
+    if (!r.value("success", false)) {
+      counts[r.value("method", "")][r.value("failure_cause", std::string("unknown"))]++;
+    }
+  }
+  return counts;
 }
 
 std::string FailureCausesMarkdown(const std::vector<nlohmann::json>& records) {
-  std::map<std::string, bool> last;
-  std::map<std::string, std::string> cause_of;
-  for (const auto& r : records) {
-    const std::string key = fmt::format("{}|{}|{}", r.value("method", ""), r.value("task", ""),
-                                        r.value("seed", uint64_t{0}));
-    last[key] = r.value("success", false);
-    cause_of[key] = r.value("failure_cause", std::string("unknown"));
-  }
-  std::map<std::string, std::map<std::string, int>> counts;  // method -> cause -> cells
-  for (const auto& [key, ok] : last) {
-    if (!ok) counts[key.substr(0, key.find('|'))][cause_of[key]]++;
-  }
+  const auto counts = FailureCauseCounts(records);
   if (counts.empty()) return "No cell failed.\n";
   std::string out = "| method | failure cause | cells |\n|---|---|---|\n";
   for (const auto& [method, causes] : counts) {
     for (const auto& [cause, n] : causes) out += fmt::format("| {} | {} | {} |\n", method, cause, n);
   }
   return out;
+}
+
+std::vector<CellStats> CellStatistics(const std::vector<nlohmann::json>& records) {
+  std::vector<CellStats> out;
+  std::map<std::string, size_t> slot;
+  for (const auto& r : LatestRecords(records)) {
+    const std::string method = r.value("method", ""), task = r.value("task", "");
+    const auto [it, fresh] = slot.emplace(method + "|" + task, out.size());
+    if (fresh) out.push_back({method, task});
+    CellStats& c = out[it->second];
+    c.runs += 1;
+    c.role_calls += Number(r, "role_calls");
+    c.tokens += Number(r, "input_tokens") + Number(r, "output_tokens");
+    c.motion_calls += Number(r, "motion_calls");
+    c.replans += Number(r, "replans");
+    c.sim_s += Number(r, "sim_s");
+    c.wall_s += Number(r, "wall_s");
+    c.motion_s += Number(r, "motion_time_s");
+    c.observe_s += Number(r, "observe_time_s");
+    if (r.contains("roles") && r["roles"].is_object()) {
+      for (const auto& [role, stats] : r["roles"].items()) c.role_s += Number(stats, "latency_s");
+    }
+    c.cost_usd += Number(r, "cost_usd");
+  }
+  for (auto& c : out) {
+    for (double* mean : {&c.role_calls, &c.tokens, &c.motion_calls, &c.replans, &c.sim_s, &c.wall_s,
+                         &c.motion_s, &c.observe_s, &c.role_s}) {
+      *mean /= c.runs;
+    }
+  }
+  return out;
+}
+
+std::string CellStatsMarkdown(const std::vector<CellStats>& stats) {
+  std::string out =
+      "| method | task | runs | role calls | tokens | cost $ | motion calls | replans | sim s | wall s "
+      "| motion s | observing s | role s |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& c : stats) {
+    out += fmt::format("| {} | {} | {} | {:.1f} | {:.0f} | {:.2f} | {:.1f} | {:.1f} | {:.1f} | {:.0f} | {:.0f} | {:.0f} | {:.1f} |\n",
+                       c.method, c.task, c.runs, c.role_calls, c.tokens, c.cost_usd, c.motion_calls,
+                       c.replans, c.sim_s, c.wall_s, c.motion_s, c.observe_s, c.role_s);
+  }
+  return out + "\nMeans per run, except cost (the cell's total). Wall time is the whole cell's; motion, "
+               "observing (rendering what the roles look at) and role s are parts of it.\n";
 }
 
 std::string TableCsv(const BenchTable& t) {

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <vector>
@@ -15,19 +16,7 @@ using nlohmann::json;
 
 namespace {
 
-std::string Escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string Escape(const std::string& text) { return HtmlEscape(text); }
 
 std::string Str(const json& e, const char* key) {
   if (!e.contains(key)) return "";
@@ -40,6 +29,39 @@ std::string Verdict(const json& e) {
                      ok ? "accepted" : "rejected", Escape(Str(e, "reason")));
 }
 
+// The motion's cost curve (primary term solid, weighted total dashed) as an inline SVG, each
+// curve scaled to its own maximum so both show their shape; "" when the result holds none.
+std::string CostCurveSvg(const json& curve) {
+  if (!curve.is_array() || curve.size() < 2) return "";
+  constexpr double kW = 420, kH = 110, kPad = 4;
+  double t_max = 0, p_max = 0, c_max = 0;
+  for (const auto& s : curve) {
+    if (!s.is_array() || s.size() < 3 || !s[0].is_number() || !s[1].is_number() || !s[2].is_number()) {
+      return "";
+    }
+    t_max = std::max(t_max, s[0].get<double>());
+    p_max = std::max(p_max, s[1].get<double>());
+    c_max = std::max(c_max, s[2].get<double>());
+  }
+  auto line = [&](int column, double max) {
+    std::string points;
+    for (const auto& s : curve) {
+      const double x = kPad + (kW - 2 * kPad) * (t_max > 0 ? s[0].get<double>() / t_max : 0);
+      const double y = kH - kPad - (kH - 2 * kPad) * (max > 0 ? s[column].get<double>() / max : 0);
+      points += fmt::format("{:.1f},{:.1f} ", x, y);
+    }
+    return points;
+  };
+  return fmt::format(
+      "<figure class=\"curve\"><svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" "
+      "viewBox=\"0 0 {0} {1}\" role=\"img\"><rect width=\"{0}\" height=\"{1}\" fill=\"#fafafc\" "
+      "stroke=\"#ccc\"/><polyline fill=\"none\" stroke=\"#2a5db0\" stroke-width=\"1.5\" points=\"{2}\"/>"
+      "<polyline fill=\"none\" stroke=\"#b05a2a\" stroke-dasharray=\"4 3\" points=\"{3}\"/></svg>"
+      "<figcaption class=\"small\">cost over {4:.1f} s simulated: primary term (solid, max {5:.3g}), "
+      "weighted total (dashed, max {6:.3g})</figcaption></figure>\n",
+      kW, kH, line(1, p_max), line(2, c_max), t_max, p_max, c_max);
+}
+
 constexpr const char* kStyle = R"(body{font:15px/1.45 sans-serif;max-width:1100px;margin:2em auto;color:#222}
 h1{font-size:1.4em}section{margin-left:calc(var(--depth,0)*2em);border-left:3px solid #ccd;padding:.2em 1em;margin-top:.6em}
 pre{background:#f4f4f8;padding:.6em;overflow-x:auto}.ok{color:#17622a}.bad{color:#a01818}
@@ -47,6 +69,21 @@ table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:.2em .5em;tex
 img{max-width:100%;border:1px solid #ccc}video{max-width:100%}.small{color:#666;font-size:.9em})";
 
 }  // namespace
+
+std::string HtmlEscape(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    switch (c) {
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '&': out += "&amp;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
 
 std::string RunPageHtml(const fs::path& run_dir) {
   std::ifstream in(run_dir / "trace.jsonl");
@@ -104,8 +141,9 @@ std::string RunPageHtml(const fs::path& run_dir) {
                             t.value("start_cost", 0.0), t.value("end_cost", 0.0));
       }
       section(fmt::format(
-          "<p class=\"{}\">motion: {}</p><table><tr><th>term</th><th>cost before</th><th>after</th></tr>{}</table>\n",
-          r.value("success", false) ? "ok" : "bad", Escape(Str(e, "summary")), rows));
+          "<p class=\"{}\">motion: {}</p><table><tr><th>term</th><th>cost before</th><th>after</th></tr>{}</table>\n{}",
+          r.value("success", false) ? "ok" : "bad", Escape(Str(e, "summary")), rows,
+          CostCurveSvg(r.value("cost_curve", json::array()))));
     } else if (kind == "replan") {
       body += fmt::format("<section style=\"--depth:{}\">\n<h3>Replan {} of “{}”</h3>\n</section>\n",
                           depth - 1, Str(e, "stage"), Escape(Str(e, "subtask")));

@@ -10,6 +10,9 @@
 
 namespace replan {
 
+// `text` with <, >, & and " as HTML entities.
+std::string HtmlEscape(const std::string& text);
+
 // The page's HTML for the run folder `run_dir`; throws InputError when it holds no trace.
 std::string RunPageHtml(const std::filesystem::path& run_dir);
 // Writes <run_dir>/report.html and returns its path.
