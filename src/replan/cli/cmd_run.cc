@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <atomic>
+#include <chrono>
 #include <csignal>
 #include <cstdlib>
 #include <ctime>
@@ -43,6 +44,8 @@ struct RunOptions {
   std::string scene;
   std::string knowledge;
   std::string video;
+  bool no_video = false;
+  double video_fps = 10;
   int variants = 6;
   std::string method = "replan";
   std::string llm;
@@ -187,7 +190,14 @@ REPLAN_COMMAND(Run) {
       ->capture_default_str();
   sub->add_option("--seed", o->seed, "task seed")->capture_default_str();
   sub->add_option("--out", o->out, "run folder (default runs/<task>-<method>-s<seed>-<time>)");
-  sub->add_option("--video", o->video, "record the whole run as MP4 (scene camera, 640 x 480)");
+  sub->add_option("--video", o->video,
+                  "where to record the run as MP4 (scene camera, 640 x 480; default: run.mp4 in the "
+                  "run folder)");
+  sub->add_flag("--no-video", o->no_video, "record no video");
+  sub->add_option("--video-fps", o->video_fps,
+                  "frames per simulated second of the video (at most one per control step)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.5, 1000.0));
   sub->add_option("--max-depth", o->max_depth, "recursion depth r")->capture_default_str();
   sub->add_option("--max-replans", o->max_replans, "replans p per failed subtask")
       ->capture_default_str();
@@ -293,18 +303,35 @@ REPLAN_COMMAND(Run) {
                   << std::flush;
       });
     }
+    // The video: a frame every `stride` control steps, so its cost stays a small part of the run.
     std::unique_ptr<replan::Renderer> video_renderer;
     std::unique_ptr<replan::VideoWriter> video;
-    if (!o->video.empty()) {
+    const std::string video_path =
+        o->no_video ? "" : (o->video.empty() ? (std::filesystem::path(run_dir) / "run.mp4").string() : o->video);
+    double video_time_s = 0;
+    if (!video_path.empty()) {
       const std::string camera = task.scene->scene_camera();
-      video_renderer = std::make_unique<replan::Renderer>(executor.world().model(), 640, 480);
-      const double fps = 1.0 / (exec_settings.motion.physics_steps_per_control *
-                                executor.world().model()->opt.timestep);
-      video = std::make_unique<replan::VideoWriter>(o->video, 640, 480, fps);
-      video->AddFrame(video_renderer->RenderRgb(executor.world().data(), camera));
-      executor.SetFrame([&video_renderer, &video, camera](const replan::World& w) {
-        video->AddFrame(video_renderer->RenderRgb(w.data(), camera));
-      });
+      const double control_dt =
+          exec_settings.motion.physics_steps_per_control * executor.world().model()->opt.timestep;
+      const int stride = std::max(1, static_cast<int>(std::lround(1.0 / (o->video_fps * control_dt))));
+      try {
+        video_renderer = std::make_unique<replan::Renderer>(executor.world().model(), 640, 480);
+        video = std::make_unique<replan::VideoWriter>(video_path, 640, 480, 1.0 / (stride * control_dt));
+        video->AddFrame(video_renderer->RenderRgb(executor.world().data(), camera));
+      } catch (const std::exception& e) {
+        if (!o->video.empty()) throw;  // asked for by name: a failure is an error
+        std::cerr << "warning: no video (" << e.what() << "); --no-video silences this\n";
+        video.reset();
+      }
+      if (video) {
+        executor.SetFrame([&video_renderer, &video, &video_time_s, camera, stride, n = 0](
+                              const replan::World& w) mutable {
+          if (++n % stride != 0) return;
+          const auto start = std::chrono::steady_clock::now();
+          video->AddFrame(video_renderer->RenderRgb(w.data(), camera));
+          video_time_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        });
+      }
     }
 
     replan::RunContext run(trace, o->max_model_calls, &g_stop);
@@ -328,7 +355,16 @@ REPLAN_COMMAND(Run) {
     trace.Write({{"event", "task_result"},
                  {"task_success", s.task_success},
                  {"judged_by", judged ? "task predicate" : "the agent's own verdict"}});
-    if (video) video->Close();
+    if (video) {
+      const auto start = std::chrono::steady_clock::now();
+      video->Close();
+      video_time_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      trace.Write({{"event", "video"},
+                   {"file", std::filesystem::path(video_path).filename().string()},
+                   {"frames", video->frames()},
+                   {"render_s", video_time_s},
+                   {"share_of_wall", s.wall_time_s > 0 ? video_time_s / s.wall_time_s : 0.0}});
+    }
     const std::filesystem::path page = replan::WriteRunPage(run_dir);
 
     std::cout << "plan tree:\n  goal: " << task.instruction << "\n" << PlanTree(events);
@@ -352,7 +388,7 @@ REPLAN_COMMAND(Run) {
                 : fmt::format("  tokens in {}, out {}, cost {}\n", s.input_tokens, s.output_tokens,
                               model_options.prices ? fmt::format("${:.4f}", s.cost_usd)
                                                    : std::string("unknown (no --prices)")),
-        s.wall_time_s, run_dir, page.string(), video ? "  video: " + o->video + "\n" : "");
+        s.wall_time_s, run_dir, page.string(), video ? "  video: " + video_path + "\n" : "");
     if (s.stop_reason == "interrupted") return 130;
     return s.task_success ? 0 : 1;
   };

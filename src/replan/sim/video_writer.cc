@@ -97,7 +97,8 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
                                    "error",    "-y",           "-f",           "rawvideo",
                                    "-pix_fmt", "rgb24",        "-s",           size_text.str(),
                                    "-r",       fps_text.str(), "-i",           "-",
-                                   "-c:v",     "libx264",      "-pix_fmt",     "yuv420p",
+                                   "-c:v",     "libx264",      "-preset",      "veryfast",
+                                   "-pix_fmt", "yuv420p",
                                    path};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
