@@ -90,6 +90,11 @@ endforeach()
 add_test(NAME slurm_array COMMAND ${CMAKE_SOURCE_DIR}/scripts/slurm-test.sh $<TARGET_FILE:replan>)
 set_tests_properties(slurm_array PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
 
+# The report pages in headless Chromium (a one-cell bench, about a minute); skipped (exit 77)
+# without Chromium and chromedriver.
+add_test(NAME pages_in_chromium COMMAND ${CMAKE_SOURCE_DIR}/scripts/pages-test.sh $<TARGET_FILE:replan>)
+set_tests_properties(pages_in_chromium PROPERTIES LABELS pages SKIP_RETURN_CODE 77 TIMEOUT 900)
+
 # Benchmarks: one program per file under benchmarks/.
 find_package(benchmark REQUIRED)
 file(GLOB REPLAN_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/benchmarks/*.cc)

@@ -7,6 +7,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev libyaml-cpp-dev
   libcurl4-openssl-dev libcpp-httplib-dev libstb-dev
   libgtest-dev libgmock-dev libbenchmark-dev ffmpeg gnuplot-nox
+  python3 chromium chromium-driver
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -74,7 +74,7 @@ td.rate{min-width:6em}.big{font-size:1.15em;font-weight:600}.small{color:#666;fo
 tr.published td{color:#666;font-size:.9em;background:#f6f6f9}
 a.seed{display:inline-block;min-width:1.3em;text-align:center;margin:1px;border-radius:3px;text-decoration:none;font-size:.8em}
 a.ok{background:#d5efd9;color:#17622a}a.bad{background:#f6d6d6;color:#a01818}
-img{max-width:100%;border:1px solid #ddd}pre{background:#f4f4f8;padding:.6em;overflow-x:auto})";
+img{max-width:min(100%,960px);border:1px solid #ddd}pre{background:#f4f4f8;padding:.6em;overflow-x:auto})";
 
 }  // namespace
 

@@ -66,7 +66,8 @@ constexpr const char* kStyle = R"(body{font:15px/1.45 sans-serif;max-width:1100p
 h1{font-size:1.4em}section{margin-left:calc(var(--depth,0)*2em);border-left:3px solid #ccd;padding:.2em 1em;margin-top:.6em}
 pre{background:#f4f4f8;padding:.6em;overflow-x:auto}.ok{color:#17622a}.bad{color:#a01818}
 table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:.2em .5em;text-align:left}
-img{max-width:100%;border:1px solid #ccc}video{max-width:100%}.small{color:#666;font-size:.9em})";
+img{max-width:min(100%,640px);border:1px solid #ccc}video{max-width:min(100%,640px)}
+figure{margin:.4em 0}.small{color:#666;font-size:.9em})";
 
 }  // namespace
 
