@@ -17,7 +17,7 @@
 #include "replan/control/motion_json.h"
 #include "replan/sim/renderer.h"
 #include "replan/sim/scene.h"
-#include "replan/sim/video_writer.h"
+#include "replan/sim/video_recorder.h"
 #include "replan/sim/world.h"
 
 namespace {
@@ -113,18 +113,13 @@ REPLAN_COMMAND(Motion) {
       };
     }
     // Video: one frame per control step (15 ms of simulated time by default).
-    std::unique_ptr<replan::Renderer> renderer;
-    std::unique_ptr<replan::VideoWriter> video;
+    std::unique_ptr<replan::VideoRecorder> video;
     replan::FrameFn frame;
     if (!opts->video.empty()) {
       const std::string camera = opts->camera.empty() ? scene->scene_camera() : opts->camera;
-      renderer = std::make_unique<replan::Renderer>(world.model(), 640, 480);
-      const double fps = 1.0 / (settings.physics_steps_per_control * world.model()->opt.timestep);
-      video = std::make_unique<replan::VideoWriter>(opts->video, 640, 480, fps);
-      video->AddFrame(renderer->RenderRgb(world.data(), camera));
-      frame = [&renderer, &video, camera](const replan::World& w) {
-        video->AddFrame(renderer->RenderRgb(w.data(), camera));
-      };
+      video = std::make_unique<replan::VideoRecorder>(
+          world, opts->video, camera, settings.physics_steps_per_control * world.model()->opt.timestep, 0);
+      frame = [&video](const replan::World& w) { video->OnControlStep(w); };
     }
     std::ofstream trace;
     if (!opts->trace.empty()) {
@@ -158,9 +153,8 @@ REPLAN_COMMAND(Motion) {
     }
     if (opts->json) std::cout << (results.size() == 1 ? results[0] : results).dump(2) << "\n";
     if (instance) {
-      if (!renderer && task->success.needs_renderer()) {
-        renderer = std::make_unique<replan::Renderer>(world.model(), 640, 480);
-      }
+      std::unique_ptr<replan::Renderer> renderer;
+      if (task->success.needs_renderer()) renderer = std::make_unique<replan::Renderer>(world.model(), 640, 480);
       const bool done = instance->Succeeded(renderer.get());
       std::cout << "task " << task->id << " success predicate: " << (done ? "true" : "false") << "\n";
     }

@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <atomic>
-#include <chrono>
 #include <csignal>
 #include <cstdlib>
 #include <ctime>
@@ -26,7 +25,7 @@
 #include "replan/llm/factory.h"
 #include "replan/reasoner/knowledge.h"
 #include "replan/sim/renderer.h"
-#include "replan/sim/video_writer.h"
+#include "replan/sim/video_recorder.h"
 
 namespace {
 
@@ -303,35 +302,21 @@ REPLAN_COMMAND(Run) {
                   << std::flush;
       });
     }
-    // The video: a frame every `stride` control steps, so its cost stays a small part of the run.
-    std::unique_ptr<replan::Renderer> video_renderer;
-    std::unique_ptr<replan::VideoWriter> video;
+    // The video: a few frames per simulated second, so its cost stays a small part of the run.
+    std::unique_ptr<replan::VideoRecorder> video;
     const std::string video_path =
         o->no_video ? "" : (o->video.empty() ? (std::filesystem::path(run_dir) / "run.mp4").string() : o->video);
-    double video_time_s = 0;
     if (!video_path.empty()) {
-      const std::string camera = task.scene->scene_camera();
       const double control_dt =
           exec_settings.motion.physics_steps_per_control * executor.world().model()->opt.timestep;
-      const int stride = std::max(1, static_cast<int>(std::lround(1.0 / (o->video_fps * control_dt))));
       try {
-        video_renderer = std::make_unique<replan::Renderer>(executor.world().model(), 640, 480);
-        video = std::make_unique<replan::VideoWriter>(video_path, 640, 480, 1.0 / (stride * control_dt));
-        video->AddFrame(video_renderer->RenderRgb(executor.world().data(), camera));
+        video = std::make_unique<replan::VideoRecorder>(executor.world(), video_path,
+                                                        task.scene->scene_camera(), control_dt, o->video_fps);
       } catch (const std::exception& e) {
         if (!o->video.empty()) throw;  // asked for by name: a failure is an error
         std::cerr << "warning: no video (" << e.what() << "); --no-video silences this\n";
-        video.reset();
       }
-      if (video) {
-        executor.SetFrame([&video_renderer, &video, &video_time_s, camera, stride, n = 0](
-                              const replan::World& w) mutable {
-          if (++n % stride != 0) return;
-          const auto start = std::chrono::steady_clock::now();
-          video->AddFrame(video_renderer->RenderRgb(w.data(), camera));
-          video_time_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        });
-      }
+      if (video) executor.SetFrame([&video](const replan::World& w) { video->OnControlStep(w); });
     }
 
     replan::RunContext run(trace, o->max_model_calls, &g_stop);
@@ -356,14 +341,13 @@ REPLAN_COMMAND(Run) {
                  {"task_success", s.task_success},
                  {"judged_by", judged ? "task predicate" : "the agent's own verdict"}});
     if (video) {
-      const auto start = std::chrono::steady_clock::now();
       video->Close();
-      video_time_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       trace.Write({{"event", "video"},
                    {"file", std::filesystem::path(video_path).filename().string()},
                    {"frames", video->frames()},
-                   {"render_s", video_time_s},
-                   {"share_of_wall", s.wall_time_s > 0 ? video_time_s / s.wall_time_s : 0.0}});
+                   {"fps", video->fps()},
+                   {"render_s", video->render_s()},
+                   {"share_of_wall", s.wall_time_s > 0 ? video->render_s() / s.wall_time_s : 0.0}});
     }
     const std::filesystem::path page = replan::WriteRunPage(run_dir);
 
