@@ -38,6 +38,15 @@ function(replan_layer name)
 endfunction()
 
 replan_layer(common nlohmann_json::nlohmann_json spdlog::spdlog fmt::fmt yaml-cpp Threads::Threads)
+# The source commit, found again at every build and compiled in (BuildCommit()).
+set(REPLAN_BUILD_INFO ${CMAKE_BINARY_DIR}/generated/build_info.cc)
+add_custom_target(replan_build_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${REPLAN_BUILD_INFO}
+          -P ${CMAKE_SOURCE_DIR}/cmake/build_info.cmake
+  BYPRODUCTS ${REPLAN_BUILD_INFO}
+  COMMENT "Recording the source commit")
+target_sources(replan_common PRIVATE ${REPLAN_BUILD_INFO})
+add_dependencies(replan_common replan_build_info)
 replan_layer(sim replan_common mujoco::mujoco OpenGL::EGL OpenGL::OpenGL PkgConfig::STB)
 replan_layer(control replan_sim)
 replan_layer(llm replan_common CURL::libcurl PkgConfig::HTTPLIB)

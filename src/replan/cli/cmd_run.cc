@@ -17,6 +17,7 @@
 #include "replan/agent/world_executor.h"
 #include "replan/bench/task.h"
 #include "replan/cli/commands.h"
+#include "replan/common/build_info.h"
 #include "replan/common/error.h"
 #include "replan/harness/roles_factory.h"
 #include "replan/harness/run_page.h"
@@ -262,6 +263,7 @@ REPLAN_COMMAND(Run) {
       if (!line.empty()) std::cerr << "\r" << line << "\n";
     });
     nlohmann::json config = {{"event", "config"},
+                             {"commit", replan::BuildCommit()},
                              {"task", task.id},
                              {"task_file", task.file},
                              {"scene", task.scene->name()},

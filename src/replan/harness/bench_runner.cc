@@ -17,6 +17,7 @@
 #include <set>
 #include <thread>
 
+#include "replan/common/build_info.h"
 #include "replan/common/error.h"
 
 namespace replan {
@@ -28,19 +29,6 @@ namespace {
 
 std::string Key(const std::string& task, const std::string& method, uint64_t seed) {
   return fmt::format("{}|{}|{}", task, method, seed);
-}
-
-// The source tree's commit, or "unknown" outside a git checkout.
-std::string SourceCommit() {
-  std::string out;
-  const std::string cmd = fmt::format("git -C '{}' rev-parse HEAD 2>/dev/null", REPLAN_SOURCE_DIR);
-  if (FILE* p = popen(cmd.c_str(), "r")) {
-    char buf[128];
-    while (fgets(buf, sizeof(buf), p)) out += buf;
-    pclose(p);
-  }
-  while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
-  return out.empty() ? "unknown" : out;
 }
 
 struct Child {
@@ -100,7 +88,7 @@ json BenchConfig(const BenchSettings& s) {
   return {{"tasks", s.tasks},       {"methods", s.methods},   {"seeds", s.seeds},
           {"first_seed", s.first_seed}, {"llm", s.llm},       {"threads", s.threads},
           {"run_args", s.run_args}, {"cell_timeout_s", s.cell_timeout_s},
-          {"commit", SourceCommit()}};
+          {"commit", BuildCommit()}};
 }
 
 fs::path RecordsFile(const BenchSettings& s) {
