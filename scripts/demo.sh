@@ -8,5 +8,5 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
-mkdir -p runs/demo
-./build/replan run --task "${TASK:-t3}" --out runs/demo --video runs/demo/run.mp4 "$@"
+rm -rf runs/demo
+./build/replan run --task "${TASK:-t3}" --out runs/demo "$@"

@@ -45,7 +45,7 @@ struct RunOptions {
   std::string knowledge;
   std::string video;
   bool no_video = false;
-  double video_fps = 10;
+  double video_fps = 5;
   int variants = 6;
   std::string method = "replan";
   std::string llm;
