@@ -1,9 +1,12 @@
 #!/usr/bin/env python3
 """Summarises agent run folders (trace.jsonl of `replan run`) as a Markdown table.
 
-usage: scripts/agent_table.py [--jsonl] RUN_DIR... > table.md
+usage: scripts/agent_table.py [--jsonl] [--rows FILE.jsonl]... RUN_DIR... > table.md
 
-With --jsonl: one JSON line per finished run instead of the tables.
+With --jsonl: one JSON line per finished run instead of the tables. --rows adds the runs of an
+earlier --jsonl output (e.g. runs whose folders are gone); a run folder of the same name replaces
+such a row. The commit of each run comes from its trace, else from "<run dir>.txt" beside it,
+else from the config.json of the bench results folder holding it.
 
 One row per run: task, seed, method, success by the task's predicate, the agent's verdict,
 role calls (planner/perceiver/translator/verifier), motion calls, replans, whether a diagnosis
@@ -11,6 +14,7 @@ was made, simulated and wall time; then per (task, method) the success count. Re
 traces, so a finished run can be re-reported without re-running it.
 """
 import json
+import os
 import sys
 from collections import defaultdict
 
@@ -23,6 +27,8 @@ def summarise(run_dir):
             kind = e.get("event")
             if kind == "config":
                 row.update(task=e.get("task"), seed=e.get("seed"), method=e.get("method"))
+                if e.get("commit"):
+                    row["commit"] = e["commit"][:7]
             elif kind == "motion":
                 row["sim_s"] += e.get("result", {}).get("sim_time_s", 0.0)
             elif kind == "consensus":
@@ -38,24 +44,39 @@ def summarise(run_dir):
     try:
         with open(f"{run_dir.rstrip('/')}.txt") as f:
             words = f.read().split()
-        if "commit" in words:
+        if "commit" in words and "commit" not in row:
             row["commit"] = words[words.index("commit") + 1]
     except OSError:
         pass
+    # A bench cell: <results>/runs/<cell>, with the bench's configuration in <results>/config.json.
+    if "commit" not in row:
+        try:
+            with open(os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(run_dir))), "config.json")) as f:
+                row["commit"] = json.load(f).get("commit", "")[:7]
+        except (OSError, ValueError):
+            pass
     return row
 
 
 def main(dirs):
-    as_jsonl = bool(dirs) and dirs[0] == "--jsonl"
-    if as_jsonl:
-        dirs = dirs[1:]
-    rows = []
+    as_jsonl = "--jsonl" in dirs
+    dirs = [d for d in dirs if d != "--jsonl"]
+    rows = {}
+    while "--rows" in dirs:
+        i = dirs.index("--rows")
+        with open(dirs[i + 1]) as f:
+            for line in f:
+                r = json.loads(line)
+                r["done"] = True
+                rows[r["dir"]] = r
+        del dirs[i:i + 2]
     for d in dirs:
         try:
-            rows.append(summarise(d))
+            r = summarise(d)
+            rows[d.rstrip("/").split("/")[-1]] = r
         except (OSError, json.JSONDecodeError) as err:
             print(f"skipping {d}: {err}", file=sys.stderr)
-    rows = [r for r in rows if r["done"]]
+    rows = [r for r in rows.values() if r["done"]]
     rows.sort(key=lambda r: (r["task"], r["method"], r["seed"]))
     if as_jsonl:
         for r in rows:
