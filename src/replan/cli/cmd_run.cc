@@ -239,6 +239,7 @@ REPLAN_COMMAND(Run) {
       model_options.cache_mode = replan::ParseCacheMode(o->cache);
       model_options.cache_dir = o->cache_dir;
       model_options.ledger = std::make_shared<replan::UsageLedger>();
+      model_options.stop = &g_stop;  // a Ctrl-C also ends a wait for the file relay
       if (!o->prices_file.empty()) {
         model_options.prices =
             std::make_shared<replan::PriceTable>(replan::PriceTable::Load(o->prices_file));

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "replan/llm/anthropic_model.h"
+#include "replan/llm/file_relay.h"
 #include "replan/llm/model_spec.h"
 #include "replan/llm/openai_model.h"
 
@@ -24,26 +25,53 @@ double NumberOption(const ModelSpec& spec, const std::string& name, double fallb
 
 }  // namespace
 
+namespace {
+
+// "files:DIR[?timeout_s=N]": the file relay, waiting `timeout_s` (default an hour) per answer.
+std::unique_ptr<ChatModel> MakeFileRelay(const std::string& spec_text, const ChatModelOptions& options) {
+  std::string dir = spec_text.substr(std::string("files:").size());
+  double timeout_s = 3600;
+  if (const size_t q = dir.find('?'); q != std::string::npos) {
+    const std::string option = dir.substr(q + 1);
+    dir = dir.substr(0, q);
+    const std::string key = "timeout_s=";
+    char* end = nullptr;
+    const double value = option.rfind(key, 0) == 0 ? std::strtod(option.c_str() + key.size(), &end) : -1;
+    if (option.rfind(key, 0) != 0 || end == option.c_str() + key.size() || *end != '\0' || !(value > 0)) {
+      throw ChatError(ChatErrorKind::kConfig,
+                      fmt::format("files: the only option is timeout_s=SECONDS (a positive number), got '{}'", option));
+    }
+    timeout_s = value;
+  }
+  if (dir.empty()) throw ChatError(ChatErrorKind::kConfig, "files: give the relay folder, e.g. files:relay/");
+  return std::make_unique<FileRelayChatModel>(dir, timeout_s, options.stop);
+}
+
+}  // namespace
+
 std::unique_ptr<ChatModel> MakeChatModel(const std::string& spec_text,
                                          const ChatModelOptions& options) {
-  BackendConfig config;
-  config.spec = ParseModelSpec(spec_text);
-  if (options.cache_mode != CacheMode::kReplay) {
-    config.api_key = ResolveApiKey(config.spec, &config.key_env);
-  }
-  config.connect_timeout_s =
-      NumberOption(config.spec, "connect_timeout_s", options.connect_timeout_s);
-  config.timeout_s = NumberOption(config.spec, "timeout_s", options.timeout_s);
-  config.retry = options.retry;
-  config.retry.max_retries =
-      static_cast<int>(NumberOption(config.spec, "retries", options.retry.max_retries));
-  config.observer = options.observer;
-
   std::unique_ptr<ChatModel> model;
-  if (config.spec.protocol == Protocol::kAnthropic) {
-    model = std::make_unique<AnthropicChatModel>(std::move(config));
+  if (spec_text.rfind("files:", 0) == 0) {
+    model = MakeFileRelay(spec_text, options);
   } else {
-    model = std::make_unique<OpenAiChatModel>(std::move(config));
+    BackendConfig config;
+    config.spec = ParseModelSpec(spec_text);
+    if (options.cache_mode != CacheMode::kReplay) {
+      config.api_key = ResolveApiKey(config.spec, &config.key_env);
+    }
+    config.connect_timeout_s =
+        NumberOption(config.spec, "connect_timeout_s", options.connect_timeout_s);
+    config.timeout_s = NumberOption(config.spec, "timeout_s", options.timeout_s);
+    config.retry = options.retry;
+    config.retry.max_retries =
+        static_cast<int>(NumberOption(config.spec, "retries", options.retry.max_retries));
+    config.observer = options.observer;
+    if (config.spec.protocol == Protocol::kAnthropic) {
+      model = std::make_unique<AnthropicChatModel>(std::move(config));
+    } else {
+      model = std::make_unique<OpenAiChatModel>(std::move(config));
+    }
   }
   if (options.cache_mode != CacheMode::kOff) {
     model =

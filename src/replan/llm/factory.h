@@ -1,6 +1,7 @@
 // Builds a ChatModel from a model spec: backend, cache and accounting layers.
 #pragma once
 
+#include <atomic>
 #include <memory>
 #include <string>
 
@@ -22,9 +23,11 @@ struct ChatModelOptions {
   std::string cache_dir = "llm-cache";       // Where cache files live.
   std::shared_ptr<const PriceTable> prices;  // Optional: fills usage.cost_usd.
   std::shared_ptr<UsageLedger> ledger;       // Optional: run totals.
+  const std::atomic<bool>* stop = nullptr;   // Optional: set, the file relay stops waiting.
 };
 
-// A model for `spec` (see model_spec.h for the syntax). Reads the key from the environment;
+// A model for `spec` (see model_spec.h for the syntax), or "files:DIR[?timeout_s=N]" for the
+// file relay (file_relay.h). Reads the key from the environment;
 // in replay mode no key is needed. Throws ChatError(kConfig) on a bad spec or missing key.
 std::unique_ptr<ChatModel> MakeChatModel(const std::string& spec,
                                          const ChatModelOptions& options = {});

@@ -1,0 +1,43 @@
+// A model played through files: each request is written to a folder, and the answer is read
+// back from a file someone (a person, a script, another program) writes there. With it the
+// language-model roles run where no model endpoint exists, and their prompts can be read and
+// answered by hand.
+//
+// Request N (numbered from 1 past the highest already in the folder):
+//   req-N.json   everything the request carries: system prompt, messages (text parts, and image
+//                parts as file names), the JSON schema asked for, sampling settings, and the
+//                answer file's name
+//   req-N.md     the same to read: the prompt text with each image's file name in place
+//   req-N-img-K.png  the request's images
+// The answer: ans-N.txt, the model's text (for a schema: the JSON, bare or in prose). Write it
+// to another name and rename it, or write it at once: a file is taken when its size has not
+// changed for half a second.
+#pragma once
+
+#include <atomic>
+#include <filesystem>
+#include <string>
+
+#include "replan/llm/chat_model.h"
+
+namespace replan {
+
+class FileRelayChatModel : public ChatModel {
+ public:
+  // `timeout_s`: how long to wait for an answer (and at most the request's own deadline).
+  // `stop` (may be null): set, the wait ends with a ChatError of kind kDeadline.
+  FileRelayChatModel(std::filesystem::path dir, double timeout_s, const std::atomic<bool>* stop = nullptr);
+
+  ChatResponse Complete(const ChatRequest& request) override;
+  std::string Name() const override { return "files:" + dir_.string(); }
+
+  const std::filesystem::path& dir() const { return dir_; }
+
+ private:
+  std::filesystem::path dir_;
+  double timeout_s_;
+  const std::atomic<bool>* stop_;
+  std::atomic<int> next_;
+};
+
+}  // namespace replan
