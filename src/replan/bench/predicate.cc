@@ -52,11 +52,17 @@ class Evaluator {
       case Node::Kind::kFalse:
         return false;
       case Node::Kind::kAnd:
-        return Eval(*n.left) && Eval(*n.right);
+        for (const auto& operand : n.operands) {
+          if (!Eval(*operand)) return false;
+        }
+        return true;
       case Node::Kind::kOr:
-        return Eval(*n.left) || Eval(*n.right);
+        for (const auto& operand : n.operands) {
+          if (Eval(*operand)) return true;
+        }
+        return false;
       case Node::Kind::kNot:
-        return !Eval(*n.left);
+        return !Eval(*n.operands[0]);
       case Node::Kind::kCompare:
         return Compare(Quantity(n), n.op, n.value);
       case Node::Kind::kOn:
@@ -143,9 +149,14 @@ class Evaluator {
   std::unique_ptr<SegmentationImage> segmentation_;  // rendered once per evaluation
 };
 
+// Recursion is bounded: the parser limits nesting to kMaxPredicateDepth.
 bool UsesKind(const Node* n, bool (*test)(const Node&)) {
   if (!n) return false;
-  return test(*n) || UsesKind(n->left.get(), test) || UsesKind(n->right.get(), test);
+  if (test(*n)) return true;
+  for (const auto& operand : n->operands) {
+    if (UsesKind(operand.get(), test)) return true;
+  }
+  return false;
 }
 
 }  // namespace

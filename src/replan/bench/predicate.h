@@ -55,6 +55,11 @@ struct PredicateSettings {
   int visible_min_pixels = 50;  // visible(a): segmentation pixels at the renderer's size
 };
 
+// How deeply a predicate may nest: each '(' and each 'not' opens a level (a chain
+// `p and q and r ...` of any length is one level). Deeper text is a PredicateError, so parsing
+// and evaluation never recurse without bound.
+inline constexpr int kMaxPredicateDepth = 100;
+
 class Predicate {
  public:
   // The predicate `true`.

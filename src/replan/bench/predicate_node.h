@@ -3,6 +3,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "replan/bench/predicate.h"
 
@@ -14,7 +15,8 @@ struct Predicate::Node {
   enum class Op { kLess, kLessEqual, kGreater, kGreaterEqual };
 
   Kind kind = Kind::kTrue;
-  std::shared_ptr<const Node> left, right;  // operands of and/or (left only for not)
+  // Operands: two or more for and/or (a chain `p and q and r` is one node), one for not.
+  std::vector<std::shared_ptr<const Node>> operands;
 
   // kCompare: quantity op value.
   Quantity quantity = Quantity::kJoint;

@@ -114,37 +114,51 @@ class Parser {
     Next();
   }
 
-  static std::shared_ptr<Node> Binary(Node::Kind kind, std::shared_ptr<const Node> a,
-                                      std::shared_ptr<const Node> b) {
+  // `kind` over `operands`; a single operand of and/or is returned as it is.
+  static std::shared_ptr<const Node> Combine(Node::Kind kind,
+                                             std::vector<std::shared_ptr<const Node>> operands) {
+    if (kind != Node::Kind::kNot && operands.size() == 1) return operands[0];
     auto node = std::make_shared<Node>();
     node->kind = kind;
-    node->left = std::move(a);
-    node->right = std::move(b);
+    node->operands = std::move(operands);
     return node;
   }
 
+  // Opens one nesting level at `at` ('(' or 'not'); the guard closes it.
+  struct Level {
+    explicit Level(Parser& p, const Token& at) : parser(p) {
+      if (++parser.depth_ > kMaxPredicateDepth) {
+        parser.Fail(at, fmt::format("the predicate nests deeper than {} levels of '(' and 'not'",
+                                    kMaxPredicateDepth));
+      }
+    }
+    ~Level() { --parser.depth_; }
+    Parser& parser;
+  };
+
   std::shared_ptr<const Node> ParseOr() {
-    auto node = ParseAnd();
+    std::vector<std::shared_ptr<const Node>> operands{ParseAnd()};
     while (PeekWord("or")) {
       Next();
-      node = Binary(Node::Kind::kOr, node, ParseAnd());
+      operands.push_back(ParseAnd());
     }
-    return node;
+    return Combine(Node::Kind::kOr, std::move(operands));
   }
 
   std::shared_ptr<const Node> ParseAnd() {
-    auto node = ParseUnary();
+    std::vector<std::shared_ptr<const Node>> operands{ParseUnary()};
     while (PeekWord("and")) {
       Next();
-      node = Binary(Node::Kind::kAnd, node, ParseUnary());
+      operands.push_back(ParseUnary());
     }
-    return node;
+    return Combine(Node::Kind::kAnd, std::move(operands));
   }
 
   std::shared_ptr<const Node> ParseUnary() {
     if (PeekWord("not")) {
+      Level level(*this, Peek());
       Next();
-      return Binary(Node::Kind::kNot, ParseUnary(), nullptr);
+      return Combine(Node::Kind::kNot, {ParseUnary()});
     }
     return ParseAtom();
   }
@@ -152,6 +166,7 @@ class Parser {
   std::shared_ptr<const Node> ParseAtom() {
     const Token& t = Peek();
     if (t.kind == Token::Kind::kLParen) {
+      Level level(*this, t);
       Next();
       auto node = ParseOr();
       Expect(Token::Kind::kRParen, "')'");
@@ -329,6 +344,7 @@ class Parser {
 
   std::vector<Token> tokens_;
   size_t pos_ = 0;
+  int depth_ = 0;  // open '(' and 'not' levels
   const Scene& scene_;
   PredicateSettings settings_;
 };

@@ -207,9 +207,16 @@ class TaskLoader {
       }
       return p;
     } catch (const PredicateError& e) {
+      // The text around the column (at most kExcerpt characters), with a caret under it.
+      constexpr size_t kExcerpt = 100;
+      const size_t column = static_cast<size_t>(std::max(1, e.column())) - 1;
+      const size_t begin = column > kExcerpt / 2 ? column - kExcerpt / 2 : 0;
+      const std::string head = begin > 0 ? "..." : "";
+      std::string excerpt = text.substr(begin, kExcerpt);
+      if (begin + kExcerpt < text.size()) excerpt += "...";
       Fail(at, field,
-           fmt::format("column {}: {}\n    {}\n    {}^", e.column(), e.message(), text,
-                       std::string(static_cast<size_t>(e.column() - 1), ' ')));
+           fmt::format("column {}: {}\n    {}{}\n    {}^", e.column(), e.message(), head,
+                       excerpt, std::string(head.size() + column - begin, ' ')));
     }
   }
 
