@@ -86,6 +86,22 @@ std::pair<double, double> WilsonInterval(int k, int n) {
   return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
 }
 
+std::optional<PublishedRow> PublishedRowOf(const PublishedFigures& published, const std::string& method,
+                                           const std::vector<std::string>& tasks) {
+  const auto it = published.find(method);
+  if (it == published.end()) return std::nullopt;
+  PublishedRow row;
+  double sum = 0;
+  int count = 0;
+  for (const auto& task : tasks) {
+    const auto v = it->second.find(task);
+    row.values.push_back(v == it->second.end() ? std::nullopt : std::optional<double>(v->second));
+    if (v != it->second.end()) sum += v->second, ++count;
+  }
+  if (count) row.mean = sum / count;
+  return row;
+}
+
 BenchTable Tabulate(const std::vector<nlohmann::json>& records) {
   BenchTable t;
   auto index = [](std::vector<std::string>& list, const std::string& name) {
@@ -130,23 +146,12 @@ std::string TableMarkdown(const BenchTable& t, const PublishedFigures& published
       ++counted;
     }
     out += counted ? fmt::format(" {:.1f} |\n", sum / counted) : " – |\n";
-    const auto row = published.find(t.methods[m]);
-    if (row == published.end()) continue;
+    const auto row = PublishedRowOf(published, t.methods[m], t.tasks);
+    if (!row) continue;
     any_published = true;
     out += "| ↳ published |";
-    double psum = 0;
-    int pcount = 0;
-    for (const auto& task : t.tasks) {
-      const auto v = row->second.find(task);
-      if (v == row->second.end()) {
-        out += " – |";
-        continue;
-      }
-      out += fmt::format(" {:.0f} |", v->second);
-      psum += v->second;
-      ++pcount;
-    }
-    out += pcount ? fmt::format(" {:.1f} |\n", psum / pcount) : " – |\n";
+    for (const auto& v : row->values) out += v ? fmt::format(" {:.0f} |", *v) : std::string(" – |");
+    out += row->mean ? fmt::format(" {:.1f} |\n", *row->mean) : std::string(" – |\n");
   }
   out += "\nEach cell: success % (successes/runs, Wilson 95 % interval); avg: mean over the tasks run.\n";
   if (any_published) out += "↳ published: the published success % of the same method and task (avg over those given).\n";

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,15 @@ PublishedFigures LoadPublishedFigures(const std::filesystem::path& csv);
 // The benchmark's published figures: the first `published.csv` in the task folders
 // ($REPLAN_TASKS, then the source tree's tasks/rc), or none.
 PublishedFigures DefaultPublishedFigures();
+
+// The published figures of `method` for `tasks` in order (none where not published) and their
+// mean over those published; nullopt when the method has none.
+struct PublishedRow {
+  std::vector<std::optional<double>> values;
+  std::optional<double> mean;
+};
+std::optional<PublishedRow> PublishedRowOf(const PublishedFigures& published, const std::string& method,
+                                           const std::vector<std::string>& tasks);
 
 struct BenchTable {
   std::vector<std::string> tasks, methods;  // in the order the records first name them

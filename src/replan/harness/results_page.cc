@@ -257,22 +257,11 @@ ResultsPageOutput WriteResultsPage(const fs::path& results, const std::vector<js
                           100.0 * ok / n, ok, n, 100 * lo, 100 * hi, seeds);
     }
     html += counted ? fmt::format("<td class=\"big\">{:.1f} %</td></tr>\n", sum / counted) : "<td>–</td></tr>\n";
-    const auto row = published.find(method);
-    if (row == published.end()) continue;
+    const auto row = PublishedRowOf(published, method, table.tasks);
+    if (!row) continue;
     html += "<tr class=\"published\"><td>↳ published</td>";
-    double psum = 0;
-    int pcount = 0;
-    for (const auto& t : table.tasks) {
-      const auto v = row->second.find(t);
-      if (v == row->second.end()) {
-        html += "<td>–</td>";
-        continue;
-      }
-      html += fmt::format("<td>{:.0f} %</td>", v->second);
-      psum += v->second;
-      ++pcount;
-    }
-    html += pcount ? fmt::format("<td>{:.1f} %</td></tr>\n", psum / pcount) : "<td>–</td></tr>\n";
+    for (const auto& v : row->values) html += v ? fmt::format("<td>{:.0f} %</td>", *v) : std::string("<td>–</td>");
+    html += row->mean ? fmt::format("<td>{:.1f} %</td></tr>\n", *row->mean) : std::string("<td>–</td></tr>\n");
   }
   html += "</table>\n<p class=\"small\">Each cell: success by the task's predicate, successes/runs and the "
           "Wilson 95 % interval; each small square is one seed's run page (green: success). avg: mean "
