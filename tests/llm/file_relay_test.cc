@@ -153,5 +153,23 @@ TEST(FileRelay, BadSpecsSayWhatIsAccepted) {
   }
 }
 
+TEST(TerminalModel, PrintsTheRequestAndReadsTheAnswerUpToADotLine) {
+  const fs::path dir = FreshDir("terminal");
+  std::istringstream in("{\"answer\":\n \"a drawer\"}\n.\nthe next answer\n");
+  std::ostringstream out;
+  TerminalChatModel model(dir, in, out);
+  ChatRequest request;
+  request.messages = {ChatMessage::UserWithImage("What is open?", "PNGDATA")};
+  request.json_schema = JsonSchema{"answer", {{"type", "object"}, {"required", {"answer"}}}};
+  const ChatResponse first = model.Complete(request);
+  ASSERT_TRUE(first.json.has_value()) << first.json_error;
+  EXPECT_EQ((*first.json)["answer"], "a drawer");
+  EXPECT_NE(out.str().find("What is open?"), std::string::npos);
+  EXPECT_NE(out.str().find((dir / "req-1-img-1.png").string()), std::string::npos) << out.str();
+  EXPECT_EQ(Read(dir / "req-1-img-1.png"), "PNGDATA");
+  EXPECT_EQ(model.Complete({.messages = {ChatMessage::User("next?")}}).text, "the next answer\n");
+  EXPECT_THROW(model.Complete({.messages = {ChatMessage::User("and?")}}), ChatError) << "the input has ended";
+}
+
 }  // namespace
 }  // namespace replan

@@ -1,6 +1,10 @@
 #include "replan/llm/factory.h"
 
 #include <fmt/format.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <iostream>
 
 #include "replan/llm/anthropic_model.h"
 #include "replan/llm/file_relay.h"
@@ -54,6 +58,9 @@ std::unique_ptr<ChatModel> MakeChatModel(const std::string& spec_text,
   std::unique_ptr<ChatModel> model;
   if (spec_text.rfind("files:", 0) == 0) {
     model = MakeFileRelay(spec_text, options);
+  } else if (spec_text == "human") {
+    const auto images = std::filesystem::temp_directory_path() / fmt::format("replan-human-{}", getpid());
+    model = std::make_unique<TerminalChatModel>(images, std::cin, std::cerr);
   } else {
     BackendConfig config;
     config.spec = ParseModelSpec(spec_text);

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <iostream>
 #include <regex>
 #include <sstream>
 #include <thread>
@@ -46,6 +47,54 @@ int NextNumber(const fs::path& dir) {
 
 }  // namespace
 
+std::string WriteReadableRequest(const ChatRequest& request, const fs::path& dir, const std::string& stem,
+                                 json* messages_out, bool full_image_paths) {
+  json messages = json::array();
+  std::string readable = fmt::format("# Request {}{}\n\n", stem, request.tag.empty() ? "" : " (" + request.tag + ")");
+  if (!request.system.empty()) readable += "## System\n\n" + request.system + "\n\n";
+  int images = 0;
+  for (const auto& m : request.messages) {
+    const std::string role = m.role == ChatMessage::Role::kUser ? "user" : "assistant";
+    json content = json::array();
+    readable += "## " + role + "\n\n";
+    for (const auto& part : m.parts) {
+      if (part.kind == ContentPart::Kind::kText) {
+        content.push_back({{"type", "text"}, {"text", part.text}});
+        readable += part.text + "\n\n";
+      } else {
+        const std::string ext = part.media_type == "image/jpeg" ? "jpg"
+                                : part.media_type == "image/webp" ? "webp"
+                                : part.media_type == "image/gif"  ? "gif"
+                                                                  : "png";
+        const std::string file = fmt::format("{}-img-{}.{}", stem, ++images, ext);
+        WriteWhole(dir / file, part.image_bytes);
+        content.push_back({{"type", "image"}, {"file", file}, {"media_type", part.media_type}});
+        readable += "[image: " + (full_image_paths ? (dir / file).string() : file) + "]\n\n";
+      }
+    }
+    messages.push_back({{"role", role}, {"content", content}});
+  }
+  if (request.json_schema) {
+    readable += "## Answer format\n\nJSON following this schema (bare, or in a ```json block):\n\n```json\n" +
+                request.json_schema->schema.dump(2) + "\n```\n\n";
+  }
+  if (messages_out) *messages_out = std::move(messages);
+  return readable;
+}
+
+// The answer text as a response to `request`: JSON parsed against its schema, if it has one.
+ChatResponse ResponseFor(const ChatRequest& request, std::string text, const std::string& model,
+                         const std::string& id, Clock::time_point start) {
+  ChatResponse r;
+  r.text = std::move(text);
+  r.model = model;
+  r.request_id = id;
+  r.structured_mode = request.json_schema ? "prompt" : "";
+  if (request.json_schema) r.json_error = ParseStructuredAnswer(r.text, request.json_schema->schema, &r.json);
+  r.usage.latency_s = std::chrono::duration<double>(Clock::now() - start).count();
+  return r;
+}
+
 FileRelayChatModel::FileRelayChatModel(fs::path dir, double timeout_s, const std::atomic<bool>* stop)
     : dir_(std::move(dir)), timeout_s_(timeout_s), stop_(stop) {
   std::error_code ec;
@@ -63,31 +112,8 @@ ChatResponse FileRelayChatModel::Complete(const ChatRequest& request) {
   const std::string stem = fmt::format("req-{}", n);
   const fs::path answer = dir_ / fmt::format("ans-{}.txt", n);
 
-  json messages = json::array();
-  std::string readable = fmt::format("# Request {}{}\n\n", n, request.tag.empty() ? "" : " (" + request.tag + ")");
-  if (!request.system.empty()) readable += "## System\n\n" + request.system + "\n\n";
-  int images = 0;
-  for (const auto& m : request.messages) {
-    const std::string role = m.role == ChatMessage::Role::kUser ? "user" : "assistant";
-    json content = json::array();
-    readable += "## " + role + "\n\n";
-    for (const auto& part : m.parts) {
-      if (part.kind == ContentPart::Kind::kText) {
-        content.push_back({{"type", "text"}, {"text", part.text}});
-        readable += part.text + "\n\n";
-      } else {
-        const std::string ext = part.media_type == "image/jpeg" ? "jpg"
-                                : part.media_type == "image/webp" ? "webp"
-                                : part.media_type == "image/gif"  ? "gif"
-                                                                  : "png";
-        const std::string file = fmt::format("{}-img-{}.{}", stem, ++images, ext);
-        WriteWhole(dir_ / file, part.image_bytes);
-        content.push_back({{"type", "image"}, {"file", file}, {"media_type", part.media_type}});
-        readable += "[image: " + file + "]\n\n";
-      }
-    }
-    messages.push_back({{"role", role}, {"content", content}});
-  }
+  json messages;
+  std::string readable = WriteReadableRequest(request, dir_, stem, &messages);
   json req = {{"id", n},
               {"tag", request.tag},
               {"system", request.system},
@@ -97,8 +123,6 @@ ChatResponse FileRelayChatModel::Complete(const ChatRequest& request) {
               {"answer_file", answer.filename().string()}};
   if (request.json_schema) {
     req["json_schema"] = {{"name", request.json_schema->name}, {"schema", request.json_schema->schema}};
-    readable += "## Answer format\n\nJSON following this schema (bare, or in a ```json block):\n\n```json\n" +
-                request.json_schema->schema.dump(2) + "\n```\n\n";
   }
   readable += "## Answer\n\nWrite the answer to `" + answer.filename().string() + "` in this folder.\n";
   WriteWhole(dir_ / (stem + ".md"), readable);
@@ -132,14 +156,35 @@ ChatResponse FileRelayChatModel::Complete(const ChatRequest& request) {
   std::ifstream in(answer, std::ios::binary);
   std::stringstream text;
   text << in.rdbuf();
-  ChatResponse r;
-  r.text = text.str();
-  r.model = Name();
-  r.request_id = stem;
-  r.structured_mode = request.json_schema ? "prompt" : "";
-  if (request.json_schema) r.json_error = ParseStructuredAnswer(r.text, request.json_schema->schema, &r.json);
-  r.usage.latency_s = std::chrono::duration<double>(Clock::now() - start).count();
-  return r;
+  return ResponseFor(request, text.str(), Name(), stem, start);
+}
+
+TerminalChatModel::TerminalChatModel(fs::path image_dir, std::istream& in, std::ostream& out)
+    : image_dir_(std::move(image_dir)), in_(in), out_(out) {
+  std::error_code ec;
+  fs::create_directories(image_dir_, ec);
+  if (!fs::is_directory(image_dir_)) {
+    throw ChatError(ChatErrorKind::kConfig, "human: cannot create the image folder '" + image_dir_.string() + "'");
+  }
+}
+
+ChatResponse TerminalChatModel::Complete(const ChatRequest& request) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto start = Clock::now();
+  const std::string stem = fmt::format("req-{}", next_++);
+  out_ << "\n" << WriteReadableRequest(request, image_dir_, stem, nullptr, true)
+       << "## Your answer (end with a line holding only \".\")\n" << std::flush;
+  std::string text;
+  bool ended = false;
+  for (std::string line; std::getline(in_, line);) {
+    if (line == ".") {
+      ended = true;
+      break;
+    }
+    text += line + "\n";
+  }
+  if (!ended && text.empty()) throw ChatError(ChatErrorKind::kConnection, "human: the input ended before an answer");
+  return ResponseFor(request, text, Name(), stem, start);
 }
 
 }  // namespace replan

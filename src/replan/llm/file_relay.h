@@ -16,6 +16,8 @@
 
 #include <atomic>
 #include <filesystem>
+#include <iosfwd>
+#include <mutex>
 #include <string>
 
 #include "replan/llm/chat_model.h"
@@ -39,5 +41,31 @@ class FileRelayChatModel : public ChatModel {
   const std::atomic<bool>* stop_;
   std::atomic<int> next_;
 };
+
+// A model played in the terminal: each request is printed to stderr (its images saved as files
+// in `image_dir`, named in the text) and the answer is read from stdin up to a line holding only
+// "." or the end of input. Requests are taken one at a time.
+class TerminalChatModel : public ChatModel {
+ public:
+  TerminalChatModel(std::filesystem::path image_dir, std::istream& in, std::ostream& out);
+
+  ChatResponse Complete(const ChatRequest& request) override;
+  std::string Name() const override { return "human"; }
+
+ private:
+  std::filesystem::path image_dir_;
+  std::istream& in_;
+  std::ostream& out_;
+  std::mutex mutex_;
+  int next_ = 1;
+};
+
+// The request as a person reads it (Markdown): system prompt, messages with each image's file
+// name (or, with `full_image_paths`, its path) in its place, the answer format. Writes the
+// images into `dir` as <stem>-img-K.<ext>; `messages` (may be null) gets the messages as JSON
+// with image parts naming those files.
+std::string WriteReadableRequest(const ChatRequest& request, const std::filesystem::path& dir,
+                                 const std::string& stem, nlohmann::json* messages,
+                                 bool full_image_paths = false);
 
 }  // namespace replan
