@@ -3,7 +3,10 @@
 
 usage: scripts/agent_table.py [--jsonl] [--rows FILE.jsonl]... RUN_DIR... > table.md
 
-With --jsonl: one JSON line per finished run instead of the tables. --rows adds the runs of an
+With --jsonl: one JSON line per finished run instead of the tables. With --bench-records: the
+same runs as `replan bench` records (task, method, seed, success, ...), so `replan report` can
+tabulate runs made one by one; a failed run's cause is its stop reason or "agent believed it
+succeeded", else "not recorded" (a run summary does not keep it). --rows adds the runs of an
 earlier --jsonl output (e.g. runs whose folders are gone); a run folder of the same name replaces
 such a row. The commit of each run comes from its trace, else from "<run dir>.txt" beside it,
 else from the config.json of the bench results folder holding it.
@@ -60,7 +63,8 @@ def summarise(run_dir):
 
 def main(dirs):
     as_jsonl = "--jsonl" in dirs
-    dirs = [d for d in dirs if d != "--jsonl"]
+    as_records = "--bench-records" in dirs
+    dirs = [d for d in dirs if d not in ("--jsonl", "--bench-records")]
     rows = {}
     while "--rows" in dirs:
         i = dirs.index("--rows")
@@ -78,6 +82,19 @@ def main(dirs):
             print(f"skipping {d}: {err}", file=sys.stderr)
     rows = [r for r in rows.values() if r["done"]]
     rows.sort(key=lambda r: (r["task"], r["method"], r["seed"]))
+    if as_records:
+        for r in rows:
+            roles = r.get("roles", {})
+            cause = "" if r["success"] else (r.get("stop") or
+                                             ("agent believed it succeeded" if r.get("agent") else "not recorded"))
+            print(json.dumps({"task": r["task"], "method": r["method"], "seed": r["seed"],
+                              "success": bool(r["success"]), "agent_success": bool(r.get("agent")),
+                              "stop_reason": r.get("stop", ""), "motion_calls": r.get("motions", 0),
+                              "replans": r.get("replans", 0), "role_calls": sum(roles.values()),
+                              "sim_s": r["sim_s"], "wall_s": r.get("wall_s", 0), "failure_cause": cause,
+                              "commit": r.get("commit", ""),
+                              "run_dir": r["dir"].rstrip("/").split("/")[-1]}, sort_keys=True))
+        return
     if as_jsonl:
         for r in rows:
             r = dict(r)
