@@ -155,7 +155,7 @@ TEST_F(CabinetPredicates, ParseErrorsNameTheColumnAndWhatWasExpected) {
       {"true false", 6, "expected 'and', 'or' or the end, not 'false'"},
       {"true && false", 6, "write 'and', 'or' and 'not'"},
       {"on(yellow_cube)", 1, "'on' takes 2 arguments (two objects), not 1"},
-      {"visible(yellow_cube, 0)", 22, "pixel count of 'visible' must be a whole number >= 1"},
+      {"visible(yellow_cube, 0)", 22, "pixel count of 'visible' must be a whole number within [1, 100000000]"},
       {"and true", 1, "'and' needs a condition on its left"},
   };
   for (const auto& c : cases) {

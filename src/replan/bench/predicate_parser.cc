@@ -18,6 +18,8 @@ namespace {
 
 using Node = Predicate::Node;
 
+constexpr double kMaxPixels = 1e8;  // visible(a, n): n at most this
+
 struct Token {
   enum class Kind { kName, kNumber, kLParen, kRParen, kComma, kCompare, kEnd } kind = Kind::kEnd;
   std::string text;
@@ -313,9 +315,10 @@ class Parser {
         const Token& n = args[1];
         const double pixels =
             n.kind == Token::Kind::kNumber ? std::strtod(n.text.c_str(), nullptr) : -1;
-        if (!(pixels >= 1) || pixels != std::floor(pixels)) {
-          Fail(n, fmt::format("the pixel count of 'visible' must be a whole number >= 1, not '{}'",
-                              n.text));
+        if (!(pixels >= 1 && pixels <= kMaxPixels) || pixels != std::floor(pixels)) {
+          Fail(n, fmt::format("the pixel count of 'visible' must be a whole number within [1, {}], "
+                              "not '{}'",
+                              static_cast<int>(kMaxPixels), n.text));
         }
         node.min_pixels = static_cast<int>(pixels);
       }

@@ -22,6 +22,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The range of every number a task file holds (docs/tasks.md lists them).
+constexpr double kMaxTimeBudgetS = 3600;  // time_budget_s in (0, this]
+constexpr double kMaxSettleS = 10;        // settle_s in [0, this]
+constexpr double kMaxPositionM = 10;      // |pos|, |offset|, |dx|, |dy| per coordinate
+constexpr double kMaxYawRad = 6.3;        // |yaw| of placements and yaw ranges (one turn)
+constexpr double kMaxJointValue = 100;    // |initial joint value| of a joint without limits
+
 // The path shown in messages: relative to the source tree when inside it.
 std::string DisplayPath(const fs::path& path) {
   std::error_code ec;
@@ -56,10 +63,10 @@ class TaskLoader {
     task_.id = RequireString(root, "id", "").first;
     task_.instruction = RequireString(root, "instruction", "").first;
     LoadScene(root);
-    task_.time_budget_s = RequirePositive(root, "time_budget_s", "");
+    YAML::Node budget = Require(root, "time_budget_s", "");
+    task_.time_budget_s = Bounded(budget, "time_budget_s", 0, kMaxTimeBudgetS, "s", true);
     if (root["settle_s"].IsDefined()) {
-      task_.settle_s = Number(root["settle_s"], "settle_s");
-      if (task_.settle_s < 0) Fail(root["settle_s"], "settle_s", "must be >= 0");
+      task_.settle_s = Bounded(root["settle_s"], "settle_s", 0, kMaxSettleS, "s");
     }
     LoadRandomisation(root["randomisation"]);
     LoadInitial(root["initial"]);
@@ -104,27 +111,28 @@ class TaskLoader {
     return AsNumber(value);
   }
 
-  double RequirePositive(const YAML::Node& map, const std::string& key,
-                         const std::string& field) const {
-    YAML::Node value = Require(map, key, field);
-    const double v = Number(value, Join(field, key));
-    if (v <= 0) Fail(value, Join(field, key), fmt::format("must be > 0, not {}", v));
+  // A number within [lo, hi] (`lo_open`: (lo, hi]).
+  double Bounded(const YAML::Node& value, const std::string& field, double lo, double hi,
+                 const char* unit, bool lo_open = false) const {
+    const double v = Number(value, field);
+    if (auto problem = RangeProblem(v, lo, hi, unit, lo_open)) Fail(value, field, *problem);
     return v;
   }
 
-  // A list of exactly `n` numbers.
+  // A list of exactly `n` numbers, each within [-limit, limit].
   std::vector<double> Numbers(const YAML::Node& value, const std::string& field, size_t n,
-                              const char* what) const {
+                              const char* what, double limit, const char* unit) const {
     if (!value.IsSequence() || value.size() != n) {
       Fail(value, field, fmt::format("must be {}", what));
     }
     std::vector<double> out;
-    for (const YAML::Node& item : value) out.push_back(Number(item, field));
+    for (const YAML::Node& item : value) out.push_back(Bounded(item, field, -limit, limit, unit));
     return out;
   }
 
-  UniformRange Range(const YAML::Node& value, const std::string& field) const {
-    std::vector<double> v = Numbers(value, field, 2, "a range [lo, hi]");
+  UniformRange Range(const YAML::Node& value, const std::string& field, double limit,
+                     const char* unit) const {
+    std::vector<double> v = Numbers(value, field, 2, "a range [lo, hi]", limit, unit);
     if (v[0] > v[1]) Fail(value, field, fmt::format("range [{}, {}] has lo > hi", v[0], v[1]));
     return {v[0], v[1]};
   }
@@ -234,9 +242,11 @@ class TaskLoader {
       YAML::Node ranges = it->second;
       if (!ranges.IsMap()) Fail(ranges, f, "must be a map with keys dx, dy, yaw");
       CheckKeys(ranges, f, {"dx", "dy", "yaw"});
-      if (ranges["dx"].IsDefined()) r.dx_m = Range(ranges["dx"], Join(f, "dx"));
-      if (ranges["dy"].IsDefined()) r.dy_m = Range(ranges["dy"], Join(f, "dy"));
-      if (ranges["yaw"].IsDefined()) r.yaw_rad = Range(ranges["yaw"], Join(f, "yaw"));
+      if (ranges["dx"].IsDefined()) r.dx_m = Range(ranges["dx"], Join(f, "dx"), kMaxPositionM, "m");
+      if (ranges["dy"].IsDefined()) r.dy_m = Range(ranges["dy"], Join(f, "dy"), kMaxPositionM, "m");
+      if (ranges["yaw"].IsDefined()) {
+        r.yaw_rad = Range(ranges["yaw"], Join(f, "yaw"), kMaxYawRad, "rad");
+      }
       task_.randomised.push_back(r);
     }
     const std::string colours_field = Join(field, "colours");
@@ -297,10 +307,13 @@ class TaskLoader {
       if (!spec.IsMap()) Fail(spec, f, "must be a map with keys pos, yaw, on, at, offset, when");
       CheckKeys(spec, f, {"pos", "yaw", "on", "at", "offset", "when"});
       if (spec["pos"].IsDefined()) {
-        auto v = Numbers(spec["pos"], Join(f, "pos"), 3, "a position [x, y, z] in metres");
+        auto v = Numbers(spec["pos"], Join(f, "pos"), 3, "a position [x, y, z] in metres",
+                         kMaxPositionM, "m");
         p.pos_m = std::array<double, 3>{v[0], v[1], v[2]};
       }
-      if (spec["yaw"].IsDefined()) p.yaw_rad = Number(spec["yaw"], Join(f, "yaw"));
+      if (spec["yaw"].IsDefined()) {
+        p.yaw_rad = Bounded(spec["yaw"], Join(f, "yaw"), -kMaxYawRad, kMaxYawRad, "rad");
+      }
       if (spec["on"].IsDefined()) {
         YAML::Node on = spec["on"];
         if (!on.IsScalar()) Fail(on, Join(f, "on"), "must be an object name");
@@ -325,7 +338,8 @@ class TaskLoader {
       }
       if (spec["offset"].IsDefined()) {
         if (p.on < 0 && !p.at) Fail(spec["offset"], Join(f, "offset"), "needs 'on' or 'at'");
-        auto v = Numbers(spec["offset"], Join(f, "offset"), 2, "an offset [dx, dy] in metres");
+        auto v = Numbers(spec["offset"], Join(f, "offset"), 2, "an offset [dx, dy] in metres",
+                         kMaxPositionM, "m");
         p.offset_m = {v[0], v[1]};
       }
       if (spec["when"].IsDefined()) {
@@ -341,7 +355,8 @@ class TaskLoader {
       const std::string name = it->first.Scalar();
       JointSetting s;
       s.articulation = ResolveArticulation(it->first, name, joints_field);
-      s.value = Number(it->second, Join(joints_field, name));
+      s.value = Bounded(it->second, Join(joints_field, name), -kMaxJointValue, kMaxJointValue,
+                        "(rad or m)");
       const mjModel* m = scene_->model();
       const int j = s.articulation->joint_id;
       if (m->jnt_limited[j] &&

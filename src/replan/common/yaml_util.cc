@@ -62,6 +62,13 @@ std::optional<std::string> NumberProblem(const YAML::Node& value) {
                      value.IsScalar() ? value.Scalar() : YAML::Dump(value));
 }
 
+std::optional<std::string> RangeProblem(double v, double lo, double hi, const char* unit,
+                                        bool lo_open) {
+  const bool inside = (lo_open ? v > lo : v >= lo) && v <= hi;  // false for NaN
+  if (inside) return std::nullopt;
+  return fmt::format("must be within {}{}, {}] {}, not {}", lo_open ? "(" : "[", lo, hi, unit, v);
+}
+
 double AsNumber(const YAML::Node& value) {
   double out = 0;
   DecodeNumber(value, out);

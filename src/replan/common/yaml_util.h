@@ -29,6 +29,11 @@ bool IsAbsent(const YAML::Node& value);
 std::optional<std::string> NonEmptyStringProblem(const YAML::Node& value);
 std::optional<std::string> NumberProblem(const YAML::Node& value);
 
+// "must be within [lo, hi] <unit>, not <v>" when `v` is outside the closed range (or NaN);
+// `lo_open` makes it (lo, hi].
+std::optional<std::string> RangeProblem(double v, double lo, double hi, const char* unit,
+                                        bool lo_open = false);
+
 // The value as a finite number; call after NumberProblem found nothing.
 double AsNumber(const YAML::Node& value);
 

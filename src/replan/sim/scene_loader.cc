@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <fstream>
 #include <map>
+#include <sstream>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -93,6 +95,18 @@ std::string DisplayPath(const fs::path& path) {
   }
   return abs.string();
 }
+
+// The 1-based line of the first occurrence of `needle` in `text`, or 0.
+int LineOf(const std::string& text, const std::string& needle) {
+  const size_t at = text.find(needle);
+  if (at == std::string::npos) return 0;
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+}
+
+// The ranges of the model's numbers (docs/tasks.md lists them).
+constexpr double kMinTimestepS = 1e-5, kMaxTimestepS = 0.1;
+constexpr double kMaxCoordinateM = 1000;  // |position| per coordinate, and sizes
+constexpr double kMaxMassKg = 1e5;
 
 }  // namespace
 
@@ -278,6 +292,77 @@ class SceneLoader {
       Fail(node, "", fmt::format("MuJoCo could not load {}: {}", model_display_, message));
     }
     scene_->model_ = m;
+    CheckModelNumbers(path);
+  }
+
+  // Numbers MuJoCo accepts but a simulation cannot use (a zero timestep, a NaN position, a
+  // size of 1e300): each must lie in its range. The error names the model file and the line
+  // where the element's name (or the attribute) first appears in it, when it does.
+  void CheckModelNumbers(const fs::path& path) const {
+    const mjModel* m = scene_->model_;
+    std::ostringstream text;
+    text << std::ifstream(path).rdbuf();
+    const std::string xml = text.str();
+    auto fail = [&](const std::string& needle, const std::string& what) {
+      const int line = needle.empty() ? 0 : LineOf(xml, needle);
+      throw InputError(line > 0 ? fmt::format("{}:{}: {}", model_display_, line, what)
+                                : fmt::format("{}: {}", model_display_, what));
+    };
+    auto inside = [](double v, double lo, double hi) { return v >= lo && v <= hi; };
+    if (!inside(m->opt.timestep, kMinTimestepS, kMaxTimestepS)) {
+      fail("timestep=", fmt::format("option timestep {} is outside [{}, {}] s", m->opt.timestep,
+                                    kMinTimestepS, kMaxTimestepS));
+    }
+    for (int i = 0; i < 3; ++i) {
+      if (!inside(m->opt.gravity[i], -kMaxCoordinateM, kMaxCoordinateM)) {
+        fail("gravity=", fmt::format("option gravity {} is outside [{}, {}] m/s^2",
+                                     m->opt.gravity[i], -kMaxCoordinateM, kMaxCoordinateM));
+      }
+    }
+    struct Field {
+      mjtObj type;
+      const char* kind;
+      int count;
+      const mjtNum* values;
+      int width;
+      const char* attribute;
+      double lo, hi;
+      const char* unit;
+    };
+    const double c = kMaxCoordinateM;
+    const Field fields[] = {
+        // Geoms first: their sizes give the bodies' masses and inertias.
+        {mjOBJ_GEOM, "geom", m->ngeom, m->geom_pos, 3, "pos", -c, c, "m"},
+        {mjOBJ_GEOM, "geom", m->ngeom, m->geom_quat, 4, "quat", -1, 1, ""},
+        {mjOBJ_GEOM, "geom", m->ngeom, m->geom_size, 3, "size", 0, c, "m"},
+        {mjOBJ_BODY, "body", m->nbody, m->body_pos, 3, "pos", -c, c, "m"},
+        {mjOBJ_BODY, "body", m->nbody, m->body_quat, 4, "quat", -1, 1, ""},
+        {mjOBJ_BODY, "body", m->nbody, m->body_mass, 1, "mass", 0, kMaxMassKg, "kg"},
+        {mjOBJ_BODY, "body", m->nbody, m->body_inertia, 3, "inertia", 0, kMaxMassKg, "kg m^2"},
+        {mjOBJ_SITE, "site", m->nsite, m->site_pos, 3, "pos", -c, c, "m"},
+        {mjOBJ_SITE, "site", m->nsite, m->site_size, 3, "size", 0, c, "m"},
+        {mjOBJ_CAMERA, "camera", m->ncam, m->cam_pos, 3, "pos", -c, c, "m"},
+        {mjOBJ_JOINT, "joint", m->njnt, m->jnt_range, 2, "range", -c, c, "(rad or m)"},
+    };
+    for (const Field& f : fields) {
+      for (int id = 0; id < f.count; ++id) {
+        for (int k = 0; k < f.width; ++k) {
+          const double v = f.values[f.width * id + k];
+          if (inside(v, f.lo, f.hi)) continue;
+          const char* name = mj_id2name(m, f.type, id);
+          const bool named = name && *name;
+          fail(named ? fmt::format("name=\"{}\"", name) : "",
+               fmt::format("{} {}: {} {} is outside [{}, {}]{}{}", f.kind,
+                           named ? fmt::format("'{}'", name) : fmt::format("#{}", id),
+                           f.attribute, v, f.lo, f.hi, *f.unit ? " " : "", f.unit));
+        }
+      }
+    }
+    for (int i = 0; i < m->nq; ++i) {
+      if (!inside(m->qpos0[i], -c, c)) {
+        fail("", fmt::format("qpos0[{}] {} is outside [{}, {}]", i, m->qpos0[i], -c, c));
+      }
+    }
   }
 
   void LoadCameras(const YAML::Node& root) {
@@ -456,6 +541,13 @@ class SceneLoader {
                fmt::format("{} value {} is outside the range [{}, {}] of joint '{}' in {}", key,
                            value, lo, hi, joint, model_name_));
         }
+      }
+    }
+    for (auto [key, value, at] :
+         {std::tuple{"closed", closed, closed_node}, std::tuple{"open", open, open_node}}) {
+      if (!(std::abs(value) <= kMaxCoordinateM)) {
+        Fail(at, context, fmt::format("{} value {} is outside [{}, {}]", key, value,
+                                      -kMaxCoordinateM, kMaxCoordinateM));
       }
     }
     if (closed == open) {
