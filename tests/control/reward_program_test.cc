@@ -751,6 +751,17 @@ TEST(RewardProgramTest, ApiDocumentDescribesEveryFunction) {
   }
 }
 
+// The example kitchen docs/reward-api.md takes its names from (a scene of no benchmark task).
+ProgramNames ExampleKitchenNames() {
+  ProgramNames names;
+  names.objects = {"white_fridge", "oak_dresser", "green_mug", "cardboard_box"};
+  names.points = {"palm",          "white_fridge", "white_fridge_handle", "white_fridge_inside",
+                  "oak_dresser",   "oak_dresser_top_handle", "green_mug", "cardboard_box"};
+  names.articulations = {"white_fridge", "white_fridge_door", "oak_dresser",
+                         "oak_dresser_top_drawer"};
+  return names;
+}
+
 TEST(RewardProgramTest, EveryExampleInTheApiDocumentIsValid) {
   std::ifstream in(std::string(REPLAN_SOURCE_DIR) + "/docs/reward-api.md");
   ASSERT_TRUE(in) << "docs/reward-api.md is missing";
@@ -764,7 +775,8 @@ TEST(RewardProgramTest, EveryExampleInTheApiDocumentIsValid) {
     } else if (inside && line == "```") {
       inside = false;
       ++examples;
-      ParseOk(block);
+      ParseResult result = ParseRewardProgram(block, ExampleKitchenNames());
+      EXPECT_TRUE(result.ok()) << FormatProgramErrors(result.errors()) << "in:\n" << block;
     } else if (inside) {
       block += line + "\n";
     }
