@@ -151,10 +151,13 @@ class FakeTranslator : public Translator, public FakeRole {
   std::vector<TranslatorInput> inputs;  // every input, in order
 };
 
-// Verdicts per check, by task / subtask / diagnosed subtask / goal; unscripted ones accept.
+// Verdicts per check, by task / subtask / diagnosed subtask / goal; unscripted ones accept,
+// except the early goal checks, which keep the plan going unless scripted.
 class FakeVerifier : public Verifier, public FakeRole {
  public:
-  explicit FakeVerifier(RunContext& context) : FakeRole(context, "verifier") {}
+  explicit FakeVerifier(RunContext& context) : FakeRole(context, "verifier") {
+    early_goal_verdicts.Otherwise({{false, "not yet"}});
+  }
 
   struct PlanCheck {
     std::string task;
@@ -163,6 +166,7 @@ class FakeVerifier : public Verifier, public FakeRole {
   struct ProgramCheck {
     std::string subtask;
     std::string program;
+    Knowledge knowledge;  // what the loop gave the verifier then
   };
 
   ObservationRequest Wants() const override { return wants; }
@@ -172,9 +176,10 @@ class FakeVerifier : public Verifier, public FakeRole {
     checked_plans.push_back({task, subtasks});
     return plan_verdicts.Next(task);
   }
-  Verdict CheckProgram(const std::string& subtask, const std::string& program) override {
+  Verdict CheckProgram(const std::string& subtask, const std::string& program,
+                       const Knowledge& knowledge) override {
     CountCall();
-    checked_programs.push_back({subtask, program});
+    checked_programs.push_back({subtask, program, knowledge});
     return program_verdicts.Next(subtask);
   }
   Verdict CheckDiagnosis(const Diagnosis& diagnosis, const std::vector<ObjectEntry>&) override {
@@ -187,16 +192,25 @@ class FakeVerifier : public Verifier, public FakeRole {
     confirmed_goals.push_back(goal);
     return goal_verdicts.Next(goal);
   }
+  bool ConfirmsGoalEarly() const override { return checks_goal_early; }
+  Verdict ConfirmGoalEarly(const std::string& goal, const Observation&) override {
+    CountCall();
+    early_goal_checks.push_back(goal);
+    return early_goal_verdicts.Next(goal);
+  }
 
   ObservationRequest wants;
   Script<Verdict> plan_verdicts;       // by task
   Script<Verdict> program_verdicts;    // by subtask
   Script<Verdict> diagnosis_verdicts;  // by the diagnosis' subtask
   Script<Verdict> goal_verdicts;       // by goal
+  Script<Verdict> early_goal_verdicts;  // by goal; unscripted: the goal does not hold yet
+  bool checks_goal_early = true;
   std::vector<PlanCheck> checked_plans;
   std::vector<ProgramCheck> checked_programs;
   std::vector<Diagnosis> checked_diagnoses;
   std::vector<std::string> confirmed_goals;
+  std::vector<std::string> early_goal_checks;  // goals checked before their plan ended
 };
 
 }  // namespace replan::testing

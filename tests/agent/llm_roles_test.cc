@@ -4,7 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
 #include <set>
+#include <sstream>
 
 #include "fakes.h"
 
@@ -16,6 +22,12 @@ using testing::ScriptedModel;
 using testing::UserText;
 
 const char* kQuestion = "Is anything passing through the handles of the wooden cabinet?";
+
+// Every template in prompts/.
+const char* kTemplates[] = {"planner",           "planner_why_failed", "perceiver_objects",
+                            "perceiver_question", "perceiver_consensus", "perceiver_variants",
+                            "translator",        "verifier_plan",      "verifier_program",
+                            "verifier_diagnosis", "verifier_goal"};
 
 // One look of the fake executor: a tiny colour image.
 Observation Look() { return FakeExecutor().Observe({}); }
@@ -110,7 +122,7 @@ TEST(RoleContext, CallsWithAnImageGoToTheVisionModelAndShareTheBudget) {
 
 TEST(LlmVerifier, RejectsADiagnosisNamingObjectsTheSceneLacksWithoutAskingTheModel) {
   ScriptedModel model;
-  model.Queue("verifier/verdict", {R"({"accept":true,"reason":"consistent"})"});
+  model.Queue("verifier/diagnosis_verdict", {R"({"verdict":"consistent","reason":"fits"})"});
   Trace trace;
   RunContext run(trace);
   RoleContext context(model, run);
@@ -150,7 +162,7 @@ TEST(LlmTranslator, EmbedsTheApiAndTheSceneNames) {
   RoleContext context(model, run);
   LlmTranslator translator(context);  // reads docs/reward-api.md
   std::string program =
-      translator.Program({"Open the wooden cabinet", "Open it", FakeExecutor().Objects(), "", "", {}});
+      translator.Program({"Open the wooden cabinet", "Open it", FakeExecutor().Objects(), "", "", {}, {}, ""});
   EXPECT_EQ(program, testing::kOpenProgram);
   auto r = model.Requests("translator")[0];
   EXPECT_NE(r.system.find("set_joint_fraction_reward(joint, fraction"), std::string::npos);
@@ -177,7 +189,7 @@ TEST(LlmTranslator, GroundsNamesInTheModelsOwnWordsSoNoRepairIsNeeded) {
   RoleContext context(model, run);
   LlmTranslator translator(context, "API DOC");
   const ProgramNames names = FakeExecutor().Names();
-  TranslatorInput input{"Move the red bar away", "goal", FakeExecutor().Objects(), "", "", {}};
+  TranslatorInput input{"Move the red bar away", "goal", FakeExecutor().Objects(), "", "", {}, {}, ""};
   input.valid_names = names.points;
   input.valid_names.insert(input.valid_names.end(), names.articulations.begin(),
                            names.articulations.end());
@@ -207,7 +219,7 @@ TEST(LlmTranslator, ARepairShowsTheModelItsRejectedProgramAndTheError) {
   LlmTranslator translator(context, "API DOC");
   const std::string bad = "minimize_l2_distance_reward(\"palm\", \"wooden_cabinet_handel\")";
   const std::string error = "line 1, column 38: unknown point 'wooden_cabinet_handel'";
-  TranslatorInput input{"Open the wooden cabinet", "goal", FakeExecutor().Objects(), "", "", {}};
+  TranslatorInput input{"Open the wooden cabinet", "goal", FakeExecutor().Objects(), "", "", {}, {}, ""};
   translator.Program(input);
   input.previous_program = bad;
   input.previous_error = error;
@@ -230,7 +242,7 @@ TEST(LlmPlanner, PlansWithTheAttemptsAndDiagnosesInThePrompt) {
   Knowledge k;
   k.goal = "Open the wooden cabinet.";
   k.objects = FakeExecutor().Objects();
-  k.attempts.push_back({"Open the wooden cabinet", 0, false, "timeout after 2 attempts"});
+  k.attempts.push_back({"Open the wooden cabinet", 0, false, "timeout after 2 attempts", ""});
   Diagnosis d;
   d.subtask = "Open the wooden cabinet";
   d.after_attempts = 1;
@@ -281,10 +293,8 @@ TEST(RoleContext, RetriesWithTheErrorThenFailsWithoutThrowing) {
 }
 
 TEST(Prompts, EveryTemplateFillsWithoutLeftoverPlaceholders) {
-  for (const char* name : {"planner", "planner_why_failed", "perceiver_objects",
-                           "perceiver_question", "perceiver_consensus", "translator",
-                           "verifier_plan", "verifier_program", "verifier_diagnosis",
-                           "verifier_goal"}) {
+  for (const char* name : kTemplates) {
+    if (std::string(name) == "perceiver_variants") continue;  // wordings, not a chat prompt
     PromptTemplate t = LoadPrompt(name);
     EXPECT_FALSE(t.system.empty()) << name;
     EXPECT_FALSE(t.user.empty()) << name;
@@ -292,6 +302,250 @@ TEST(Prompts, EveryTemplateFillsWithoutLeftoverPlaceholders) {
   }
   EXPECT_THROW(FillPrompt("{{missing}}", {}, "x.md"), std::logic_error);
   EXPECT_EQ(FillPrompt("a {{b}} c", {{"b", "{{d}}"}}, "x.md"), "a {{d}} c");
+}
+
+
+// ---- the prompts as a model gets them ----
+
+
+// The scene instance names of the benchmark's catalogues that are more than a plain noun
+// ("wooden_cabinet", not "crate"), each also as words ("wooden cabinet").
+std::vector<std::string> BenchmarkInstanceNames() {
+  std::vector<std::string> names;
+  namespace fs = std::filesystem;
+  for (const auto& entry : fs::directory_iterator(fs::path(REPLAN_SOURCE_DIR) / "scenes")) {
+    const fs::path catalogue = entry.path() / "catalogue.yaml";
+    if (!fs::exists(catalogue)) continue;
+    for (const auto& o : YAML::LoadFile(catalogue.string())["objects"]) {
+      std::string name = o["name"].as<std::string>();
+      if (name.find('_') == std::string::npos) continue;
+      names.push_back(name);
+      std::replace(name.begin(), name.end(), '_', ' ');
+      names.push_back(name);
+    }
+  }
+  return names;
+}
+
+// Everything of the prompts that is sent: each template's system and user text, and the reward
+// API text the translator embeds.
+std::map<std::string, std::string> SentPromptTexts() {
+  std::map<std::string, std::string> texts;
+  for (const char* name : kTemplates) {
+    PromptTemplate p = LoadPrompt(name);
+    texts[p.file] = p.system + "\n" + p.user;
+  }
+  texts["docs/reward-api.md (as sent)"] = ReadRewardApiDoc();
+  return texts;
+}
+
+TEST(Prompts, NoPromptNamesABenchmarkTaskOrOneOfItsSceneObjects) {
+  const auto names = BenchmarkInstanceNames();
+  ASSERT_GE(names.size(), 16u);
+  const std::regex task_id(R"(\b[tT][1-8]\b)");
+  // The scenes have a floor and furniture; a prompt that speaks of "the table" misleads.
+  const std::regex table(R"(\btables?\b)", std::regex::icase);
+  for (const auto& [file, text] : SentPromptTexts()) {
+    std::string lower = text;
+    std::transform(lower.begin(), lower.end(), lower.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    for (const auto& name : names) {
+      EXPECT_FALSE(std::regex_search(lower, std::regex("\\b" + name + "\\b")))
+          << file << " names the benchmark's scene object '" << name << "'";
+    }
+    EXPECT_FALSE(std::regex_search(text, task_id)) << file << " names a benchmark task";
+    EXPECT_FALSE(std::regex_search(text, table)) << file << " speaks of a table";
+  }
+}
+
+TEST(Prompts, ThePerceiverIsToldWhatTheRobotLooksLikeSoItIsNotListed) {
+  for (const char* name : {"perceiver_objects", "perceiver_question", "perceiver_consensus",
+                           "verifier_goal"}) {
+    PromptTemplate p = LoadPrompt(name);
+    EXPECT_NE(p.system.find("white and dark grey arm with a two-finger gripper"),
+              std::string::npos)
+        << name;
+  }
+  EXPECT_NE(LoadPrompt("perceiver_objects").user.find("list the robot, the floor or the walls"), std::string::npos);
+}
+
+TEST(Prompts, NoVariantAsksForMoreThanTheAnswerFormatAllows) {
+  // A wording that asks to "describe ... then answer" fought an answer of "one or two sentences".
+  PromptTemplate variants = LoadPrompt("perceiver_variants");
+  EXPECT_EQ(variants.user.find("Describe"), std::string::npos);
+  EXPECT_NE(LoadPrompt("perceiver_question").user.find("what you see that decides it"),
+            std::string::npos);
+  // The consensus says whether a part counts as an object: its object is named.
+  EXPECT_NE(LoadPrompt("perceiver_consensus").user.find("for a part"), std::string::npos);
+}
+
+TEST(LlmTranslator, TheApiDefinesZeroAndOneOfEveryArticulationByItsClosedAndOpenValues) {
+  const std::string api = ReadRewardApiDoc();
+  const size_t fn = api.find("### `set_joint_fraction_reward(");
+  ASSERT_NE(fn, std::string::npos);
+  const std::string section = api.substr(fn, api.find("###", fn + 3) - fn);
+  for (const char* words : {"For every articulation", "declares as its\n  closed one",
+                            "declares as open", "a lever, switch or button is at rest at 0",
+                            "(pulled, pushed, turned on"}) {
+    EXPECT_NE(section.find(words), std::string::npos) << words;
+  }
+}
+
+// A retried subtask: the translator is shown the program that failed for it and what the motion
+// controller reported, with the history since.
+TEST(LlmTranslator, ARetriedSubtaskShowsTheProgramThatFailedAndTheHistory) {
+  ScriptedModel model;
+  model.Queue("translator/reward_program", {testing::Program(testing::kOpenProgram)});
+  Trace trace;
+  RunContext run(trace);
+  RoleContext context(model, run);
+  LlmTranslator translator(context, "API DOC");
+  TranslatorInput input{"Open the wooden cabinet", "goal", FakeExecutor().Objects(), "", "", {}, {}, ""};
+  input.tried = {{"Open the wooden cabinet", 0, false, "timeout after 2 attempts; touched red_block",
+                  testing::kOpenProgram}};
+  input.history = "- note: the red block was moved away\n";
+  translator.Program(input);
+  const std::string text = UserText(model.Requests("translator")[0]);
+  EXPECT_NE(text.find(std::string("1. program:\n") + testing::kOpenProgram), std::string::npos);
+  EXPECT_NE(text.find("result: FAILED: timeout after 2 attempts; touched red_block"),
+            std::string::npos);
+  EXPECT_NE(text.find("the red block was moved away"), std::string::npos);
+  EXPECT_NE(model.Requests("translator")[0].system.find("do not write it again unchanged"),
+            std::string::npos);
+}
+
+Knowledge AfterAFailedOpening() {
+  Knowledge k;
+  k.goal = "Place the yellow cube inside the wooden cabinet.";
+  k.objects = FakeExecutor().Objects();
+  k.seen_objects = {"wooden cabinet", "yellow cube", "white rectangular block"};
+  k.attempts.push_back({"Open the wooden cabinet", 0, false,
+                        "timeout after 2 attempts; touched red_block", testing::kOpenProgram});
+  return k;
+}
+
+TEST(LlmVerifier, ThePlanCheckSeesWhatTheCameraShowsWithUnknownNamesMarked) {
+  ScriptedModel model;
+  model.Queue("verifier/verdict", {R"({"accept":true,"reason":"ok"})"});
+  Trace trace;
+  RunContext run(trace);
+  RoleContext context(model, run);
+  LlmVerifier verifier(context);
+  verifier.CheckPlan("Open the wooden cabinet", {"Open the wooden cabinet"}, AfterAFailedOpening());
+  const std::string text = UserText(model.Requests("verifier")[0]);
+  EXPECT_NE(text.find("Objects the camera shows: wooden cabinet, yellow cube, white rectangular "
+                      "block (matches no object in the list)"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("timeout after 2 attempts"), std::string::npos);
+}
+
+TEST(LlmVerifier, TheProgramCheckSeesTheValidNamesAndWhatFailedBefore) {
+  ScriptedModel model;
+  model.Queue("verifier/verdict", {R"({"accept":false,"reason":"the same program failed"})"});
+  Trace trace;
+  RunContext run(trace);
+  RoleContext context(model, run);
+  LlmVerifier verifier(context);
+  Verdict v = verifier.CheckProgram("Open the wooden cabinet", testing::kOpenProgram,
+                                    AfterAFailedOpening());
+  EXPECT_FALSE(v.accept);
+  const std::string text = UserText(model.Requests("verifier")[0]);
+  EXPECT_NE(text.find("wooden_cabinet_right_door"), std::string::npos);  // the valid names
+  EXPECT_NE(text.find("red_block_right_side"), std::string::npos);
+  EXPECT_NE(text.find("Programs run before for this subtask:\n1. program:"), std::string::npos);
+  EXPECT_NE(text.find("- attempt (depth 0): \"Open the wooden cabinet\" FAILED"),
+            std::string::npos);
+}
+
+Diagnosis AnsweredDiagnosis() {
+  Diagnosis d;
+  d.subtask = "Open the wooden cabinet";
+  d.motion_report = "timeout after 2 attempts; primary cost 1.000 -> 0.900; touched red_block";
+  d.answers.push_back({kQuestion, "Nothing passes through the handles.", 4, 6, {"wooden_cabinet"},
+                       {}, {}});
+  return d;
+}
+
+TEST(LlmVerifier, TheDiagnosisCheckSeesTheMotionReportAndMayFindItInconclusive) {
+  ScriptedModel model;
+  model.Queue("verifier/diagnosis_verdict",
+              {R"({"verdict":"inconclusive","reason":"it only rules out the handles"})",
+               R"({"verdict":"rejected","reason":"contradicts the report"})",
+               R"({"verdict":"consistent","reason":"fits"})"});
+  Trace trace;
+  RunContext run(trace);
+  RoleContext context(model, run);
+  LlmVerifier verifier(context);
+  const auto objects = FakeExecutor().Objects();
+  Verdict v = verifier.CheckDiagnosis(AnsweredDiagnosis(), objects);
+  EXPECT_TRUE(v.accept);
+  EXPECT_TRUE(v.inconclusive);
+  EXPECT_EQ(v.reason, "it only rules out the handles");
+  const auto request = model.Requests("verifier")[0];
+  EXPECT_NE(UserText(request).find("What the motion controller reported: timeout after 2 "
+                                   "attempts; primary cost 1.000 -> 0.900; touched red_block"),
+            std::string::npos);
+  EXPECT_EQ(request.json_schema->schema["properties"]["verdict"]["enum"],
+            nlohmann::json({"consistent", "inconclusive", "rejected"}));
+  v = verifier.CheckDiagnosis(AnsweredDiagnosis(), objects);
+  EXPECT_FALSE(v.accept);
+  EXPECT_FALSE(v.inconclusive);
+  v = verifier.CheckDiagnosis(AnsweredDiagnosis(), objects);
+  EXPECT_TRUE(v.accept);
+  EXPECT_FALSE(v.inconclusive);
+}
+
+TEST(LlmPlanner, AnInconclusiveDiagnosisIsMarkedAndThePlannerToldToTryTheLikeliestCause) {
+  ScriptedModel model;
+  model.Queue("planner/plan", {R"({"reasoning":"x","subtasks":["Open the wooden cabinet"]})"});
+  Trace trace;
+  RunContext run(trace);
+  RoleContext context(model, run);
+  LlmPlanner planner(context);
+  Knowledge k = AfterAFailedOpening();
+  Diagnosis d = AnsweredDiagnosis();
+  d.inconclusive = true;
+  d.reason = "it only rules out the handles; a lock is likeliest";
+  d.after_attempts = 1;
+  k.diagnoses.push_back(d);
+  planner.Plan("Open the wooden cabinet", k);
+  const auto request = model.Requests("planner/plan")[0];
+  EXPECT_NE(UserText(request).find("is inconclusive (it names no single cause): it only rules "
+                                   "out the handles; a lock is likeliest"),
+            std::string::npos);
+  EXPECT_NE(request.system.find("If it is marked inconclusive"), std::string::npos);
+  EXPECT_NE(request.system.find("pick the likeliest cause"), std::string::npos);
+  // The camera's first look is shown as such, its unknown names marked.
+  EXPECT_NE(UserText(request).find("white rectangular block (matches no object in the list)"),
+            std::string::npos);
+  EXPECT_NE(request.system.find("may list part of the robot itself"), std::string::npos);
+}
+
+TEST(LlmVerifier, AnEarlyGoalCheckSaysThePlanIsUnfinishedAndWithoutAnAnswerKeepsItGoing) {
+  ScriptedModel model;
+  model.Queue("verifier/verdict", {R"({"accept":true,"reason":"the cube is inside"})"});
+  Trace trace;
+  RunContext run(trace);
+  RoleContext context(model, run);
+  LlmVerifier verifier(context);
+  EXPECT_TRUE(verifier.ConfirmsGoalEarly());
+  Verdict v = verifier.ConfirmGoalEarly("Place the yellow cube inside the wooden cabinet.", Look());
+  EXPECT_TRUE(v.accept);
+  auto request = model.Requests("verifier")[0];
+  EXPECT_NE(UserText(request).find("partway through its plan"), std::string::npos);
+  ASSERT_EQ(request.messages[0].parts.size(), 2u);  // with the image
+  verifier.ConfirmGoal("Place the yellow cube inside the wooden cabinet.", Look());
+  EXPECT_NE(UserText(model.Requests("verifier")[1]).find("carried out its whole plan"),
+            std::string::npos);
+
+  ScriptedModel prose;
+  prose.Queue("verifier/verdict", {"It looks done to me."});
+  RunContext prose_run(trace);
+  RoleContext prose_context(prose, prose_run);
+  LlmVerifier prose_verifier(prose_context);
+  EXPECT_FALSE(prose_verifier.ConfirmGoalEarly("goal", Look()).accept);
+  EXPECT_TRUE(prose_verifier.ConfirmGoal("goal", Look()).accept);  // degrades to no-verifier
 }
 
 }  // namespace

@@ -108,7 +108,7 @@ class PlainVerifier : public Verifier, public Counting {
     Call();
     return {true, "fine"};
   }
-  Verdict CheckProgram(const std::string&, const std::string&) override {
+  Verdict CheckProgram(const std::string&, const std::string&, const Knowledge&) override {
     Call();
     return {true, "fine"};
   }

@@ -137,6 +137,30 @@ TEST(ReplanLoop, ReplansAroundTheBlockAndSucceeds) {
   EXPECT_EQ(h.planner.plan_calls[1].knowledge.diagnoses[0].answers.at(0).answer,
             kBlockAnswer.answer);
   EXPECT_EQ(h.verifier.confirmed_goals, std::vector<std::string>{kGoal});
+  // The goal was checked once before its plan ended: after the opening, with the placing to
+  // come; never inside the plan for the failed opening, which is not the goal.
+  EXPECT_EQ(h.verifier.early_goal_checks, std::vector<std::string>{kGoal});
+  // The diagnosis verifier judged the answers with the failed motion's report.
+  ASSERT_EQ(h.verifier.checked_diagnoses.size(), 1u);
+  EXPECT_EQ(h.verifier.checked_diagnoses[0].motion_report, s.knowledge.attempts[0].summary);
+  // The retried opening: its translator and its program verifier saw the program that had failed
+  // and the diagnosis since; the trace marks the program as a repeat of a failed one.
+  ASSERT_EQ(h.translator.inputs.size(), 4u);
+  const TranslatorInput& retry = h.translator.inputs[2];
+  EXPECT_EQ(retry.subtask, kOpen);
+  ASSERT_EQ(retry.tried.size(), 1u);
+  EXPECT_FALSE(retry.tried[0].success);
+  EXPECT_EQ(retry.tried[0].program, testing::kOpenProgram);
+  EXPECT_NE(retry.history.find(kBlockAnswer.answer), std::string::npos);
+  EXPECT_TRUE(h.translator.inputs[0].tried.empty());
+  ASSERT_EQ(h.verifier.checked_programs.size(), 4u);
+  EXPECT_EQ(h.verifier.checked_programs[2].knowledge.AttemptsAt(kOpen).size(), 1u);
+  EXPECT_EQ(h.verifier.checked_programs[2].knowledge.objects.size(), 3u);
+  auto programs = h.EventsOf("program");
+  ASSERT_EQ(programs.size(), 4u);
+  EXPECT_FALSE(programs[0]["repeats_failed_program"].get<bool>());
+  EXPECT_TRUE(programs[2]["repeats_failed_program"].get<bool>());
+  EXPECT_EQ(s.knowledge.attempts[2].program, testing::kOpenProgram);
   // The summary counts what the roles reserved, per role and in all.
   EXPECT_EQ(s.model_calls, h.RoleCalls());
   EXPECT_EQ(s.roles["planner"].calls, h.planner.calls());
@@ -516,6 +540,89 @@ TEST(ReplanLoop, EveryDiagnosisRecordsTheAttemptsMadeBeforeIt) {
   ASSERT_EQ(s.knowledge.diagnoses.size(), 2u);
   EXPECT_EQ(s.knowledge.diagnoses[1].subtask, kGoal);
   EXPECT_EQ(s.knowledge.diagnoses[1].after_attempts, 4);
+}
+
+TEST(ReplanLoop, AGoalSeenAchievedAfterASubtaskSkipsTheRestOfThePlan) {
+  // A plan with a subtask more than the goal needs: once the cube is in, the block need not move.
+  auto harness = [](Harness& h) {
+    h.executor.blocked = false;
+    h.planner.plans.On(kGoal, {{kOpen, kPlace, kMoveBlock}});
+    h.verifier.early_goal_verdicts.On(kGoal, {{false, "the cube is still outside"},
+                                              {true, "the cube is inside the cabinet"}});
+  };
+  Harness h;
+  harness(h);
+  RunSummary s = h.Run();
+  EXPECT_TRUE(s.agent_success);
+  EXPECT_TRUE(h.executor.cube_inside);
+  EXPECT_EQ(s.motion_calls, 2);
+  EXPECT_EQ(h.verifier.early_goal_checks, (std::vector<std::string>{kGoal, kGoal}));
+  EXPECT_TRUE(h.verifier.confirmed_goals.empty());  // the early check was the confirmation
+  auto checks = h.EventsOf("goal_check");
+  ASSERT_EQ(checks.size(), 2u);
+  EXPECT_EQ(checks[0]["after"], kOpen);
+  EXPECT_FALSE(checks[0]["accept"].get<bool>());
+  EXPECT_EQ(checks[1]["after"], kPlace);
+  EXPECT_TRUE(checks[1]["accept"].get<bool>());
+  // Each check looked at the scene afresh.
+  int looks = 0;
+  for (const auto& e : h.EventsOf("image")) looks += e["why"].get<std::string>().rfind("check goal", 0) == 0;
+  EXPECT_EQ(looks, 2);
+
+  // Switched off, or without a verifier, or with a verifier that does not check early: the
+  // whole plan runs.
+  Harness off;
+  harness(off);
+  LoopSettings settings;
+  settings.check_goal_early = false;
+  s = off.Run(settings);
+  EXPECT_EQ(s.motion_calls, 3);
+  EXPECT_TRUE(off.verifier.early_goal_checks.empty());
+  EXPECT_EQ(off.verifier.confirmed_goals.size(), 1u);
+  Harness unverified;
+  harness(unverified);
+  settings = {};
+  settings.method = Method::kNoVerifier;
+  s = unverified.Run(settings);
+  EXPECT_EQ(s.motion_calls, 3);
+  EXPECT_TRUE(unverified.verifier.early_goal_checks.empty());
+  Harness late;
+  harness(late);
+  late.verifier.checks_goal_early = false;
+  s = late.Run();
+  EXPECT_EQ(s.motion_calls, 3);
+  EXPECT_TRUE(late.verifier.early_goal_checks.empty());
+}
+
+TEST(ReplanLoop, AnInconclusiveDiagnosisIsKeptMarkedAndTheReplanKnowsIt) {
+  Harness h;
+  h.verifier.diagnosis_verdicts.On(
+      kOpen, {{true, "the answers name no single cause; something in the handles is likeliest",
+               true}});
+  RunSummary s = h.Run();
+  EXPECT_TRUE(s.agent_success);
+  ASSERT_EQ(s.knowledge.diagnoses.size(), 1u);
+  EXPECT_TRUE(s.knowledge.diagnoses[0].inconclusive);
+  EXPECT_TRUE(s.knowledge.diagnoses[0].accepted);
+  auto verdicts = h.EventsOf("diagnosis_verdict");
+  ASSERT_EQ(verdicts.size(), 1u);
+  EXPECT_TRUE(verdicts[0]["accept"].get<bool>());
+  EXPECT_TRUE(verdicts[0]["inconclusive"].get<bool>());
+  // The replan of the opening was planned with it, marked as inconclusive in the history.
+  ASSERT_EQ(h.planner.plan_calls.size(), 2u);
+  const Knowledge& replan = h.planner.plan_calls[1].knowledge;
+  ASSERT_EQ(replan.diagnoses.size(), 1u);
+  EXPECT_NE(replan.HistoryText().find("is inconclusive (it names no single cause): the answers "
+                                      "name no single cause; something in the handles is likeliest"),
+            std::string::npos);
+  EXPECT_NE(replan.HistoryText().find(kBlockAnswer.answer), std::string::npos);
+
+  // A conclusive diagnosis is not marked.
+  Harness plain;
+  s = plain.Run();
+  ASSERT_EQ(s.knowledge.diagnoses.size(), 1u);
+  EXPECT_FALSE(s.knowledge.diagnoses[0].inconclusive);
+  EXPECT_EQ(s.knowledge.HistoryText().find("inconclusive"), std::string::npos);
 }
 
 TEST(ReplanLoop, MethodNamesRoundTrip) {

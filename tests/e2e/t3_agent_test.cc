@@ -103,7 +103,12 @@ std::string Answer(const Asked& a, const std::map<std::string, std::string>& pro
     if (subtask.find("cube") != std::string::npos) step = "place the cube inside";
     return nlohmann::json{{"reasoning", "scripted"}, {"program", programs.at(step)}}.dump();
   }
+  if (a.schema == "verdict" && a.text.find("partway through its plan") != std::string::npos) {
+    // Asked before the plan ended: the cube is not inside until the last subtask.
+    return R"({"accept":false,"reason":"the cube is not inside yet"})";
+  }
   if (a.schema == "verdict") return R"({"accept":true,"reason":"consistent"})";
+  if (a.schema == "diagnosis_verdict") return R"({"verdict":"consistent","reason":"fits"})";
   return "{}";
 }
 

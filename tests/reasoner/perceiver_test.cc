@@ -134,6 +134,20 @@ TEST(OfflinePerceiver, ADoorsStateComesFromItsGeometry) {
   EXPECT_FALSE(look.verifier.ConfirmGoal("Open the wooden cabinet.", look.Observe()).accept);
 }
 
+TEST(OfflineVerifier, AnEarlyGoalCheckAcceptsOnlyWhatTheViewsShow) {
+  Look look("t1");
+  EXPECT_TRUE(look.verifier.ConfirmsGoalEarly());
+  EXPECT_FALSE(look.verifier.ConfirmGoalEarly("Open the wooden cabinet.", look.Observe()).accept);
+  look.SetJoint("wooden_cabinet_right_door", 1.5);
+  EXPECT_TRUE(look.verifier.ConfirmGoalEarly("Open the wooden cabinet.", look.Observe()).accept);
+  // "away" is no statement a view judges: taken as done once the plan has ended, never before.
+  const std::string away = "Move the red block away from the wooden cabinet.";
+  EXPECT_TRUE(look.verifier.ConfirmGoal(away, look.Observe()).accept);
+  Verdict early = look.verifier.ConfirmGoalEarly(away, look.Observe());
+  EXPECT_FALSE(early.accept);
+  EXPECT_NE(early.reason.find("cannot be seen"), std::string::npos) << early.reason;
+}
+
 TEST(OfflineVerifier, ADiagnosisMustNameAMovableCauseTheViewsAgreeOn) {
   Look look("t3");
   const Observation obs = look.Observe();

@@ -63,6 +63,12 @@ std::string Lower(std::string s) {
   return b == std::string::npos ? "" : s.substr(b, e - b + 1);
 }
 
+// The goal check's `stage`: at the end of the plan, or before it (an acceptance skips the rest).
+constexpr const char* kPlanEnded = "The robot has carried out its whole plan.";
+constexpr const char* kPlanGoingOn =
+    "The robot is partway through its plan. If you accept, the rest of the plan is skipped, so "
+    "accept only when the picture shows the goal fully achieved already.";
+
 }  // namespace
 
 std::string ReadRewardApiDoc() {
@@ -90,9 +96,7 @@ std::vector<std::string> LlmPlanner::Plan(const std::string& task, const Knowled
   call.values = {{"goal", knowledge.goal},
                  {"task", task},
                  {"objects", FormatObjectList(knowledge.objects)},
-                 {"seen_objects", knowledge.seen_objects.empty()
-                                      ? "(not listed)"
-                                      : fmt::format("{}", fmt::join(knowledge.seen_objects, ", "))},
+                 {"seen_objects", knowledge.SeenText()},
                  {"history", knowledge.HistoryText()}};
   call.schema_name = "plan";
   call.schema = ObjectSchema({{"reasoning", {{"type", "string"}}}, {"subtasks", StringList(1, 12)}});
@@ -106,16 +110,9 @@ std::vector<std::string> LlmPlanner::WhyFailed(const std::string& subtask,
   RoleCall call;
   call.role = "planner";
   call.prompt = &why_failed_;
-  std::string last_result = "(not run)";
-  for (auto it = knowledge.attempts.rbegin(); it != knowledge.attempts.rend(); ++it) {
-    if (it->subtask == subtask) {
-      last_result = it->summary;
-      break;
-    }
-  }
   call.values = {{"goal", knowledge.goal},
                  {"subtask", subtask},
-                 {"result", last_result},
+                 {"result", knowledge.LastReport(subtask)},
                  {"objects", FormatObjectList(knowledge.objects)},
                  {"history", knowledge.HistoryText()}};
   call.schema_name = "questions";
@@ -235,7 +232,7 @@ std::string LlmTranslator::Program(const TranslatorInput& input) {
   std::string repair = "";
   if (!input.previous_error.empty()) {
     repair = fmt::format(
-        "Your previous program for this subtask was rejected.\n\nPrevious program:\n```python\n{}\n"
+        "\nYour previous program for this subtask was rejected.\n\nPrevious program:\n```python\n{}\n"
         "```\n\nErrors:\n{}\n\nWrite a corrected program.",
         input.previous_program, input.previous_error);
   }
@@ -243,11 +240,15 @@ std::string LlmTranslator::Program(const TranslatorInput& input) {
                  {"goal", input.goal},
                  {"subtask", input.subtask},
                  {"objects", FormatObjectList(input.objects)},
+                 {"tried", FormatTried(input.tried)},
+                 {"history", input.history.empty() ? "none yet\n" : input.history},
                  {"repair", repair}};
   call.inputs = {{"api", "docs/reward-api.md"},
                  {"goal", input.goal},
                  {"subtask", input.subtask},
                  {"objects", call.values["objects"]},
+                 {"tried", call.values["tried"]},
+                 {"history", call.values["history"]},
                  {"previous_program", input.previous_program},
                  {"previous_error", input.previous_error}};
   call.schema_name = "reward_program";
@@ -276,7 +277,7 @@ LlmVerifier::LlmVerifier(RoleContext& context)
       goal_(LoadPrompt("verifier_goal")) {}
 
 Verdict LlmVerifier::Ask(const PromptTemplate& prompt, std::map<std::string, std::string> values,
-                         const std::string& png) {
+                         const std::string& png, bool accept_unanswered) {
   RoleCall call;
   call.role = "verifier";
   call.prompt = &prompt;
@@ -289,7 +290,11 @@ Verdict LlmVerifier::Ask(const PromptTemplate& prompt, std::map<std::string, std
   call.schema_name = "verdict";
   call.schema = ObjectSchema({{"accept", {{"type", "boolean"}}}, {"reason", {{"type", "string"}}}});
   auto answer = context_.Ask(call);
-  if (!answer) return {true, "the verifier gave no usable answer; accepted unchecked"};
+  if (!answer) {
+    return accept_unanswered
+               ? Verdict{true, "the verifier gave no usable answer; accepted unchecked"}
+               : Verdict{false, "the verifier gave no usable answer; not accepted"};
+  }
   return {(*answer)["accept"].get<bool>(), (*answer)["reason"].get<std::string>()};
 }
 
@@ -299,11 +304,17 @@ Verdict LlmVerifier::CheckPlan(const std::string& task, const std::vector<std::s
                      {"task", task},
                      {"plan", Numbered(subtasks)},
                      {"objects", FormatObjectList(knowledge.objects)},
+                     {"seen_objects", knowledge.SeenText()},
                      {"history", knowledge.HistoryText()}});
 }
 
-Verdict LlmVerifier::CheckProgram(const std::string& subtask, const std::string& program) {
-  return Ask(program_, {{"subtask", subtask}, {"program", program}});
+Verdict LlmVerifier::CheckProgram(const std::string& subtask, const std::string& program,
+                                  const Knowledge& knowledge) {
+  return Ask(program_, {{"subtask", subtask},
+                        {"program", program},
+                        {"objects", FormatObjectList(knowledge.objects)},
+                        {"tried", FormatTried(knowledge.AttemptsAt(subtask))},
+                        {"history", knowledge.HistoryText()}});
 }
 
 Verdict LlmVerifier::CheckDiagnosis(const Diagnosis& diagnosis,
@@ -331,13 +342,31 @@ Verdict LlmVerifier::CheckDiagnosis(const Diagnosis& diagnosis,
                             {"reason", verdict.reason}});
     return verdict;
   }
-  return Ask(diagnosis_,
-             {{"subtask", diagnosis.subtask}, {"answers", answers},
-              {"objects", FormatObjectList(objects)}});
+  RoleCall call;
+  call.role = "verifier";
+  call.prompt = &diagnosis_;
+  call.values = {{"subtask", diagnosis.subtask},
+                 {"result", diagnosis.motion_report.empty() ? "(not given)"
+                                                            : diagnosis.motion_report},
+                 {"answers", answers},
+                 {"objects", FormatObjectList(objects)}};
+  call.schema_name = "diagnosis_verdict";
+  call.schema = ObjectSchema(
+      {{"verdict", {{"type", "string"}, {"enum", {"consistent", "inconclusive", "rejected"}}}},
+       {"reason", {{"type", "string"}}}});
+  auto answer = context_.Ask(call);
+  if (!answer) return {true, "the verifier gave no usable answer; accepted unchecked"};
+  const std::string verdict = (*answer)["verdict"].get<std::string>();
+  return {verdict != "rejected", (*answer)["reason"].get<std::string>(), verdict == "inconclusive"};
 }
 
 Verdict LlmVerifier::ConfirmGoal(const std::string& goal, const Observation& observation) {
-  return Ask(goal_, {{"goal", goal}}, observation.Png());
+  return Ask(goal_, {{"goal", goal}, {"stage", kPlanEnded}}, observation.Png());
+}
+
+Verdict LlmVerifier::ConfirmGoalEarly(const std::string& goal, const Observation& observation) {
+  // Without a usable answer the plan goes on: skipping its rest unchecked could end a run early.
+  return Ask(goal_, {{"goal", goal}, {"stage", kPlanGoingOn}}, observation.Png(), false);
 }
 
 }  // namespace replan

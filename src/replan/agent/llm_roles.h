@@ -62,22 +62,28 @@ class LlmTranslator : public Translator {
 
 // prompts/verifier_plan.md, verifier_program.md, verifier_diagnosis.md, verifier_goal.md.
 // CheckDiagnosis first rejects, without a model call, a diagnosis naming objects the scene does
-// not have. A verifier whose model gives no usable answer accepts (and says so in the reason), so
-// a broken verifier degrades to the no-verifier ablation instead of blocking the run.
+// not have; the model may then call it consistent, inconclusive or rejected. A verifier whose
+// model gives no usable answer accepts (and says so in the reason), so a broken verifier degrades
+// to the no-verifier ablation instead of blocking the run; the early goal check is the exception
+// (no usable answer keeps the plan going).
 class LlmVerifier : public Verifier {
  public:
   explicit LlmVerifier(RoleContext& context);
   Verdict CheckPlan(const std::string& task, const std::vector<std::string>& subtasks,
                     const Knowledge& knowledge) override;
-  Verdict CheckProgram(const std::string& subtask, const std::string& program) override;
+  Verdict CheckProgram(const std::string& subtask, const std::string& program,
+                       const Knowledge& knowledge) override;
   Verdict CheckDiagnosis(const Diagnosis& diagnosis,
                          const std::vector<ObjectEntry>& objects) override;
-  // Sends observation.Png().
+  // Both send observation.Png().
   Verdict ConfirmGoal(const std::string& goal, const Observation& observation) override;
+  bool ConfirmsGoalEarly() const override { return true; }
+  Verdict ConfirmGoalEarly(const std::string& goal, const Observation& observation) override;
 
  private:
+  // `accept_unanswered`: the verdict when the model gives no usable answer.
   Verdict Ask(const PromptTemplate& prompt, std::map<std::string, std::string> values,
-              const std::string& png = "");
+              const std::string& png = "", bool accept_unanswered = true);
 
   RoleContext& context_;
   PromptTemplate plan_, program_, diagnosis_, goal_;

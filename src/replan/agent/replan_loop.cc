@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 
 #include "replan/common/error.h"
@@ -128,6 +129,7 @@ RunSummary ReplanLoop::Run(const std::string& goal) {
   knowledge_.objects = executor_.Objects();
   names_ = executor_.Names();
   subtasks_ = replans_ = motion_calls_ = 0;
+  goal_confirmed_ = false;
   motion_time_s_ = observe_time_s_ = 0;
   RunSummary summary;
   bool solved = false;
@@ -153,7 +155,7 @@ RunSummary ReplanLoop::Run(const std::string& goal) {
       solved = Solve(goal, 0);
       summary.agent_success = solved;
       if (solved && Enabled(Role::kVerifier)) {
-        summary.agent_success = ConfirmGoal(goal);
+        summary.agent_success = goal_confirmed_ || ConfirmGoal(goal);
         // A plan that ran to its end without making the goal true (the object was not in
         // the first place looked) is a failure of the goal itself: diagnose and replan it.
         for (int stage = 1; !summary.agent_success && settings_.method != Method::kNoReplan &&
@@ -163,7 +165,7 @@ RunSummary ReplanLoop::Run(const std::string& goal) {
           Event({{"event", "replan"}, {"subtask", goal}, {"depth", 0}, {"stage", stage}});
           if (Enabled(Role::kPerceiver)) Diagnose(goal, 0);
           if (!Solve(goal, 1)) break;
-          summary.agent_success = ConfirmGoal(goal);
+          summary.agent_success = goal_confirmed_ || ConfirmGoal(goal);
         }
       }
     }
@@ -207,9 +209,21 @@ bool ReplanLoop::ConfirmGoal(const std::string& goal) {
   return v.accept;
 }
 
+bool ReplanLoop::GoalReachedEarly(const std::string& task, const std::string& subtask) {
+  if (!settings_.check_goal_early || task != knowledge_.goal || !Enabled(Role::kVerifier) ||
+      !roles_.verifier->ConfirmsGoalEarly()) {
+    return false;
+  }
+  const Observation observation = Look("check goal after " + subtask);
+  Verdict v = roles_.verifier->ConfirmGoalEarly(task, observation);
+  Event({{"event", "goal_check"}, {"after", subtask}, {"accept", v.accept}, {"reason", v.reason}});
+  goal_confirmed_ = v.accept;
+  return v.accept;
+}
+
 bool ReplanLoop::SolveL2r(const std::string& goal) {
   // No valid names: the baseline's program is taken as written, without grounding.
-  TranslatorInput input{goal, goal, knowledge_.objects, "", "", {}};
+  TranslatorInput input{goal, goal, knowledge_.objects, "", "", {}, {}, ""};
   std::string text = roles_.translator->Program(input);
   ParseResult parsed = ParseRewardProgram(text, names_);
   Event({{"event", "program"}, {"subtask", goal}, {"valid", parsed.ok()},
@@ -222,7 +236,7 @@ bool ReplanLoop::SolveL2r(const std::string& goal) {
   ++motion_calls_;
   MotionResult result = executor_.Execute(parsed.program());
   motion_time_s_ += result.wall_time_s;
-  knowledge_.attempts.push_back({goal, 0, result.success, SummarizeMotion(result)});
+  knowledge_.attempts.push_back({goal, 0, result.success, SummarizeMotion(result), text});
   Event({{"event", "motion"}, {"subtask", goal}, {"depth", 0}, {"result", ToJson(result)},
          {"summary", knowledge_.attempts.back().summary}});
   return result.success;
@@ -249,8 +263,13 @@ bool ReplanLoop::Solve(const std::string& task, int depth) {
     Event({{"event", "no_plan"}, {"task", task}, {"depth", depth}});
     return false;
   }
-  for (const std::string& subtask : plan) {
-    if (Execute(subtask, depth)) continue;
+  for (size_t i = 0; i < plan.size(); ++i) {
+    const std::string& subtask = plan[i];
+    const bool more = i + 1 < plan.size();
+    if (Execute(subtask, depth)) {
+      if (more && GoalReachedEarly(task, subtask)) return true;
+      continue;
+    }
     if (settings_.method == Method::kNoReplan) return false;
     bool solved = false;
     for (int stage = 1; stage <= settings_.max_replans && depth < settings_.max_depth; ++stage) {
@@ -266,6 +285,7 @@ bool ReplanLoop::Solve(const std::string& task, int depth) {
       Event({{"event", "subtask_failed"}, {"subtask", subtask}, {"depth", depth}});
       return false;
     }
+    if (more && GoalReachedEarly(task, subtask)) return true;
   }
   return true;
 }
@@ -277,6 +297,7 @@ void ReplanLoop::Diagnose(const std::string& subtask, int depth) {
   const Observation observation = Look("diagnose " + subtask);
   Diagnosis diagnosis;
   diagnosis.subtask = subtask;
+  diagnosis.motion_report = knowledge_.LastReport(subtask);
   diagnosis.after_attempts = static_cast<int>(knowledge_.attempts.size());
   for (const std::string& q : questions) {
     PerceiverAnswer a = roles_.perceiver->Answer(q, observation, knowledge_.objects);
@@ -288,9 +309,10 @@ void ReplanLoop::Diagnose(const std::string& subtask, int depth) {
   if (Enabled(Role::kVerifier)) {
     Verdict v = roles_.verifier->CheckDiagnosis(diagnosis, knowledge_.objects);
     diagnosis.accepted = v.accept;
+    diagnosis.inconclusive = v.accept && v.inconclusive;
     diagnosis.reason = v.reason;
     Event({{"event", "diagnosis_verdict"}, {"subtask", subtask}, {"accept", v.accept},
-           {"reason", v.reason}});
+           {"inconclusive", diagnosis.inconclusive}, {"reason", v.reason}});
   }
   if (diagnosis.accepted) {
     knowledge_.diagnoses.push_back(std::move(diagnosis));
@@ -301,10 +323,14 @@ void ReplanLoop::Diagnose(const std::string& subtask, int depth) {
   }
 }
 
-std::optional<RewardProgram> ReplanLoop::Translate(const std::string& subtask, int depth) {
-  TranslatorInput input{subtask, knowledge_.goal, knowledge_.objects, "", "", ValidNames(names_)};
+std::optional<RewardProgram> ReplanLoop::Translate(const std::string& subtask, int depth,
+                                                   std::string* program_text) {
+  TranslatorInput input{subtask,          knowledge_.goal, knowledge_.objects,
+                        "",               "",              ValidNames(names_),
+                        knowledge_.AttemptsAt(subtask), knowledge_.HistoryText()};
   for (int attempt = 0; attempt <= settings_.program_repairs; ++attempt) {
     std::string text = roles_.translator->Program(input);
+    *program_text = text;
     if (text.empty()) {
       Event({{"event", "program"}, {"subtask", subtask}, {"depth", depth}, {"valid", false},
              {"errors", "the translator gave no program"}});
@@ -318,10 +344,14 @@ std::optional<RewardProgram> ReplanLoop::Translate(const std::string& subtask, i
              {"attempt", attempt}, {"errors", input.previous_error}});
       continue;
     }
+    // A program that already failed for this subtask, run again: worth a mark in the trace.
+    const bool repeats_failure =
+        std::any_of(input.tried.begin(), input.tried.end(),
+                    [&](const Attempt& a) { return !a.success && a.program == text; });
     Event({{"event", "program"}, {"subtask", subtask}, {"depth", depth}, {"valid", true},
-           {"attempt", attempt}, {"program", text}});
+           {"attempt", attempt}, {"program", text}, {"repeats_failed_program", repeats_failure}});
     if (!Enabled(Role::kVerifier)) return std::move(parsed).TakeProgram();
-    Verdict v = roles_.verifier->CheckProgram(subtask, text);
+    Verdict v = roles_.verifier->CheckProgram(subtask, text, knowledge_);
     Event({{"event", "program_verdict"}, {"subtask", subtask}, {"accept", v.accept},
            {"reason", v.reason}});
     if (v.accept) return std::move(parsed).TakeProgram();
@@ -334,10 +364,11 @@ std::optional<RewardProgram> ReplanLoop::Translate(const std::string& subtask, i
 bool ReplanLoop::Execute(const std::string& subtask, int depth) {
   ++subtasks_;
   Event({{"event", "subtask"}, {"subtask", subtask}, {"depth", depth}});
-  std::optional<RewardProgram> program = Translate(subtask, depth);
+  std::string text;
+  std::optional<RewardProgram> program = Translate(subtask, depth, &text);
   if (!program) {
     knowledge_.attempts.push_back(
-        {subtask, depth, false, "no valid reward program could be written for it"});
+        {subtask, depth, false, "no valid reward program could be written for it", ""});
     return false;
   }
   if (settings_.max_motion_calls > 0 && motion_calls_ >= settings_.max_motion_calls) {
@@ -346,7 +377,7 @@ bool ReplanLoop::Execute(const std::string& subtask, int depth) {
   ++motion_calls_;
   MotionResult result = executor_.Execute(*program);
   motion_time_s_ += result.wall_time_s;
-  knowledge_.attempts.push_back({subtask, depth, result.success, SummarizeMotion(result)});
+  knowledge_.attempts.push_back({subtask, depth, result.success, SummarizeMotion(result), text});
   Event({{"event", "motion"}, {"subtask", subtask}, {"depth", depth}, {"result", ToJson(result)},
          {"summary", knowledge_.attempts.back().summary}});
   return result.success;

@@ -57,6 +57,9 @@ struct LoopSettings {
   int max_motion_calls = 40;  // programs executed per run; <= 0: unlimited
   int program_repairs = 2;    // translator retries with the parser's/verifier's error
   int plan_attempts = 2;      // plans asked when the verifier rejects one
+  // After each subtask of a plan for the goal but its last, ask a verifier that checks early
+  // (Verifier::ConfirmsGoalEarly) whether the goal already holds; if so the rest is skipped.
+  bool check_goal_early = true;
 };
 
 // The roles the loop calls. The verifier and perceiver may be null only for the methods that
@@ -99,14 +102,18 @@ class ReplanLoop {
   bool SolveL2r(const std::string& goal);
   // Asks the verifier whether a fresh look shows `goal` achieved.
   bool ConfirmGoal(const std::string& goal);
+  // After `subtask` of a plan for the goal, with more subtasks to come: whether the goal already
+  // holds (only when the settings and the verifier allow the check; false otherwise).
+  bool GoalReachedEarly(const std::string& task, const std::string& subtask);
   // Plans `task`, with the verifier's reasons fed back when it rejects a plan.
   std::vector<std::string> MakePlan(const std::string& task, int depth);
   // Translates (with repairs), verifies and executes one subtask.
   bool Execute(const std::string& subtask, int depth);
   // Asks the planner's questions to the perceiver and has the verifier check the answers.
   void Diagnose(const std::string& subtask, int depth);
-  // The program for `subtask` or nullopt when it could not be had within the repairs.
-  std::optional<RewardProgram> Translate(const std::string& subtask, int depth);
+  // The program for `subtask` (its text in `text`) or nullopt when it could not be had within
+  // the repairs.
+  std::optional<RewardProgram> Translate(const std::string& subtask, int depth, std::string* text);
   bool Enabled(Role role) const { return MethodUses(settings_.method, role); }
   // Looks at the scene as the enabled perceiver and verifier want; the trace gets its image.
   Observation Look(const std::string& why);
@@ -118,6 +125,7 @@ class ReplanLoop {
   RunContext& context_;
   Knowledge knowledge_;
   ProgramNames names_;
+  bool goal_confirmed_ = false;  // the verifier saw the goal achieved before the plan ended
   int subtasks_ = 0;
   int replans_ = 0;
   int motion_calls_ = 0;

@@ -71,6 +71,7 @@ void RoleContext::Record(const RoleCall& call, int attempt, const ChatResponse* 
   if (parsed) {
     event["parsed"] = *parsed;
     if (parsed->is_object() && parsed->contains("accept")) event["verdict"] = (*parsed)["accept"];
+    if (parsed->is_object() && parsed->contains("verdict")) event["verdict"] = (*parsed)["verdict"];
   }
   if (!error.empty()) event["error"] = error;
   run_.trace().Write(std::move(event));

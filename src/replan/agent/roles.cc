@@ -25,6 +25,44 @@ std::string FormatObjectList(const std::vector<ObjectEntry>& objects) {
   return out.str();
 }
 
+std::string FormatTried(const std::vector<Attempt>& attempts) {
+  std::string out;
+  for (size_t i = 0; i < attempts.size(); ++i) {
+    const Attempt& a = attempts[i];
+    out += fmt::format("{}. program:\n{}\n   result: {}: {}\n", i + 1,
+                       a.program.empty() ? "(none)" : a.program,
+                       a.success ? "succeeded" : "FAILED", a.summary);
+  }
+  return out.empty() ? "none\n" : out;
+}
+
+std::vector<Attempt> Knowledge::AttemptsAt(const std::string& subtask) const {
+  std::vector<Attempt> out;
+  for (const auto& a : attempts) {
+    if (a.subtask == subtask) out.push_back(a);
+  }
+  return out;
+}
+
+std::string Knowledge::LastReport(const std::string& subtask) const {
+  for (auto it = attempts.rbegin(); it != attempts.rend(); ++it) {
+    if (it->subtask == subtask) return it->summary;
+  }
+  return "no motion of its own: a plan for it ran to its end and it is not seen achieved";
+}
+
+std::string Knowledge::SeenText() const {
+  if (seen_objects.empty()) return "(not listed)";
+  std::vector<std::string> out;
+  for (const auto& name : seen_objects) {
+    const bool listed = std::any_of(objects.begin(), objects.end(),
+                                    [&](const ObjectEntry& o) { return o.name == name; }) ||
+                        GroundName(name, objects).has_value();
+    out.push_back(listed ? name : name + " (matches no object in the list)");
+  }
+  return fmt::format("{}", fmt::join(out, ", "));
+}
+
 std::string Knowledge::HistoryText() const {
   std::ostringstream out;
   for (const auto& a : attempts) {
@@ -32,6 +70,10 @@ std::string Knowledge::HistoryText() const {
                        a.success ? "succeeded" : "FAILED", a.summary);
   }
   for (const auto& d : diagnoses) {
+    if (d.inconclusive) {
+      out << fmt::format("- the diagnosis of why \"{}\" failed is inconclusive (it names no single "
+                         "cause): {}\n", d.subtask, d.reason);
+    }
     for (const auto& answer : d.answers) {
       out << fmt::format("- why \"{}\" failed: Q: {} A: {} ({} of {} views agree)\n", d.subtask,
                          answer.question, answer.answer, answer.agreeing_variants,

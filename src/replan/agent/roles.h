@@ -33,7 +33,11 @@ struct Attempt {
   int depth = 0;          // recursion depth it ran at (0: the goal's own plan)
   bool success = false;
   std::string summary;    // e.g. "timeout after 2 attempts; primary cost 0.80 -> 0.79; touched blue_mug"
+  std::string program;    // the reward program that ran; empty when none could be written
 };
+
+// "1. program:\n<program>\n   result: FAILED: <summary>", one entry per attempt; "none\n" when empty.
+std::string FormatTried(const std::vector<Attempt>& attempts);
 
 // A consensus answer of the perceiver to one question.
 struct PerceiverAnswer {
@@ -52,10 +56,12 @@ struct PerceiverAnswer {
 // Why a subtask failed: the perceiver's answers to the planner's questions.
 struct Diagnosis {
   std::string subtask;
+  std::string motion_report;  // what the motion controller reported of the failure it explains
   std::vector<PerceiverAnswer> answers;
   int after_attempts = 0;   // how many attempts Knowledge::attempts held when it was made
   bool accepted = true;     // false when the verifier rejected it
-  std::string reason;       // the verifier's reason when rejected
+  bool inconclusive = false;  // accepted, but the answers name no single cause
+  std::string reason;       // the verifier's reason when rejected or inconclusive
 };
 
 // What the planner knows: the goal, the objects, every attempt and every accepted diagnosis.
@@ -69,12 +75,21 @@ struct Knowledge {
   std::vector<std::string> notes;          // e.g. why the verifier rejected a plan
   // The attempts, diagnoses and notes as text for a prompt ("none yet" when empty).
   std::string HistoryText() const;
+  // The attempts at `subtask`, in order.
+  std::vector<Attempt> AttemptsAt(const std::string& subtask) const;
+  // The motion report of the last attempt at `subtask`, or a sentence saying there was none.
+  std::string LastReport(const std::string& subtask) const;
+  // seen_objects as one line, each name that matches no catalogue object marked as such
+  // (it may be the robot itself or a mistake); "(not listed)" when empty.
+  std::string SeenText() const;
 };
 
 // A verifier's answer.
 struct Verdict {
   bool accept = true;
   std::string reason;
+  // CheckDiagnosis only: accepted as what was seen, but naming no single cause.
+  bool inconclusive = false;
 };
 
 // Splits a task into subtasks and asks targeted questions when one fails.
@@ -115,6 +130,8 @@ struct TranslatorInput {
   // Every name a program may use (points, articulations, objects); a translator that writes
   // names in its own words grounds them to these (empty: no grounding, as for l2r).
   std::vector<std::string> valid_names;
+  std::vector<Attempt> tried;  // earlier attempts at this same subtask, with their programs
+  std::string history;         // Knowledge::HistoryText() when the subtask was reached
 };
 
 // Turns a subtask into a reward program (docs/reward-api.md).
@@ -134,13 +151,24 @@ class Verifier {
   // Is `subtasks` a relevant, feasible plan for `task`?
   virtual Verdict CheckPlan(const std::string& task, const std::vector<std::string>& subtasks,
                             const Knowledge& knowledge) = 0;
-  // Does `program` implement `subtask`?
-  virtual Verdict CheckProgram(const std::string& subtask, const std::string& program) = 0;
-  // Is `diagnosis` consistent with the scene's objects? Rejects names the scene does not have.
+  // Does `program` implement `subtask`? `knowledge` holds the valid names and the attempts so
+  // far (a program that already failed for the subtask is one to question).
+  virtual Verdict CheckProgram(const std::string& subtask, const std::string& program,
+                               const Knowledge& knowledge) = 0;
+  // Is `diagnosis` consistent with the scene's objects and its motion report? Rejects names the
+  // scene does not have; Verdict::inconclusive when it is consistent but names no single cause.
   virtual Verdict CheckDiagnosis(const Diagnosis& diagnosis,
                                  const std::vector<ObjectEntry>& objects) = 0;
-  // Does `observation` show `goal` achieved?
+  // Does `observation` show `goal` achieved (the plan has ended)?
   virtual Verdict ConfirmGoal(const std::string& goal, const Observation& observation) = 0;
+  // Whether this verifier is asked, after each subtask of the goal's plan but the last, whether
+  // the goal already holds (so the rest of the plan can be skipped).
+  virtual bool ConfirmsGoalEarly() const { return false; }
+  // Does `observation` already show `goal` achieved before the plan ended? Accepts only what it
+  // can see; anything it cannot judge keeps the plan going.
+  virtual Verdict ConfirmGoalEarly(const std::string&, const Observation&) {
+    return {false, "this verifier does not check the goal before the plan ends"};
+  }
 };
 
 // Names in `mentioned` that are not catalogue objects, parts, "<colour> <category>" or

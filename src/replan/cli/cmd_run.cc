@@ -96,9 +96,12 @@ std::string ProgressLine(const nlohmann::json& e) {
     return fmt::format("  consensus ({}/{}): {}", s("agreeing_variants"), s("variants"),
                        Shorten(str("answer")));
   }
-  if (kind.find("verdict") != std::string::npos || kind == "goal_confirmation") {
-    return fmt::format("  {}: {} {}", kind, e.value("accept", false) ? "accept" : "REJECT",
-                       Shorten(str("reason")));
+  if (kind.find("verdict") != std::string::npos || kind == "goal_confirmation" ||
+      kind == "goal_check") {
+    const char* verdict = !e.value("accept", false)        ? "REJECT"
+                          : e.value("inconclusive", false) ? "inconclusive"
+                                                           : "accept";
+    return fmt::format("  {}: {} {}", kind, verdict, Shorten(str("reason")));
   }
   if (kind == "image" || kind == "config" || kind == "run_end") return "";
   return kind + (e.contains("reason") ? ": " + str("reason") : "");

@@ -297,7 +297,7 @@ PerceiverAnswer Reasoner::AnswerInView(const std::string& question, const ViewGe
 }
 
 bool Reasoner::GoalHoldsInView(const std::string& goal_text, const ViewGeometry& g,
-                               std::string* why) {
+                               std::string* why, bool unjudged_holds) {
   Sizes sizes;
   for (const auto& [name, cloud] : g.objects) sizes[name] = cloud.extent_m;
   Goal goal = planner_->GoalOf(goal_text, &sizes);
@@ -325,6 +325,10 @@ bool Reasoner::GoalHoldsInView(const std::string& goal_text, const ViewGeometry&
       value = a && perception_->State(g, *a).fraction >= 0.8;
     } else {
       checked = false;
+    }
+    if (!checked && !unjudged_holds) {
+      if (why) *why = fmt::format("whether {} holds cannot be seen", atom.Text());
+      return false;
     }
     if (!checked) continue;  // what the eyes cannot judge is taken as done
     if (value == atom.negated) {
@@ -554,7 +558,8 @@ Verdict OfflineVerifier::CheckPlan(const std::string& task, const std::vector<st
                 });
 }
 
-Verdict OfflineVerifier::CheckProgram(const std::string& subtask, const std::string& program) {
+Verdict OfflineVerifier::CheckProgram(const std::string& subtask, const std::string& program,
+                                      const Knowledge&) {
   return Record(context_, "verifier", "offline program check", {{"subtask", subtask}},
                 [&](json& output, std::string&) {
                   Verdict v;
@@ -610,7 +615,17 @@ Verdict OfflineVerifier::CheckDiagnosis(const Diagnosis& diagnosis,
 }
 
 Verdict OfflineVerifier::ConfirmGoal(const std::string& goal, const Observation& observation) {
-  return Record(context_, "verifier", "offline goal check", {{"goal", goal}},
+  return CheckGoal(goal, observation, false);
+}
+
+Verdict OfflineVerifier::ConfirmGoalEarly(const std::string& goal, const Observation& observation) {
+  return CheckGoal(goal, observation, true);
+}
+
+Verdict OfflineVerifier::CheckGoal(const std::string& goal, const Observation& observation,
+                                   bool early) {
+  return Record(context_, "verifier", early ? "offline early goal check" : "offline goal check",
+                {{"goal", goal}},
                 [&](json& output, std::string& error) {
                   Verdict v{false, "no view to look at"};
                   std::vector<const CameraView*> views;
@@ -621,7 +636,7 @@ Verdict OfflineVerifier::ConfirmGoal(const std::string& goal, const Observation&
                   std::string why;
                   try {
                     for (const CameraView* view : views) {
-                      if (r_.GoalHoldsInView(goal, Measure(*view), &why)) ++yes;
+                      if (r_.GoalHoldsInView(goal, Measure(*view), &why, !early)) ++yes;
                     }
                     if (!views.empty()) {
                       v.accept = 2 * yes > static_cast<int>(views.size());

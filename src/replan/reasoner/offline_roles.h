@@ -35,8 +35,10 @@ class Reasoner {
   std::string Program(const std::string& subtask, std::string* why) const;
   // The perceiver's answer to `question` in one view, with the facts it rests on.
   PerceiverAnswer AnswerInView(const std::string& question, const ViewGeometry& view);
-  // Whether `goal` (an instruction) holds in one view; `why` says what does not.
-  bool GoalHoldsInView(const std::string& goal, const ViewGeometry& view, std::string* why);
+  // Whether `goal` (an instruction) holds in one view; `why` says what does not. A statement the
+  // view cannot judge counts as holding when `unjudged_holds`, else as not holding.
+  bool GoalHoldsInView(const std::string& goal, const ViewGeometry& view, std::string* why,
+                       bool unjudged_holds = true);
 
  private:
   std::unique_ptr<KnowledgeBase> kb_;
@@ -93,12 +95,19 @@ class OfflineVerifier : public Verifier {
   ObservationRequest Wants() const override { return {true, 0, false}; }
   Verdict CheckPlan(const std::string& task, const std::vector<std::string>& subtasks,
                     const Knowledge& knowledge) override;
-  Verdict CheckProgram(const std::string& subtask, const std::string& program) override;
+  Verdict CheckProgram(const std::string& subtask, const std::string& program,
+                       const Knowledge& knowledge) override;
   Verdict CheckDiagnosis(const Diagnosis& diagnosis,
                          const std::vector<ObjectEntry>& objects) override;
   Verdict ConfirmGoal(const std::string& goal, const Observation& observation) override;
+  bool ConfirmsGoalEarly() const override { return true; }
+  // As ConfirmGoal, but a goal statement the views cannot judge keeps the plan going.
+  Verdict ConfirmGoalEarly(const std::string& goal, const Observation& observation) override;
 
  private:
+  // Most views must show the goal; `early`: what no view can judge does not count as shown.
+  Verdict CheckGoal(const std::string& goal, const Observation& observation, bool early);
+
   Reasoner& r_;
   RunContext& context_;
 };
