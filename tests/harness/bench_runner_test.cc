@@ -76,6 +76,17 @@ TEST(BenchRecords, ATornLastLineIsSkipped) {
   EXPECT_EQ(ReadBenchRecords(dir).size(), 1u);
 }
 
+TEST(BenchRecords, TheRecordAfterATornLineStartsALineOfItsOwn) {
+  const fs::path dir = FreshDir("torn_append");
+  fs::create_directories(dir);
+  AppendBenchRecord(dir / "records.jsonl", {{"task", "t1"}, {"method", "replan"}, {"seed", 0}});
+  std::ofstream(dir / "records.jsonl", std::ios::app) << "{\"task\": \"t1\", \"meth";
+  AppendBenchRecord(dir / "records.jsonl", {{"task", "t1"}, {"method", "replan"}, {"seed", 1}});
+  const auto records = ReadBenchRecords(dir);
+  ASSERT_EQ(records.size(), 2u);
+  EXPECT_EQ(records[1]["seed"], 1);
+}
+
 TEST(BenchRunner, RecordsEachCellOnceAndResumes) {
   const fs::path dir = FreshDir("resume");
   BenchRunner runner(Quick(dir));

@@ -38,11 +38,7 @@ Trace::Trace(std::filesystem::path run_dir) : run_dir_(std::move(run_dir)), enab
   std::filesystem::create_directories(run_dir_, ec);
   if (ec) throw std::runtime_error(fmt::format("cannot create run folder '{}': {}",
                                                run_dir_.string(), ec.message()));
-  out_.open(run_dir_ / "trace.jsonl", std::ios::trunc);
-  if (!out_) {
-    throw std::runtime_error(
-        fmt::format("cannot write '{}'", (run_dir_ / "trace.jsonl").string()));
-  }
+  out_ = std::make_unique<JsonlWriter>(run_dir_ / "trace.jsonl", /*sync=*/true);
   start_s_ = NowS();
 }
 
@@ -71,12 +67,8 @@ void Trace::Write(nlohmann::json event) {
     event["seq"] = seq_++;
     event["time_s"] = NowS() - start_s_;
     // Invalid UTF-8 from a model must not make the line unwritable.
-    std::string line =
-        Clean(event.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
-    if (enabled_) {
-      out_ << line << '\n';
-      out_.flush();
-    }
+    std::string line = Clean(DumpJson(event));
+    if (enabled_) out_->WriteLine(line);
     observer = observer_;
     if (observer) event = nlohmann::json::parse(line);
   }

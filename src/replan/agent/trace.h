@@ -8,10 +8,13 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
+
+#include "replan/common/jsonl.h"
 
 namespace replan {
 
@@ -46,7 +49,7 @@ class Trace {
   std::string Clean(std::string text) const;
 
   std::filesystem::path run_dir_;
-  std::ofstream out_;
+  std::unique_ptr<JsonlWriter> out_;  // whole lines, fsync'd
   bool enabled_ = false;
   std::vector<std::string> secrets_;  // besides key-shaped tokens, which are always removed
   Observer observer_;

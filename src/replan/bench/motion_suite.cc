@@ -10,6 +10,7 @@
 
 #include "replan/bench/task_instance.h"
 #include "replan/common/error.h"
+#include "replan/common/jsonl.h"
 #include "replan/sim/renderer.h"
 #include "replan/sim/world.h"
 
@@ -79,9 +80,11 @@ std::vector<SuiteRecord> ReadSuiteRecords(const std::filesystem::path& file) {
 }
 
 void AppendSuiteRecord(const std::filesystem::path& file, const SuiteRecord& record) {
-  std::ofstream out(file, std::ios::app);
-  if (!out) throw InputError(fmt::format("cannot append to '{}'", file.string()));
-  out << ToJson(record).dump() << "\n" << std::flush;
+  try {
+    AppendJsonLine(file, ToJson(record));
+  } catch (const std::runtime_error& e) {
+    throw InputError(e.what());
+  }
 }
 
 bool HasSuiteRecord(const std::vector<SuiteRecord>& records, const std::string& task,

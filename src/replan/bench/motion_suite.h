@@ -45,7 +45,8 @@ SuiteRecord SuiteRecordFromJson(const nlohmann::json& json);
 // Records in a JSONL file, in file order; a missing file is no records, and an unreadable last
 // line (a write cut short) is skipped.
 std::vector<SuiteRecord> ReadSuiteRecords(const std::filesystem::path& file);
-// Appends one record as one line and flushes it.
+// Appends one record as one complete line (AppendJsonLine: an incomplete last line left by a
+// killed writer is dropped first, so that seed is pending again).
 void AppendSuiteRecord(const std::filesystem::path& file, const SuiteRecord& record);
 // True when `records` hold (task, seed).
 bool HasSuiteRecord(const std::vector<SuiteRecord>& records, const std::string& task,

@@ -13,6 +13,7 @@
 #include "replan/bench/task_instance.h"
 #include "replan/cli/commands.h"
 #include "replan/common/error.h"
+#include "replan/common/jsonl.h"
 #include "replan/control/motion_controller.h"
 #include "replan/control/motion_json.h"
 #include "replan/sim/renderer.h"
@@ -121,20 +122,23 @@ REPLAN_COMMAND(Motion) {
           world, opts->video, camera, settings.physics_steps_per_control * world.model()->opt.timestep, 0);
       frame = [&video](const replan::World& w) { video->OnControlStep(w); };
     }
-    std::ofstream trace;
+    std::unique_ptr<replan::JsonlWriter> trace;
     if (!opts->trace.empty()) {
-      trace.open(opts->trace, std::ios::trunc);
-      if (!trace) throw replan::InputError("--trace: cannot write '" + opts->trace + "'");
+      try {
+        trace = std::make_unique<replan::JsonlWriter>(opts->trace);
+      } catch (const std::runtime_error& e) {
+        throw replan::InputError(std::string("--trace: ") + e.what());
+      }
     }
     bool all_ok = true;
     nlohmann::json results = nlohmann::json::array();
     for (size_t i = 0; i < texts.size() && (all_ok || opts->keep_going); ++i) {
       replan::FrameFn each = frame;
-      if (trace.is_open()) {
+      if (trace) {
         each = [&, i, step = 0](const replan::World& w) mutable {
           if (frame) frame(w);
-          // Flushed per line: an interrupted run keeps what it traced.
-          trace << replan::MotionTraceLine(w, i, ++step).dump() << std::endl;
+          // One whole line per write: an interrupted run keeps what it traced.
+          trace->Write(replan::MotionTraceLine(w, i, ++step));
         };
       }
       replan::MotionResult result = controller.Run(world, texts[i], progress, each);
@@ -151,7 +155,9 @@ REPLAN_COMMAND(Motion) {
       video->Close();
       std::cerr << "video: " << opts->video << " (" << video->frames() << " frames)\n";
     }
-    if (opts->json) std::cout << (results.size() == 1 ? results[0] : results).dump(2) << "\n";
+    if (opts->json) {
+      std::cout << replan::DumpJson(results.size() == 1 ? results[0] : results, 2) << "\n";
+    }
     if (instance) {
       std::unique_ptr<replan::Renderer> renderer;
       if (task->success.needs_renderer()) renderer = std::make_unique<replan::Renderer>(world.model(), 640, 480);

@@ -18,6 +18,7 @@
 #include "replan/bench/task.h"
 #include "replan/cli/commands.h"
 #include "replan/common/error.h"
+#include "replan/common/jsonl.h"
 #include "replan/common/strings.h"
 
 namespace {
@@ -132,6 +133,12 @@ int Run(const SuiteOptions& opts) {
   if (jsonl.has_parent_path()) fs::create_directories(jsonl.parent_path());
   std::vector<replan::SuiteRecord> done;
   if (opts.resume || opts.report) {
+    // A record cut off by a kill: dropped, so its seed runs again and the next record starts
+    // on a line of its own.
+    if (opts.resume && replan::DropIncompleteLastLine(jsonl)) {
+      std::cerr << "dropped an incomplete last record from " << jsonl.string()
+                << "; its seed runs again\n";
+    }
     done = replan::ReadSuiteRecords(jsonl);
   } else {
     std::ofstream truncate(jsonl, std::ios::trunc);
@@ -183,7 +190,7 @@ int Run(const SuiteOptions& opts) {
   if (!opts.json.empty()) {
     nlohmann::json all = nlohmann::json::array();
     for (const auto& r : records) all.push_back(replan::ToJson(r));
-    std::ofstream(opts.json) << all.dump(2) << "\n";
+    std::ofstream(opts.json) << replan::DumpJson(all, 2) << "\n";
   }
   return 0;
 }

@@ -19,6 +19,7 @@
 
 #include "replan/common/build_info.h"
 #include "replan/common/error.h"
+#include "replan/common/jsonl.h"
 
 namespace replan {
 
@@ -115,17 +116,7 @@ std::vector<json> ReadBenchRecords(const fs::path& dir) {
   return out;
 }
 
-void AppendBenchRecord(const fs::path& file, const json& record) {
-  const std::string line = record.dump() + "\n";
-  const int fd = open(file.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-  if (fd < 0) throw std::runtime_error("cannot write the records file '" + file.string() + "'");
-  const ssize_t n = write(fd, line.data(), line.size());
-  fsync(fd);
-  close(fd);
-  if (n != static_cast<ssize_t>(line.size())) {
-    throw std::runtime_error("could not append a whole record to '" + file.string() + "'");
-  }
-}
+void AppendBenchRecord(const fs::path& file, const json& record) { AppendJsonLine(file, record); }
 
 json CellRecord(const BenchCell& cell, const fs::path& run_dir, int exit_code, bool timed_out,
                 double wall_s) {
@@ -203,7 +194,7 @@ void WriteBenchConfig(const BenchSettings& s) {
   std::string temp = (s.out / ".config.json.XXXXXX").string();
   const int fd = mkstemp(temp.data());
   if (fd < 0) throw std::runtime_error("cannot write into '" + s.out.string() + "'");
-  const std::string text = config.dump(2) + "\n";
+  const std::string text = DumpJson(config, 2) + "\n";
   const bool written = fchmod(fd, 0644) == 0 &&
                        write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
   close(fd);
@@ -225,8 +216,8 @@ void WriteBenchConfig(const BenchSettings& s) {
   for (const auto& [key, value] : config.items()) {
     const bool absent = before.is_discarded() || !before.contains(key);
     if (absent || before[key] != value) {
-      differ.push_back(fmt::format("{} was {}, now {}", key, absent ? "absent" : before[key].dump(),
-                                   value.dump()));
+      differ.push_back(fmt::format("{} was {}, now {}", key,
+                                   absent ? "absent" : DumpJson(before[key]), DumpJson(value)));
     }
   }
   if (!differ.empty()) {

@@ -53,8 +53,8 @@ std::filesystem::path RecordsFile(const BenchSettings& settings);
 // Every record of every records*.jsonl in `dir`; a line that is not whole JSON (a write cut by
 // a kill) is skipped.
 std::vector<nlohmann::json> ReadBenchRecords(const std::filesystem::path& dir);
-// Appends `record` as one line with one write and fsyncs it; throws std::runtime_error naming
-// the file when it cannot.
+// Appends `record` as one complete line (AppendJsonLine: one write, fsync, an incomplete last
+// line left by a killed writer dropped first); throws std::runtime_error naming the file.
 void AppendBenchRecord(const std::filesystem::path& file, const nlohmann::json& record);
 // The record of a finished cell, read from its run folder's trace: success by the task's
 // predicate, the agent's verdict, stop reason, counts and times. `exit_code` and `timed_out`
