@@ -60,7 +60,9 @@ std::vector<Token> Tokenize(const std::string& text) {
       const char* begin = text.c_str() + i;
       char* end = nullptr;
       std::strtod(begin, &end);
-      if (end == begin) throw PredicateError(column, fmt::format("unexpected '{}'", text[i]));
+      if (end == begin) {
+        throw PredicateError(column, fmt::format("unexpected '{}'", Printable(text.substr(i, 1))));
+      }
       tokens.push_back(
           {Token::Kind::kNumber, std::string(begin, static_cast<const char*>(end)), column});
       i += static_cast<size_t>(end - begin);
@@ -78,7 +80,8 @@ std::vector<Token> Tokenize(const std::string& text) {
       std::string hint;
       if (c == '=' || c == '!') hint = "; comparisons are <, <=, > and >=";
       if (c == '&' || c == '|') hint = "; write 'and', 'or' and 'not'";
-      throw PredicateError(column, fmt::format("unexpected '{}'{}", text[i], hint));
+      throw PredicateError(column,
+                           fmt::format("unexpected '{}'{}", Printable(text.substr(i, 1)), hint));
     }
   }
   tokens.push_back({Token::Kind::kEnd, "", static_cast<int>(text.size()) + 1});

@@ -150,7 +150,8 @@ class TaskLoader {
     if (scene_) {
       if (scene_->name() != name) {
         Fail(node, "scene",
-             fmt::format("task is for scene '{}', but scene '{}' was given", name, scene_->name()));
+             fmt::format("task is for scene '{}', but scene '{}' was given", Printable(name),
+                         scene_->name()));
       }
       return;
     }
@@ -180,7 +181,8 @@ class TaskLoader {
     std::vector<std::string> close =
         ClosestNames(name, movable ? MovableNames() : scene_->ObjectNames());
     Fail(at, field,
-         fmt::format("unknown object '{}' in scene '{}'; closest objects: {}", name, scene_->name(),
+         fmt::format("unknown object '{}' in scene '{}'; closest objects: {}", Printable(name),
+                     scene_->name(),
                      close.empty() ? "(none)" : JoinNames(close)));
   }
 
@@ -198,7 +200,8 @@ class TaskLoader {
     if (!art) {
       std::vector<std::string> close = ClosestNames(name, scene_->ArticulationNames());
       Fail(at, field,
-           fmt::format("unknown articulation '{}' in scene '{}'; closest articulations: {}", name,
+           fmt::format("unknown articulation '{}' in scene '{}'; closest articulations: {}",
+                       Printable(name),
                        scene_->name(), close.empty() ? "(none)" : JoinNames(close)));
     }
     return art;
@@ -264,7 +267,8 @@ class TaskLoader {
         const auto& valid = TaskColourNames();
         if (std::find(valid.begin(), valid.end(), colour) == valid.end()) {
           Fail(item, f,
-               fmt::format("unknown colour '{}'; valid colours: {}", colour, JoinNames(valid)));
+               fmt::format("unknown colour '{}'; valid colours: {}", Printable(colour),
+                           JoinNames(valid)));
         }
         c.colours.push_back(colour);
       }
@@ -329,7 +333,8 @@ class TaskLoader {
         if (!point || point->object < 0) {
           std::vector<std::string> close = ClosestNames(at.Scalar(), scene_->PointNames());
           Fail(at, Join(f, "at"),
-               fmt::format("unknown point '{}' in scene '{}'; closest points: {}", at.Scalar(),
+               fmt::format("unknown point '{}' in scene '{}'; closest points: {}",
+                           Printable(at.Scalar()),
                            scene_->name(), close.empty() ? "(none)" : JoinNames(close)));
         }
         if (point->object == p.object) Fail(at, Join(f, "at"), "must be a point of another object");
@@ -448,7 +453,7 @@ fs::path ResolveTaskFile(const std::string& id_or_path) {
   std::error_code ec;
   if (!bare) {
     if (fs::is_regular_file(given, ec)) return given;
-    throw InputError(fmt::format("{}: no such task file", id_or_path));
+    throw InputError(fmt::format("{}: no such task file", Printable(id_or_path)));
   }
   const std::vector<fs::path> dirs = TaskDirs();
   std::vector<std::string> ids, searched;
@@ -460,7 +465,8 @@ fs::path ResolveTaskFile(const std::string& id_or_path) {
     searched.push_back(DisplayPath(dir));
   }
   for (const fs::path& file : ListTaskFiles(dirs)) ids.push_back(file.stem().string());
-  throw InputError(fmt::format("task '{}' not found in {}; known tasks: {}", id_or_path,
+  throw InputError(fmt::format("task '{}' not found in {}; known tasks: {}",
+                               Printable(id_or_path),
                                JoinNames(searched), ids.empty() ? "(none)" : JoinNames(ids)));
 }
 
@@ -486,7 +492,8 @@ std::array<float, 4> TaskColourRgba(const std::string& name) {
   for (size_t i = 0; i < names.size(); ++i) {
     if (names[i] == name) return rgba[i];
   }
-  throw InputError(fmt::format("unknown colour '{}'; valid colours: {}", name, JoinNames(names)));
+  throw InputError(
+      fmt::format("unknown colour '{}'; valid colours: {}", Printable(name), JoinNames(names)));
 }
 
 }  // namespace replan

@@ -17,6 +17,13 @@ std::vector<std::string> ClosestNames(std::string_view name, const std::vector<s
 // The non-empty items of a comma-separated list: "a,,b" -> a, b.
 std::vector<std::string> SplitCommaList(const std::string& text);
 
+// `text` safe to quote in a message on one line: control characters become \n, \t, \r or
+// \xNN, bytes that are not valid UTF-8 become \xNN; valid UTF-8 is kept as it is.
+std::string Printable(std::string_view text);
+
+// Whether `text` is valid UTF-8.
+bool IsValidUtf8(std::string_view text);
+
 // "a, b, c" from a list.
 std::string JoinNames(const std::vector<std::string>& names, std::string_view sep = ", ");
 

@@ -36,7 +36,8 @@ std::string UnknownKeyMessage(const std::string& key, const std::vector<std::str
   std::string hint = !close.empty() && EditDistance(key, close[0]) <= 2
                          ? fmt::format(" (did you mean '{}'?)", close[0])
                          : "";
-  return fmt::format("unknown key '{}'{}; valid keys: {}", key, hint, JoinNames(valid));
+  return fmt::format("unknown key '{}'{}; valid keys: {}", Printable(key), hint,
+                     JoinNames(valid));
 }
 
 bool IsAbsent(const YAML::Node& value) { return !value.IsDefined() || value.IsNull(); }
@@ -59,7 +60,7 @@ std::optional<std::string> NumberProblem(const YAML::Node& value) {
   double out = 0;
   if (DecodeNumber(value, out)) return std::nullopt;
   return fmt::format("must be a number, not '{}'",
-                     value.IsScalar() ? value.Scalar() : YAML::Dump(value));
+                     Printable(value.IsScalar() ? value.Scalar() : YAML::Dump(value)));
 }
 
 std::optional<std::string> RangeProblem(double v, double lo, double hi, const char* unit,

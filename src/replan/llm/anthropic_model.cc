@@ -1,5 +1,6 @@
 #include "replan/llm/anthropic_model.h"
 
+#include "replan/common/jsonl.h"
 #include "replan/llm/encoding.h"
 
 namespace replan {
@@ -80,7 +81,7 @@ nlohmann::json AnthropicChatModel::BuildBody(const ChatRequest& request,
 
 void AnthropicChatModel::ParseBody(const nlohmann::json& body, const std::string& mode,
                                    ChatResponse* response) const {
-  std::string raw = body.dump();
+  std::string raw = DumpJson(body);
   if (!body.is_object()) throw Malformed("not a JSON object", raw);
   if (body.value("type", std::string()) == "error") throw Malformed("it carries an error", raw);
   if (!body.contains("content") || !body["content"].is_array())
@@ -92,7 +93,7 @@ void AnthropicChatModel::ParseBody(const nlohmann::json& body, const std::string
     if (type == "text" && block.contains("text") && block["text"].is_string()) {
       response->text += block["text"].get<std::string>();
     } else if (type == "tool_use" && block.contains("input")) {
-      tool_input = block["input"].dump();
+      tool_input = DumpJson(block["input"]);
     }
   }
   if (mode == "tool" && !tool_input.empty()) response->text = tool_input;

@@ -5,6 +5,7 @@
 
 #include <chrono>
 
+#include "replan/common/jsonl.h"
 #include "replan/llm/structured.h"
 
 namespace replan {
@@ -104,7 +105,7 @@ ChatResponse HttpChatModel::Complete(const ChatRequest& request) {
     HttpRequest http;
     http.url = Endpoint();
     http.headers = Headers(mode);
-    http.body = BuildBody(request, mode).dump();
+    http.body = DumpJson(BuildBody(request, mode));
     http.connect_timeout_s = config_.connect_timeout_s;
     http.timeout_s = config_.timeout_s;
     SendResult sent;

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <thread>
 
+#include "replan/common/jsonl.h"
 #include "replan/llm/encoding.h"
 
 namespace replan {
@@ -119,9 +120,9 @@ nlohmann::json DescribeRequest(const std::string& model_name, const ChatRequest&
 }
 
 std::string RequestKey(const std::string& model_name, const ChatRequest& request) {
-  // nlohmann::json objects are ordered maps, so dump() is canonical.
+  // nlohmann::json objects are ordered maps, so their text is canonical.
   return Sha256Hex(fmt::format("replan-llm-cache-v{}\n{}", kCacheFormat,
-                               DescribeRequest(model_name, request).dump()));
+                               DumpJson(DescribeRequest(model_name, request))));
 }
 
 ResponseCache::ResponseCache(std::string directory) : directory_(std::move(directory)) {}
@@ -160,7 +161,7 @@ void ResponseCache::Store(const std::string& key, const nlohmann::json& request_
     if (!out) {
       throw ChatError(ChatErrorKind::kConfig, "cannot write the cache file " + temp_path);
     }
-    out << j.dump(2) << "\n";
+    out << DumpJson(j, 2) << "\n";
   }
   fs::rename(temp_path, final_path, ec);
   if (ec) throw ChatError(ChatErrorKind::kConfig, "cannot write the cache file " + final_path);

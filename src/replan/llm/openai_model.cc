@@ -1,5 +1,6 @@
 #include "replan/llm/openai_model.h"
 
+#include "replan/common/jsonl.h"
 #include "replan/llm/encoding.h"
 
 namespace replan {
@@ -73,7 +74,7 @@ nlohmann::json OpenAiChatModel::BuildBody(const ChatRequest& request,
 
 void OpenAiChatModel::ParseBody(const nlohmann::json& body, const std::string&,
                                 ChatResponse* response) const {
-  std::string raw = body.dump();
+  std::string raw = DumpJson(body);
   if (!body.is_object()) throw Malformed("not a JSON object", raw);
   if (body.contains("error")) throw Malformed("it carries an error", raw);
   if (!body.contains("choices") || !body["choices"].is_array() || body["choices"].empty()) {

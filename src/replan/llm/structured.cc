@@ -4,6 +4,8 @@
 
 #include <vector>
 
+#include "replan/common/jsonl.h"
+
 namespace replan {
 namespace {
 
@@ -84,22 +86,22 @@ std::string Validate(const nlohmann::json& schema, const nlohmann::json& v,
     } else {
       ok = true;
     }
-    if (!ok) return fmt::format("{}: expected {}, got {}", path, type.dump(), TypeOf(v));
+    if (!ok) return fmt::format("{}: expected {}, got {}", path, DumpJson(type), TypeOf(v));
   }
   if (schema.contains("enum") && schema["enum"].is_array()) {
     bool found = false;
     for (const auto& option : schema["enum"]) found = found || option == v;
     if (!found)
-      return fmt::format("{}: {} is not one of {}", path, v.dump(), schema["enum"].dump());
+      return fmt::format("{}: {} is not one of {}", path, DumpJson(v), DumpJson(schema["enum"]));
   }
   if (v.is_number()) {
     if (schema.contains("minimum") && v.get<double>() < schema["minimum"].get<double>()) {
-      return fmt::format("{}: {} is below the minimum {}", path, v.dump(),
-                         schema["minimum"].dump());
+      return fmt::format("{}: {} is below the minimum {}", path, DumpJson(v),
+                         DumpJson(schema["minimum"]));
     }
     if (schema.contains("maximum") && v.get<double>() > schema["maximum"].get<double>()) {
-      return fmt::format("{}: {} is above the maximum {}", path, v.dump(),
-                         schema["maximum"].dump());
+      return fmt::format("{}: {} is above the maximum {}", path, DumpJson(v),
+                         DumpJson(schema["maximum"]));
     }
   }
   if (v.is_object()) {
@@ -127,11 +129,11 @@ std::string Validate(const nlohmann::json& schema, const nlohmann::json& v,
   if (v.is_array()) {
     if (schema.contains("minItems") && v.size() < schema["minItems"].get<size_t>()) {
       return fmt::format("{}: {} items, at least {} expected", path, v.size(),
-                         schema["minItems"].dump());
+                         DumpJson(schema["minItems"]));
     }
     if (schema.contains("maxItems") && v.size() > schema["maxItems"].get<size_t>()) {
       return fmt::format("{}: {} items, at most {} expected", path, v.size(),
-                         schema["maxItems"].dump());
+                         DumpJson(schema["maxItems"]));
     }
     if (schema.contains("items")) {
       for (size_t i = 0; i < v.size(); ++i) {
@@ -176,7 +178,7 @@ std::string ValidateJson(const nlohmann::json& schema, const nlohmann::json& val
 std::string SchemaInstruction(const nlohmann::json& schema) {
   return "Answer with only one JSON object that follows this JSON Schema, without prose or code "
          "fences:\n" +
-         schema.dump();
+         DumpJson(schema);
 }
 
 std::string ParseStructuredAnswer(const std::string& text, const nlohmann::json& schema,

@@ -55,7 +55,8 @@ fs::path ResolveCatalogue(const std::string& name_or_path) {
   if (fs::path file = given / kCatalogueFile; fs::is_regular_file(file, ec)) return file;
   std::sort(available.begin(), available.end());
   available.erase(std::unique(available.begin(), available.end()), available.end());
-  throw InputError(fmt::format("scene '{}' not found in {}; closest scenes: {}", name_or_path,
+  throw InputError(fmt::format("scene '{}' not found in {}; closest scenes: {}",
+                               Printable(name_or_path),
                                JoinNames(searched),
                                JoinNames(ClosestNames(name_or_path, available))));
 }

@@ -149,7 +149,8 @@ class SceneLoader {
     if (IsSnakeCase(name)) return;
     std::string fixed = ToSnakeCase(name);
     Fail(at, context,
-         fmt::format("name '{}' is not snake_case (lower-case words joined by '_'){}", name,
+         fmt::format("name '{}' is not snake_case (lower-case words joined by '_'){}",
+                     Printable(name),
                      IsSnakeCase(fixed) ? fmt::format("; did you mean '{}'?", fixed) : ""));
   }
 
@@ -203,7 +204,7 @@ class SceneLoader {
     for (size_t i = 0; i < choices.size(); ++i) {
       if (v == choices[i]) return static_cast<int>(i);
     }
-    Fail(value, context, fmt::format("{} '{}' must be {}", key, v, must_be));
+    Fail(value, context, fmt::format("{} '{}' must be {}", key, Printable(v), must_be));
   }
 
   std::pair<double, YAML::Node> RequireNumber(const YAML::Node& map, const std::string& key,
@@ -237,7 +238,8 @@ class SceneLoader {
       if (candidates.empty()) candidates = ElementNames(m_, type, count);
       std::vector<std::string> close = ClosestNames(name, candidates);
       Fail(at, context,
-           fmt::format("{} '{}' not found in {}; closest {}: {}", kind, name, model_name_, kinds,
+           fmt::format("{} '{}' not found in {}; closest {}: {}", kind, Printable(name),
+                       model_name_, kinds,
                        close.empty() ? "(none)" : JoinNames(close)));
     }
     return id;
