@@ -184,6 +184,11 @@ int Run(const SuiteOptions& opts) {
       records.push_back(std::move(record));
     }
   }
+  if (opts.report && records.empty()) {
+    throw replan::InputError(fmt::format(
+        "--report: no records of {} in {}; run the suite without --report first",
+        replan::JoinNames(ids), jsonl.string()));
+  }
   WriteResults(opts, records, jsonl);
   const std::string table = replan::FormatSuiteTable(records);
   std::cout << table;

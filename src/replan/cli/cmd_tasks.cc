@@ -8,6 +8,7 @@
 #include "replan/bench/task.h"
 #include "replan/cli/commands.h"
 #include "replan/common/error.h"
+#include "replan/common/strings.h"
 
 namespace {
 
@@ -17,7 +18,13 @@ struct TasksOptions {
 
 int Run(const TasksOptions& opts) {
   std::vector<std::filesystem::path> dirs = replan::TaskDirs();
-  for (const auto& dir : opts.dirs) dirs.emplace_back(dir);
+  for (const auto& dir : opts.dirs) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec)) {
+      throw replan::InputError(fmt::format("--dir: '{}' is not a folder", replan::Printable(dir)));
+    }
+    dirs.emplace_back(dir);
+  }
   int broken = 0;
   fmt::print("{:<6} {:<14} {}\n", "id", "scene", "instruction");
   for (const auto& file : replan::ListTaskFiles(dirs)) {

@@ -2,17 +2,60 @@
 
 #include <fmt/format.h>
 
+#include <yaml-cpp/depthguard.h>
+
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <vector>
 
 #include "replan/common/error.h"
 #include "replan/common/strings.h"
 
 namespace replan {
 
+namespace {
+
+// Throws for the first map in `root` (depth first, in file order) that holds a key twice;
+// yaml-cpp keeps both and a lookup sees only one. Iterative: nesting depth costs no stack.
+void CheckDuplicateKeys(const YAML::Node& root, const std::string& display) {
+  std::vector<YAML::Node> pending{root};
+  while (!pending.empty()) {
+    const YAML::Node node = pending.back();
+    pending.pop_back();
+    std::vector<YAML::Node> children;
+    if (node.IsMap()) {
+      std::map<std::string, int> lines;  // scalar key -> its first line
+      for (auto it = node.begin(); it != node.end(); ++it) {
+        if (it->first.IsScalar()) {
+          const int line = it->first.Mark().line + 1;
+          auto [first, fresh] = lines.emplace(it->first.Scalar(), line);
+          if (!fresh) {
+            throw InputError(fmt::format("{}:{}: duplicate key '{}' (first on line {})", display,
+                                         line, Printable(it->first.Scalar()), first->second));
+          }
+        }
+        children.push_back(it->first);
+        children.push_back(it->second);
+      }
+    } else if (node.IsSequence()) {
+      for (const YAML::Node& item : node) children.push_back(item);
+    }
+    pending.insert(pending.end(), children.rbegin(), children.rend());
+  }
+}
+
+}  // namespace
+
 YAML::Node LoadYamlFile(const std::filesystem::path& path, const std::string& display) {
   try {
-    return YAML::LoadFile(path.string());
+    YAML::Node root = YAML::LoadFile(path.string());
+    CheckDuplicateKeys(root, display);
+    return root;
+  } catch (const YAML::DeepRecursion& e) {
+    throw InputError(fmt::format(
+        "{}:{}: lists and maps nest too deeply here (the YAML parser stops at about 500 levels)",
+        display, e.mark.line + 1));
   } catch (const YAML::ParserException& e) {
     throw InputError(fmt::format("{}:{}: {}", display, e.mark.line + 1, e.msg));
   } catch (const YAML::Exception& e) {

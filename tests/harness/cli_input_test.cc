@@ -1,0 +1,50 @@
+// The replan executable says what is wrong, with a non-zero exit, when a command is given
+// something it cannot use: a task folder that does not exist, a report with no records.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+namespace {
+namespace fs = std::filesystem;
+
+struct Result {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+Result RunReplan(const std::string& args) {
+  Result r;
+  const std::string command = std::string(REPLAN_BINARY) + " " + args + " 2>&1 </dev/null";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buffer{};
+  size_t n = 0;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return r;
+}
+
+TEST(CliInput, TasksWithAMissingFolderFails) {
+  const Result r = RunReplan("tasks --dir /nonexistent/replan_tasks");
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("--dir: '/nonexistent/replan_tasks' is not a folder"), std::string::npos)
+      << r.output;
+}
+
+TEST(CliInput, MotionSuiteReportWithoutRecordsFails) {
+  const fs::path dir = fs::temp_directory_path() / ("replan_report_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const Result r = RunReplan("motion-suite --report --quiet --tasks t1 --out " +
+                             (dir / "suite.md").string());
+  fs::remove_all(dir);
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("--report: no records"), std::string::npos) << r.output;
+}
+
+}  // namespace
