@@ -111,8 +111,9 @@ class FakePerceiver : public Perceiver, public FakeRole {
   std::vector<std::string> ListObjects(const Observation&) override {
     CountCall();
     ++looks;
-    return seen;
+    return looks > 1 && !seen_later.empty() ? seen_later : seen;
   }
+  bool ListsAgainWhenDiagnosing() const override { return lists_again; }
   std::vector<std::string> Facts(const Observation&) override {
     CountCall();
     return facts;
@@ -129,6 +130,8 @@ class FakePerceiver : public Perceiver, public FakeRole {
 
   ObservationRequest wants;
   std::vector<std::string> seen;
+  std::vector<std::string> seen_later;  // listed from the second look on (empty: `seen`)
+  bool lists_again = false;             // lists again at each diagnosis
   std::vector<std::string> facts;
   Script<PerceiverAnswer> answers;
   int looks = 0;                       // ListObjects calls

@@ -625,6 +625,29 @@ TEST(ReplanLoop, AnInconclusiveDiagnosisIsKeptMarkedAndTheReplanKnowsIt) {
   EXPECT_EQ(s.knowledge.HistoryText().find("inconclusive"), std::string::npos);
 }
 
+TEST(ReplanLoop, APerceiverThatListsAgainCorrectsItsFirstListForTheReplan) {
+  Harness h;
+  h.perceiver.seen = {"wooden cabinet", "white rectangular block", "red block"};  // the gripper
+  h.perceiver.seen_later = {"wooden cabinet", "red block", "yellow cube"};
+  h.perceiver.lists_again = true;
+  RunSummary s = h.Run();
+  EXPECT_TRUE(s.agent_success);
+  EXPECT_EQ(h.perceiver.looks, 2);  // the start and the one diagnosis
+  ASSERT_EQ(h.planner.plan_calls.size(), 2u);
+  EXPECT_EQ(h.planner.plan_calls[0].knowledge.seen_objects, h.perceiver.seen);
+  EXPECT_EQ(h.planner.plan_calls[1].knowledge.seen_objects, h.perceiver.seen_later);
+  auto lists = h.EventsOf("objects_seen");
+  ASSERT_EQ(lists.size(), 2u);
+  EXPECT_EQ(lists[1]["why"], std::string("diagnose ") + kOpen);
+
+  // A perceiver that does not list again (the offline one) keeps its first list.
+  Harness once;
+  once.perceiver.seen_later = {"something else"};
+  s = once.Run();
+  EXPECT_EQ(once.perceiver.looks, 1);
+  EXPECT_EQ(s.knowledge.seen_objects, once.perceiver.seen);
+}
+
 TEST(ReplanLoop, MethodNamesRoundTrip) {
   for (Method m : {Method::kReplan, Method::kNoVerifier, Method::kNoPerceiver, Method::kNoReplan,
                    Method::kL2r}) {

@@ -32,6 +32,8 @@ class LlmPerceiver : public Perceiver {
   explicit LlmPerceiver(RoleContext& context, int variants = 6);
   // Each sends observation.Png(), the nominal view's colour image.
   std::vector<std::string> ListObjects(const Observation& observation) override;
+  // A model's first list may be wrong (the robot's own hand named as an object): list again.
+  bool ListsAgainWhenDiagnosing() const override { return true; }
   PerceiverAnswer Answer(const std::string& question, const Observation& observation,
                          const std::vector<ObjectEntry>& objects) override;
   // The wordings of `question` that are sent, in order.

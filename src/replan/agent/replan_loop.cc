@@ -295,6 +295,12 @@ void ReplanLoop::Diagnose(const std::string& subtask, int depth) {
   Event({{"event", "questions"}, {"subtask", subtask}, {"depth", depth}, {"questions", questions}});
   if (questions.empty()) return;
   const Observation observation = Look("diagnose " + subtask);
+  if (roles_.perceiver->ListsAgainWhenDiagnosing()) {
+    std::vector<std::string> seen = roles_.perceiver->ListObjects(observation);
+    if (!seen.empty()) knowledge_.seen_objects = std::move(seen);
+    Event({{"event", "objects_seen"}, {"objects", knowledge_.seen_objects},
+           {"facts", knowledge_.scene_facts}, {"why", "diagnose " + subtask}});
+  }
   Diagnosis diagnosis;
   diagnosis.subtask = subtask;
   diagnosis.motion_report = knowledge_.LastReport(subtask);

@@ -68,7 +68,7 @@ struct Diagnosis {
 struct Knowledge {
   std::string goal;                        // the user's goal (the top-level task)
   std::vector<ObjectEntry> objects;        // the scene's catalogue objects
-  std::vector<std::string> seen_objects;   // what the perceiver listed in the first image
+  std::vector<std::string> seen_objects;   // what the perceiver listed at the start (or last)
   std::vector<std::string> scene_facts;    // relations and states it reported then (may be empty)
   std::vector<Attempt> attempts;
   std::vector<Diagnosis> diagnoses;        // accepted ones only
@@ -112,6 +112,9 @@ class Perceiver {
   virtual ObservationRequest Wants() const { return {}; }
   // The objects seen (names as the perceiver writes them).
   virtual std::vector<std::string> ListObjects(const Observation& observation) = 0;
+  // Whether the loop lists the objects again at each look of a diagnosis, the new list replacing
+  // the old (so a first look's mistake does not stick).
+  virtual bool ListsAgainWhenDiagnosing() const { return false; }
   // Relations and articulation states seen, as structured statements (PerceiverAnswer::facts);
   // empty when the perceiver gives none.
   virtual std::vector<std::string> Facts(const Observation&) { return {}; }
