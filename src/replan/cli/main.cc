@@ -7,6 +7,7 @@
 
 #include "replan/cli/commands.h"
 #include "replan/common/error.h"
+#include "replan/sim/mujoco_errors.h"
 
 namespace replan::cli {
 
@@ -25,6 +26,8 @@ const std::vector<CommandFactory>& Commands() { return Registry(); }
 }  // namespace replan::cli
 
 int main(int argc, char** argv) {
+  // Before anything calls MuJoCo: its errors throw instead of waiting on stdin.
+  replan::InstallMujocoErrorHandlers();
   CLI::App app{"replan: robotic replanning with perception and language models"};
   app.require_subcommand(1);
   std::string log_level = "warn";

@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include "replan/common/error.h"
+#include "replan/sim/mujoco_errors.h"
 
 namespace replan {
 namespace {
@@ -133,8 +134,17 @@ Renderer::Renderer(const mjModel* m, int width, int height)
   free_camera_.type = mjCAMERA_FREE;
   {
     CurrentContext current(display_, context_);
-    mjv_makeScene(m, &scene_, std::max(2000, 4 * m->ngeom));
-    mjr_makeContext(m, &con_, mjFONTSCALE_150);
+    // MuJoCo's errors (e.g. no framebuffer of the model's offscreen size) become exceptions.
+    MujocoErrorContext mujoco(ModelDescription(m));
+    try {
+      mjv_makeScene(m, &scene_, std::max(2000, 4 * m->ngeom));
+      mjr_makeContext(m, &con_, mjFONTSCALE_150);
+    } catch (const MujocoError&) {
+      mjr_freeContext(&con_);
+      mjv_freeScene(&scene_);
+      eglDestroyContext(display_, context_);
+      throw;
+    }
     mjr_setBuffer(mjFB_OFFSCREEN, &con_);
     if (con_.currentBuffer != mjFB_OFFSCREEN) {
       mjr_freeContext(&con_);

@@ -17,6 +17,7 @@
 #include "replan/common/error.h"
 #include "replan/common/strings.h"
 #include "replan/common/yaml_util.h"
+#include "replan/sim/mujoco_errors.h"
 #include "replan/sim/object_box.h"
 
 namespace replan {
@@ -119,6 +120,7 @@ class SceneLoader {
 
   // Parses, loads and validates; the returned scene owns its model.
   std::unique_ptr<Scene> Load() {
+    MujocoErrorContext mujoco(file_);  // MuJoCo errors while loading name the catalogue
     YAML::Node root = ParseYaml();
     scene_.reset(new Scene());
     scene_->catalogue_path_ = catalogue_.string();
@@ -294,6 +296,7 @@ class SceneLoader {
       Fail(node, "", fmt::format("MuJoCo could not load {}: {}", model_display_, message));
     }
     scene_->model_ = m;
+    NameModelFile(m, model_display_);
     CheckModelNumbers(path);
   }
 
