@@ -165,7 +165,12 @@ class FakeExecutor : public Executor {
     view.rgb.rgb.assign(12, static_cast<uint8_t>(n & 0xff));
     view.rgb.rgb[0] = static_cast<uint8_t>((n >> 8) & 0xff);
     Observation observation;
-    observation.views.push_back(std::move(view));
+    observation.views.push_back(view);
+    if (request.motion_end && executed > 0) {
+      view.variant = kMotionEndVariant;
+      view.rgb.rgb.assign(12, 200);  // the hand where the motion stopped
+      observation.views.push_back(std::move(view));
+    }
     return observation;
   }
 

@@ -87,6 +87,38 @@ TEST(LlmPerceiver, SendsSixVariantsAndTheConsensusNamesTheMajority) {
   EXPECT_NE(UserText(consensus[0]).find("red_block_right_side"), std::string::npos);
 }
 
+TEST(LlmPerceiver, ShowsWhereTheFailedMotionEndedAsASecondPicture) {
+  ScriptedModel model;
+  ScriptVariants(model);
+  model.Queue("consensus/consensus",
+              {R"({"answer":"The red block.","agreeing_variants":4,"objects":["red_block"]})"});
+  Trace trace;
+  RunContext run(trace);
+  RoleContext context(model, run);
+  LlmPerceiver perceiver(context);
+  EXPECT_TRUE(perceiver.Wants().motion_end);
+  FakeExecutor executor;
+  executor.executed = 1;  // a motion has run
+  ObservationRequest request;
+  request.motion_end = true;
+  perceiver.Answer(kQuestion, executor.Observe(request), executor.Objects());
+  auto variants = model.Requests("perceiver/perceiver_answer");
+  ASSERT_EQ(variants.size(), 6u);
+  for (const auto& r : variants) {
+    ASSERT_EQ(r.messages[0].parts.size(), 3u);  // text, now, where the motion ended
+    EXPECT_EQ(r.messages[0].parts[2].kind, ContentPart::Kind::kImage);
+    EXPECT_NE(r.messages[0].parts[1].image_bytes, r.messages[0].parts[2].image_bytes);
+    EXPECT_NE(UserText(r).find("the second shows it at the moment the failed motion ended"),
+              std::string::npos);
+  }
+  // Without that view: one picture, said so.
+  perceiver.Answer(kQuestion, Look(), executor.Objects());
+  auto again = model.Requests("perceiver/perceiver_answer");
+  ASSERT_EQ(again.size(), 12u);
+  EXPECT_EQ(again[6].messages[0].parts.size(), 2u);
+  EXPECT_NE(UserText(again[6]).find("The picture shows the scene now."), std::string::npos);
+}
+
 TEST(LlmPerceiver, FallsBackToTheMostFrequentAnswerWhenTheConsensusFails) {
   ScriptedModel model;
   ScriptVariants(model);

@@ -10,6 +10,7 @@
 #include "replan/agent/observation.h"
 #include "replan/agent/world_executor.h"
 #include "replan/bench/task.h"
+#include "replan/control/reward_program.h"
 
 namespace replan {
 namespace {
@@ -165,6 +166,37 @@ TEST(CatalogueEntries, CarryJointKindsValuesAndMobility) {
   // The same catalogue without a World.
   const auto& scene = executor.world().scene();
   EXPECT_EQ(CatalogueEntries(scene, scene.objects()).size(), objects.size());
+}
+
+// A short motion with a short retract: the motion-end view shows the hand where the motion left
+// it, not where the retract took it.
+TEST(WorldExecutorMotionEnd, ShowsTheStateBeforeTheRetractOnceAMotionRan) {
+  WorldExecutorSettings settings = SmallImages();
+  settings.motion.max_attempts = 1;
+  settings.motion.warmup_steps = 5;
+  settings.motion.min_steps = 30;
+  settings.motion.max_steps_per_attempt = 30;
+  settings.motion.retract_waypoint_steps = 20;
+  settings.motion.retract_joint_steps = 20;
+  settings.motion.retract_steps = 20;
+  WorldExecutor executor(LoadTask("t3"), 0, settings);
+  ObservationRequest request;
+  request.motion_end = true;
+  EXPECT_EQ(executor.Observe(request).views.size(), 1u);  // no motion yet
+  ParseResult parsed = ParseRewardProgram(
+      "minimize_l2_distance_reward(\"palm\", \"yellow_cube\", primary_reward=True)",
+      executor.Names());
+  ASSERT_TRUE(parsed.ok());
+  executor.Execute(parsed.program());
+  const Observation after = executor.Observe(request);
+  ASSERT_EQ(after.views.size(), 2u);
+  EXPECT_EQ(after.views[1].variant, kMotionEndVariant);
+  EXPECT_FALSE(after.MotionEndPng().empty());
+  // The two views differ (the arm is elsewhere) and the World was left where the retract put it.
+  ASSERT_EQ(after.views[0].rgb.rgb.size(), after.views[1].rgb.rgb.size());
+  EXPECT_NE(after.views[0].rgb.rgb, after.views[1].rgb.rgb);
+  EXPECT_EQ(executor.Observe(request).views[0].rgb.rgb, after.views[0].rgb.rgb);
+  EXPECT_EQ(executor.Observe({}).views.size(), 1u);  // only when asked
 }
 
 }  // namespace

@@ -648,6 +648,37 @@ TEST(ReplanLoop, APerceiverThatListsAgainCorrectsItsFirstListForTheReplan) {
   EXPECT_EQ(s.knowledge.seen_objects, once.perceiver.seen);
 }
 
+TEST(ReplanLoop, ADiagnosisShowsThePerceiverWhereTheFailedMotionEnded) {
+  Harness h;
+  h.perceiver.wants.motion_end = true;
+  RunSummary s = h.Run();
+  EXPECT_TRUE(s.agent_success);
+  // The one question about the failed opening was answered with the retracted view and the view
+  // of where the opening stopped.
+  ASSERT_EQ(h.perceiver.answer_views.size(), 1u);
+  EXPECT_EQ(h.perceiver.answer_views[0], 2);
+  int with_end = 0;
+  for (const auto& e : h.EventsOf("image")) {
+    const bool diagnosis = e["why"].get<std::string>().rfind("diagnose", 0) == 0;
+    EXPECT_EQ(e.contains("motion_end_file"), diagnosis) << e.dump();
+    with_end += e.contains("motion_end_file");
+  }
+  EXPECT_EQ(with_end, 1);
+  // The last look (the goal's confirmation) did not ask for it.
+  EXPECT_FALSE(h.executor.last_request.motion_end);
+
+  // A subtask that failed without a motion (no program) shows no motion-end view.
+  Harness unwritten;
+  unwritten.perceiver.wants.motion_end = true;
+  unwritten.translator.programs.On(kOpen, {""});
+  LoopSettings settings;
+  settings.max_replans = 1;
+  settings.max_depth = 1;
+  unwritten.Run(settings);
+  ASSERT_FALSE(unwritten.perceiver.answer_views.empty());
+  EXPECT_EQ(unwritten.perceiver.answer_views[0], 1);
+}
+
 TEST(ReplanLoop, MethodNamesRoundTrip) {
   for (Method m : {Method::kReplan, Method::kNoVerifier, Method::kNoPerceiver, Method::kNoReplan,
                    Method::kL2r}) {

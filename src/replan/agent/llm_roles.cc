@@ -63,6 +63,12 @@ std::string Lower(std::string s) {
   return b == std::string::npos ? "" : s.substr(b, e - b + 1);
 }
 
+// The perceiver question's `pictures`: what each image shows.
+constexpr const char* kOnePicture = "The picture shows the scene now.";
+constexpr const char* kTwoPictures =
+    "The first picture shows the scene now, with the arm moved out of the camera's way; the "
+    "second shows it at the moment the failed motion ended, with the hand where it stopped.";
+
 // The goal check's `stage`: at the end of the plan, or before it (an acceptance skips the rest).
 constexpr const char* kPlanEnded = "The robot has carried out its whole plan.";
 constexpr const char* kPlanGoingOn =
@@ -162,18 +168,27 @@ std::vector<std::string> LlmPerceiver::ListObjects(const Observation& observatio
 PerceiverAnswer LlmPerceiver::Answer(const std::string& question, const Observation& observation,
                                      const std::vector<ObjectEntry>& objects) {
   const std::string png = observation.Png();
+  const std::string end_png = observation.MotionEndPng();
   PerceiverAnswer result;
   result.question = question;
   const std::string image = context_.trace().WriteImage(png, "scene");
+  const std::string end_image =
+      end_png.empty() ? "" : context_.trace().WriteImage(end_png, "motion_end");
   const std::string object_list = FormatObjectList(objects);
   std::vector<RoleCall> calls;
   for (const std::string& wording : Variants(question)) {
     RoleCall call;
     call.role = "perceiver";
     call.prompt = &question_;
-    call.values = {{"question", wording}, {"objects", object_list}};
+    call.values = {{"question", wording},
+                   {"objects", object_list},
+                   {"pictures", end_png.empty() ? kOnePicture : kTwoPictures}};
     call.inputs = {{"question", wording}, {"image", image}};
     call.png = png;
+    if (!end_png.empty()) {
+      call.more_pngs = {end_png};
+      call.inputs["motion_end_image"] = end_image;
+    }
     call.schema_name = "perceiver_answer";
     call.schema = ObjectSchema({{"answer", {{"type", "string"}}}});
     calls.push_back(std::move(call));

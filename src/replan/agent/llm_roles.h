@@ -30,10 +30,13 @@ class LlmPerceiver : public Perceiver {
  public:
   // `variants`: how many wordings to ask (at most the number in perceiver_variants.md).
   explicit LlmPerceiver(RoleContext& context, int variants = 6);
+  // Colour only, and the view of where the last motion ended when there is one.
+  ObservationRequest Wants() const override { return {false, 0, false, true}; }
   // Each sends observation.Png(), the nominal view's colour image.
   std::vector<std::string> ListObjects(const Observation& observation) override;
   // A model's first list may be wrong (the robot's own hand named as an object): list again.
   bool ListsAgainWhenDiagnosing() const override { return true; }
+  // Each variant sends observation.Png() and, when the observation has it, the motion-end view.
   PerceiverAnswer Answer(const std::string& question, const Observation& observation,
                          const std::vector<ObjectEntry>& objects) override;
   // The wordings of `question` that are sent, in order.

@@ -26,8 +26,19 @@ std::string Observation::Png() const {
   return std::string(png.begin(), png.end());
 }
 
+std::string Observation::MotionEndPng() const {
+  for (const auto& view : views) {
+    if (view.variant == kMotionEndVariant && view.rgb.width > 0) {
+      std::vector<uint8_t> png = EncodePng(view.rgb);
+      return std::string(png.begin(), png.end());
+    }
+  }
+  return "";
+}
+
 ObservationRequest Merge(const ObservationRequest& a, const ObservationRequest& b) {
-  return {a.geometry || b.geometry, std::max(a.variants, b.variants), a.wrist || b.wrist};
+  return {a.geometry || b.geometry, std::max(a.variants, b.variants), a.wrist || b.wrist,
+          a.motion_end || b.motion_end};
 }
 
 }  // namespace replan

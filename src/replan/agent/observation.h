@@ -41,14 +41,21 @@ struct CameraView {
   std::string variant;               // how this view differs from the nominal one, "" for it
 };
 
+// CameraView::variant of the scene camera's view of the state in which the last motion ended,
+// before the arm retracted (where the hand was when it stopped).
+inline constexpr const char* kMotionEndVariant = "at the end of the last motion, before the retract";
+
 // What one look at the scene returns: the nominal scene-camera view first, then any variants
-// (jittered pose, other resolution, noisy depth) and the wrist view when asked.
+// (jittered pose, other resolution, noisy depth), the wrist view and the motion-end view when
+// asked.
 struct Observation {
   std::vector<CameraView> views;
 
   bool empty() const { return views.empty(); }
   // The nominal view's colour image as PNG bytes ("" when there is no view).
   std::string Png() const;
+  // The motion-end view's colour image as PNG bytes ("" when there is none).
+  std::string MotionEndPng() const;
 };
 
 // What a role wants to see.
@@ -57,6 +64,8 @@ struct ObservationRequest {
   int variants = 0;       // extra perturbed views of the scene camera (camera jitter, resolution,
                           // depth noise), each drawn from a fixed seed per variant index
   bool wrist = false;     // add the wrist camera's view
+  bool motion_end = false;  // add the scene camera's view of where the last motion ended
+                            // (kMotionEndVariant), when a motion has run
 };
 
 // The union of two requests (each field the larger).

@@ -105,15 +105,21 @@ bool MethodUses(Method m, Role role) {
   return true;
 }
 
-Observation ReplanLoop::Look(const std::string& why) {
+Observation ReplanLoop::Look(const std::string& why, bool motion_end) {
   ObservationRequest request;
   if (Enabled(Role::kPerceiver)) request = Merge(request, roles_.perceiver->Wants());
   if (Enabled(Role::kVerifier)) request = Merge(request, roles_.verifier->Wants());
+  request.motion_end = request.motion_end && motion_end;
   const auto start = std::chrono::steady_clock::now();
   Observation observation = executor_.Observe(request);
   observe_time_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  Event({{"event", "image"}, {"file", context_.trace().WriteImage(observation.Png(), "scene")},
-         {"why", why}});
+  json event = {{"event", "image"},
+                {"file", context_.trace().WriteImage(observation.Png(), "scene")},
+                {"why", why}};
+  if (const std::string end = observation.MotionEndPng(); !end.empty()) {
+    event["motion_end_file"] = context_.trace().WriteImage(end, "motion_end");
+  }
+  Event(std::move(event));
   return observation;
 }
 
@@ -294,7 +300,12 @@ void ReplanLoop::Diagnose(const std::string& subtask, int depth) {
   std::vector<std::string> questions = roles_.planner->WhyFailed(subtask, knowledge_);
   Event({{"event", "questions"}, {"subtask", subtask}, {"depth", depth}, {"questions", questions}});
   if (questions.empty()) return;
-  const Observation observation = Look("diagnose " + subtask);
+  // The moment the failed motion ended is worth showing only when the last thing done was that
+  // motion (not a program that could not be written, not another subtask).
+  const bool after_its_motion = !knowledge_.attempts.empty() &&
+                                knowledge_.attempts.back().subtask == subtask &&
+                                !knowledge_.attempts.back().program.empty();
+  const Observation observation = Look("diagnose " + subtask, after_its_motion);
   if (roles_.perceiver->ListsAgainWhenDiagnosing()) {
     std::vector<std::string> seen = roles_.perceiver->ListObjects(observation);
     if (!seen.empty()) knowledge_.seen_objects = std::move(seen);

@@ -116,7 +116,9 @@ class ReplanLoop {
   std::optional<RewardProgram> Translate(const std::string& subtask, int depth, std::string* text);
   bool Enabled(Role role) const { return MethodUses(settings_.method, role); }
   // Looks at the scene as the enabled perceiver and verifier want; the trace gets its image.
-  Observation Look(const std::string& why);
+  // The view of where the last motion ended is kept only with `motion_end` (a diagnosis of the
+  // motion that just failed).
+  Observation Look(const std::string& why, bool motion_end = false);
   void Event(nlohmann::json event);
 
   LoopSettings settings_;

@@ -17,6 +17,9 @@ ChatRequest RoleContext::BuildRequest(const RoleCall& call) const {
   std::string user = FillPrompt(call.prompt->user, call.values, call.prompt->file);
   request.messages.push_back(call.png.empty() ? ChatMessage::User(user)
                                               : ChatMessage::UserWithImage(user, call.png));
+  for (const std::string& png : call.more_pngs) {
+    request.messages.back().parts.push_back(ContentPart::Image(png));
+  }
   request.json_schema = JsonSchema{call.schema_name, call.schema, true};
   request.max_tokens = call.max_tokens;
   request.temperature = call.temperature;

@@ -26,6 +26,7 @@ struct RoleCall {
   std::string schema_name;                       // JsonSchema name
   nlohmann::json schema;                         // the answer's JSON schema
   std::string png;                               // optional image sent after the text
+  std::vector<std::string> more_pngs;            // further images, sent after `png`
   int retries = 2;                               // extra attempts after bad output
   int max_tokens = 1024;                         // answer length limit
   double temperature = 0.0;                      // sampling temperature

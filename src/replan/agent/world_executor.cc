@@ -141,7 +141,20 @@ std::vector<ObjectEntry> WorldExecutor::Objects() const {
 ProgramNames WorldExecutor::Names() const { return NamesOf(*task_.scene); }
 
 MotionResult WorldExecutor::Execute(const RewardProgram& program) {
-  return controller_.Run(*world_, program, progress_, frame_);
+  // Each control step calls the frame function and then reports its progress; the state of the
+  // last step reported as not retracting is where the motion itself ended.
+  const mjModel* m = world_->model();
+  std::vector<double> step_qpos(m->nq);
+  motion_end_qpos_.clear();
+  FrameFn frame = [&](const World& world) {
+    std::copy(world.data()->qpos, world.data()->qpos + m->nq, step_qpos.begin());
+    if (frame_) frame_(world);
+  };
+  ProgressFn progress = [&](const MotionProgress& p) {
+    if (!p.retracting) motion_end_qpos_ = step_qpos;
+    if (progress_) progress_(p);
+  };
+  return controller_.Run(*world_, program, progress, frame);
 }
 
 Renderer& WorldExecutor::renderer() {
@@ -212,6 +225,17 @@ Observation WorldExecutor::Observe(const ObservationRequest& request) {
   if (request.wrist) {
     const std::string& wrist = task_.scene->wrist_camera();
     observation.views.push_back(Render(wrist, r.CameraOf(scratch_, wrist), request.geometry));
+  }
+  if (request.motion_end && static_cast<int>(motion_end_qpos_.size()) == m->nq) {
+    std::copy(motion_end_qpos_.begin(), motion_end_qpos_.end(), scratch_->qpos);
+    mj_kinematics(m, scratch_);
+    mj_comPos(m, scratch_);
+    mj_camlight(m, scratch_);
+    mj_tendon(m, scratch_);
+    CameraView view =
+        Render(scene_camera, r.CameraOf(scratch_, scene_camera), request.geometry);
+    view.variant = kMotionEndVariant;
+    observation.views.push_back(std::move(view));
   }
   return observation;
 }

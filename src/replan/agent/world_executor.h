@@ -46,7 +46,9 @@ class WorldExecutor : public Executor {
   // ...) drawn from the fixed seed 1000 + i: the camera moved by up to 1.5 cm per axis and
   // turned by up to 1 degree, the size scaled by 1, 0.75, 0.5, 1, ... (at least 160 x 120) and,
   // with geometry, Gaussian depth noise of 2, 4, 6, 2, ... mm; each view's CameraModel is the
-  // pose it was rendered from. request.wrist appends the wrist camera's view (variant "").
+  // pose it was rendered from. request.wrist appends the wrist camera's view (variant "");
+  // request.motion_end the scene camera's view of the state at the last control step of the last
+  // Execute before its retract (variant kMotionEndVariant), once a motion has run.
   Observation Observe(const ObservationRequest& request) override;
 
   // The task's own success predicate on the current state: the harness's ground truth, not
@@ -74,6 +76,7 @@ class WorldExecutor : public Executor {
   MotionController controller_;
   ProgressFn progress_;
   FrameFn frame_;
+  std::vector<double> motion_end_qpos_;  // qpos at the last motion's last step before the retract
 };
 
 }  // namespace replan
