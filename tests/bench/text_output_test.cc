@@ -28,6 +28,13 @@ TEST(Printable, EscapesControlCharactersAndInvalidUtf8) {
   EXPECT_TRUE(IsValidUtf8(Printable("x\xff\n")));
 }
 
+TEST(ValidUtf8, KeepsLineBreaksAndReplacesWhatIsNotUtf8) {
+  EXPECT_EQ(ValidUtf8("line 1\n\tline 2"), "line 1\n\tline 2");
+  EXPECT_EQ(ValidUtf8("a\xff" "b"), "a\xEF\xBF\xBD" "b");
+  EXPECT_EQ(ValidUtf8("bell\a"), "bell\\x07");
+  EXPECT_EQ(ValidUtf8("caf\xc3\xa9"), "caf\xc3\xa9");
+}
+
 TEST(DumpJson, ReplacesInvalidUtf8) {
   const nlohmann::json j = {{"name", "a\xff" "b"}};
   EXPECT_EQ(DumpJson(j), "{\"name\":\"a\xEF\xBF\xBD" "b\"}");

@@ -30,10 +30,12 @@ int Run(const TasksOptions& opts) {
   for (const auto& file : replan::ListTaskFiles(dirs)) {
     try {
       const replan::Task task = replan::LoadTask(file.string());
-      fmt::print("{:<6} {:<14} {}\n", task.id, task.scene->name(), task.instruction);
+      fmt::print("{:<6} {:<14} {}\n", replan::Printable(task.id), task.scene->name(),
+                 replan::Printable(task.instruction));
     } catch (const replan::InputError& e) {
       ++broken;
-      fmt::print("{:<6} {:<14} error: {}\n", file.stem().string(), "?", e.what());
+      fmt::print("{:<6} {:<14} error: {}\n", replan::Printable(file.stem().string()), "?",
+                 replan::ValidUtf8(e.what()));
     }
   }
   return broken == 0 ? 0 : 2;

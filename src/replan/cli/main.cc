@@ -7,6 +7,7 @@
 
 #include "replan/cli/commands.h"
 #include "replan/common/error.h"
+#include "replan/common/strings.h"
 #include "replan/sim/mujoco_errors.h"
 
 namespace replan::cli {
@@ -47,10 +48,10 @@ int main(int argc, char** argv) {
       if (it != runners.end()) return it->second();
     }
   } catch (const replan::InputError& e) {
-    std::cerr << "error: " << e.what() << "\n";
+    std::cerr << "error: " << replan::ValidUtf8(e.what()) << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
+    std::cerr << "error: " << replan::ValidUtf8(e.what()) << "\n";
     return 1;
   }
   return 0;

@@ -21,6 +21,10 @@ std::vector<std::string> SplitCommaList(const std::string& text);
 // \xNN, bytes that are not valid UTF-8 become \xNN; valid UTF-8 is kept as it is.
 std::string Printable(std::string_view text);
 
+// `text` as valid UTF-8 for a terminal or a log, keeping its line breaks and tabs: other control
+// characters become \xNN, bytes that are not valid UTF-8 become U+FFFD.
+std::string ValidUtf8(std::string_view text);
+
 // Whether `text` is valid UTF-8.
 bool IsValidUtf8(std::string_view text);
 
