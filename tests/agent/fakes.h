@@ -140,7 +140,7 @@ class FakeExecutor : public Executor {
       ok = door_open;
     } else if (primary.kind == TermKind::kMinimizeDistance && primary.a == "yellow_cube") {
       cube_inside = door_open;
-      ok = cube_inside;
+      ok = cube_inside && !place_stops_short;
     }
     MotionResult r;
     r.success = ok;
@@ -177,6 +177,9 @@ class FakeExecutor : public Executor {
   bool blocked = true;
   bool door_open = false;
   bool cube_inside = false;
+  // The place motion puts the cube inside but reports a timeout, as a motion stopping just short
+  // of its threshold does.
+  bool place_stops_short = false;
   int executed = 0;
   int renders = 0;
   ObservationRequest last_request;

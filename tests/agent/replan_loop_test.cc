@@ -542,6 +542,41 @@ TEST(ReplanLoop, EveryDiagnosisRecordsTheAttemptsMadeBeforeIt) {
   EXPECT_EQ(s.knowledge.diagnoses[1].after_attempts, 4);
 }
 
+TEST(ReplanLoop, AFailedStepWhoseGoalHoldsAfterAllCountsAsDone) {
+  // The place motion times out with the cube already inside; the replan finds nothing to do.
+  auto harness = [](Harness& h) {
+    h.executor.blocked = false;
+    h.executor.place_stops_short = true;
+    h.planner.plans.On(kPlace, {{}});
+  };
+  Harness h;
+  harness(h);
+  h.verifier.early_goal_verdicts.On(kPlace, {{true, "the cube is inside the cabinet"}});
+  RunSummary s = h.Run();
+  EXPECT_TRUE(s.agent_success);
+  EXPECT_EQ(s.motion_calls, 2);
+  auto checks = h.EventsOf("step_check");
+  ASSERT_EQ(checks.size(), 1u);
+  EXPECT_EQ(checks[0]["task"], kPlace);
+  EXPECT_TRUE(checks[0]["accept"].get<bool>());
+  EXPECT_TRUE(h.EventsOf("no_plan").empty());
+
+  // Not seen done: no plan, and the step fails as before.
+  Harness unseen;
+  harness(unseen);
+  s = unseen.Run();
+  EXPECT_FALSE(s.agent_success);
+  EXPECT_FALSE(unseen.EventsOf("no_plan").empty());
+  // Without a verifier nothing is checked.
+  Harness unverified;
+  harness(unverified);
+  LoopSettings settings;
+  settings.method = Method::kNoVerifier;
+  s = unverified.Run(settings);
+  EXPECT_FALSE(s.agent_success);
+  EXPECT_TRUE(unverified.EventsOf("step_check").empty());
+}
+
 TEST(ReplanLoop, AGoalSeenAchievedAfterASubtaskSkipsTheRestOfThePlan) {
   // A plan with a subtask more than the goal needs: once the cube is in, the block need not move.
   auto harness = [](Harness& h) {

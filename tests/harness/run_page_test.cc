@@ -36,6 +36,8 @@ TEST(RunPage, ShowsPlansProgramsMotionsAnswersAndTheVideo) {
     trace.Write({{"event", "questions"}, {"questions", {"what is blocking door?"}}});
     trace.Write({{"event", "consensus"}, {"question", "what is blocking door?"}, {"answer", "red_block"},
                  {"agreeing_variants", 5}, {"variants", 6}, {"variant_answers", {"red_block", "none"}}});
+    trace.Write({{"event", "goal_check"}, {"after", "open door"}, {"accept", false}, {"reason", "cube outside"}});
+    trace.Write({{"event", "step_check"}, {"task", "put cube inside"}, {"accept", true}, {"reason", "it is in"}});
     trace.Write({{"event", "run_end"}, {"agent_success", true}, {"subtasks", 3}, {"wall_time_s", 12.0}});
     trace.Write({{"event", "task_result"}, {"task_success", true}, {"judged_by", "task predicate"}});
   }
@@ -48,6 +50,8 @@ TEST(RunPage, ShowsPlansProgramsMotionsAnswersAndTheVideo) {
   EXPECT_NE(html.find("timeout after 2 attempts"), std::string::npos);
   EXPECT_NE(html.find("5 of 6 views agree"), std::string::npos);
   EXPECT_NE(html.find("<polyline"), std::string::npos) << "the motion's cost curve";
+  EXPECT_NE(html.find("goal check after “open door”"), std::string::npos);
+  EXPECT_NE(html.find("verifier: accepted — it is in"), std::string::npos);
   EXPECT_NE(html.find("cost over 2.0 s simulated"), std::string::npos);
   EXPECT_NE(html.find("<video controls src=\"run.mp4\">"), std::string::npos);
   EXPECT_NE(html.find("img_0000_scene.png"), std::string::npos);

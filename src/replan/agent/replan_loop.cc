@@ -227,6 +227,14 @@ bool ReplanLoop::GoalReachedEarly(const std::string& task, const std::string& su
   return v.accept;
 }
 
+bool ReplanLoop::AlreadyDone(const std::string& task) {
+  if (!Enabled(Role::kVerifier) || !roles_.verifier->ConfirmsGoalEarly()) return false;
+  const Observation observation = Look("check done " + task);
+  Verdict v = roles_.verifier->ConfirmGoalEarly(task, observation);
+  Event({{"event", "step_check"}, {"task", task}, {"accept", v.accept}, {"reason", v.reason}});
+  return v.accept;
+}
+
 bool ReplanLoop::SolveL2r(const std::string& goal) {
   // No valid names: the baseline's program is taken as written, without grounding.
   TranslatorInput input{goal, goal, knowledge_.objects, "", "", {}, {}, ""};
@@ -266,6 +274,7 @@ std::vector<std::string> ReplanLoop::MakePlan(const std::string& task, int depth
 bool ReplanLoop::Solve(const std::string& task, int depth) {
   std::vector<std::string> plan = MakePlan(task, depth);
   if (plan.empty()) {
+    if (depth > 0 && AlreadyDone(task)) return true;
     Event({{"event", "no_plan"}, {"task", task}, {"depth", depth}});
     return false;
   }

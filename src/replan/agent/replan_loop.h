@@ -105,6 +105,10 @@ class ReplanLoop {
   // After `subtask` of a plan for the goal, with more subtasks to come: whether the goal already
   // holds (only when the settings and the verifier allow the check; false otherwise).
   bool GoalReachedEarly(const std::string& task, const std::string& subtask);
+  // A replan found nothing to do for the failed step `task`: true when a fresh look shows the
+  // step's goal holds after all (a motion can stop just short of its threshold with the work
+  // done). Needs a verifier that judges goals from a look.
+  bool AlreadyDone(const std::string& task);
   // Plans `task`, with the verifier's reasons fed back when it rejects a plan.
   std::vector<std::string> MakePlan(const std::string& task, int depth);
   // Translates (with repairs), verifies and executes one subtask.

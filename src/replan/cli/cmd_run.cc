@@ -97,7 +97,7 @@ std::string ProgressLine(const nlohmann::json& e) {
                        Shorten(str("answer")));
   }
   if (kind.find("verdict") != std::string::npos || kind == "goal_confirmation" ||
-      kind == "goal_check") {
+      kind == "goal_check" || kind == "step_check") {
     const char* verdict = !e.value("accept", false)        ? "REJECT"
                           : e.value("inconclusive", false) ? "inconclusive"
                                                            : "accept";

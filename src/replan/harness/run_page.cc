@@ -25,8 +25,9 @@ std::string Str(const json& e, const char* key) {
 
 std::string Verdict(const json& e) {
   const bool ok = e.value("accept", false);
+  const bool inconclusive = e.value("inconclusive", false);
   return fmt::format("<p class=\"{}\">verifier: {} — {}</p>\n", ok ? "ok" : "bad",
-                     ok ? "accepted" : "rejected", Escape(Str(e, "reason")));
+                     inconclusive ? "inconclusive" : ok ? "accepted" : "rejected", Escape(Str(e, "reason")));
 }
 
 // The motion's cost curve (primary term solid, weighted total dashed) as an inline SVG, each
@@ -158,6 +159,11 @@ std::string RunPageHtml(const fs::path& run_dir) {
           Str(e, "variants"), variants));
     } else if (kind == "questions" && !last_image.empty()) {
       section(fmt::format("<img src=\"{}\" alt=\"what the perceiver looked at\">\n", Escape(last_image)));
+    } else if (kind == "goal_check") {
+      section(fmt::format("<p class=\"small\">goal check after “{}”:</p>{}", Escape(Str(e, "after")), Verdict(e)));
+    } else if (kind == "step_check") {
+      section(fmt::format("<p class=\"small\">nothing left to plan for “{}”; is it done?</p>{}",
+                          Escape(Str(e, "task")), Verdict(e)));
     } else if (kind == "goal_confirmation") {
       body += fmt::format("<h3>Goal check</h3>{}", Verdict(e));
     } else if (kind == "no_plan") {
