@@ -9,26 +9,13 @@
 #include <filesystem>
 #include <string>
 
+#include "run_replan.h"
+
 namespace {
 namespace fs = std::filesystem;
 
-struct Result {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-Result RunReplan(const std::string& args) {
-  Result r;
-  const std::string command = std::string(REPLAN_BINARY) + " " + args + " 2>&1 </dev/null";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buffer{};
-  size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return r;
-}
+using replan::testing::RunReplan;
+using Result = replan::testing::CliResult;
 
 TEST(MujocoCli, AnErrorIsAMessageNotAPromptForEnter) {
   const fs::path png =
