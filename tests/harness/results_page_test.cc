@@ -90,6 +90,14 @@ TEST(BenchTable, PublishedRowsSitUnderTheirMethodAndReRunsCountOnce) {
   EXPECT_LT(published, md.find("| l2r |"));
 }
 
+TEST(BenchTable, MethodsComeInThePapersOrder) {
+  const auto table = Tabulate({Record("alpha", "l2r", 0, false), Record("alpha", "mine", 0, true),
+                               Record("alpha", "no-replan", 0, false), Record("alpha", "replan", 0, true)});
+  EXPECT_EQ(table.methods, (std::vector<std::string>{"replan", "no-replan", "l2r", "mine"}));
+  EXPECT_EQ(table.cells[0][0], (std::pair<int, int>{1, 1}));
+  EXPECT_EQ(table.cells[3][0], (std::pair<int, int>{1, 1}));
+}
+
 TEST(CellStatistics, AveragesEachCellsRunsAndTotalsItsCost) {
   auto second = Record("alpha", "replan", 1, true);
   second["wall_s"] = 200.0;

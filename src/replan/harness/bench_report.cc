@@ -7,6 +7,7 @@
 #include <fstream>
 #include <map>
 
+#include "replan/agent/replan_loop.h"
 #include "replan/common/error.h"
 #include "replan/common/search_path.h"
 #include "replan/common/strings.h"
@@ -115,6 +116,17 @@ BenchTable Tabulate(const std::vector<nlohmann::json>& records) {
     index(t.tasks, r.value("task", ""));
     index(t.methods, r.value("method", ""));
   }
+  // The paper's row order for the known methods (the full loop, its ablations, the baseline);
+  // any other after them, as first seen.
+  auto rank = [](const std::string& name) {
+    try {
+      return static_cast<int>(ParseMethod(name));
+    } catch (const std::exception&) {
+      return 1000;
+    }
+  };
+  std::stable_sort(t.methods.begin(), t.methods.end(),
+                   [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
   t.cells.assign(t.methods.size(), std::vector<std::pair<int, int>>(t.tasks.size(), {0, 0}));
   for (const auto& r : latest) {
     auto& cell = t.cells[index(t.methods, r.value("method", ""))][index(t.tasks, r.value("task", ""))];
