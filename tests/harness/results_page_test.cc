@@ -94,6 +94,9 @@ TEST(BenchTable, MethodsComeInThePapersOrder) {
   const auto table = Tabulate({Record("alpha", "l2r", 0, false), Record("alpha", "mine", 0, true),
                                Record("alpha", "no-replan", 0, false), Record("alpha", "replan", 0, true)});
   EXPECT_EQ(table.methods, (std::vector<std::string>{"replan", "no-replan", "l2r", "mine"}));
+  const auto tasks = Tabulate({Record("t10", "replan", 0, true), Record("t2", "replan", 0, true),
+                               Record("t1", "replan", 0, true)});
+  EXPECT_EQ(tasks.tasks, (std::vector<std::string>{"t1", "t2", "t10"}));
   EXPECT_EQ(table.cells[0][0], (std::pair<int, int>{1, 1}));
   EXPECT_EQ(table.cells[3][0], (std::pair<int, int>{1, 1}));
 }

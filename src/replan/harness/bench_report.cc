@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -127,6 +128,26 @@ BenchTable Tabulate(const std::vector<nlohmann::json>& records) {
   };
   std::stable_sort(t.methods.begin(), t.methods.end(),
                    [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
+  // Tasks in natural order (x2 before x10), whatever order the records files were read in.
+  auto natural = [](const std::string& a, const std::string& b) {
+    size_t i = 0, j = 0;
+    while (i < a.size() && j < b.size()) {
+      if (std::isdigit(static_cast<unsigned char>(a[i])) && std::isdigit(static_cast<unsigned char>(b[j]))) {
+        size_t ie = i, je = j;
+        while (ie < a.size() && std::isdigit(static_cast<unsigned char>(a[ie]))) ++ie;
+        while (je < b.size() && std::isdigit(static_cast<unsigned char>(b[je]))) ++je;
+        const std::string na = a.substr(i, ie - i), nb = b.substr(j, je - j);
+        if (na.size() != nb.size()) return na.size() < nb.size();
+        if (na != nb) return na < nb;
+        i = ie, j = je;
+      } else {
+        if (a[i] != b[j]) return a[i] < b[j];
+        ++i, ++j;
+      }
+    }
+    return a.size() - i < b.size() - j;
+  };
+  std::stable_sort(t.tasks.begin(), t.tasks.end(), natural);
   t.cells.assign(t.methods.size(), std::vector<std::pair<int, int>>(t.tasks.size(), {0, 0}));
   for (const auto& r : latest) {
     auto& cell = t.cells[index(t.methods, r.value("method", ""))][index(t.tasks, r.value("task", ""))];
