@@ -37,9 +37,10 @@ std::string Read(const fs::path& file) {
 std::thread Answerer(const fs::path& dir, int n, std::function<std::string(const json&)> answer) {
   return std::thread([=] {
     const fs::path req = dir / ("req-" + std::to_string(n) + ".json");
-    for (int i = 0; i < 200 && !fs::exists(req); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    for (int i = 0; i < 1000 && !fs::exists(req); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
     const json request = json::parse(Read(req));
-    const fs::path tmp = dir / "answer.partial";
+    // One temporary name per answerer: answerers running side by side must not share it.
+    const fs::path tmp = dir / ("answer-" + std::to_string(n) + ".partial");
     std::ofstream(tmp) << answer(request);
     fs::rename(tmp, dir / request["answer_file"].get<std::string>());
   });
