@@ -23,6 +23,27 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 set(REPLAN_WARNINGS -Wall -Wextra)
 
+# Sanitized builds (docs/hardening.md): REPLAN_SANITIZE=address,undefined compiles and links
+# everything with those sanitizers; a report aborts the program, so a test that triggers one fails.
+set(REPLAN_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined (empty: none)")
+# Fuzz targets under fuzz/ (libFuzzer, needs clang): the libraries get coverage instrumentation
+# with ASan and UBSan; tests and benchmarks are left out of such a build.
+option(REPLAN_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+option(REPLAN_BENCHMARKS "Build the programs under benchmarks/" ON)
+if(REPLAN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "REPLAN_FUZZ needs clang (e.g. CC=clang-14 CXX=clang++-14)")
+  endif()
+  if(NOT REPLAN_SANITIZE)
+    set(REPLAN_SANITIZE address,undefined)
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(REPLAN_SANITIZE)
+  add_compile_options(-fsanitize=${REPLAN_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${REPLAN_SANITIZE})
+endif()
+
 # One static library per layer (a folder under src/replan/), linked bottom up:
 # common <- sim <- control <- agent/bench/reasoner; common <- llm.
 function(replan_layer name)
@@ -68,6 +89,11 @@ add_executable(replan ${REPLAN_CLI_SOURCES})
 target_compile_options(replan PRIVATE ${REPLAN_WARNINGS})
 target_link_libraries(replan PRIVATE replan_core CLI11::CLI11)
 
+if(REPLAN_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
+
 # Tests: one executable per folder under tests/, labelled with the folder name.
 enable_testing()
 find_package(GTest REQUIRED)
@@ -105,6 +131,7 @@ add_test(NAME pages_in_chromium COMMAND ${CMAKE_SOURCE_DIR}/scripts/pages-test.s
 set_tests_properties(pages_in_chromium PROPERTIES LABELS pages SKIP_RETURN_CODE 77 TIMEOUT 900)
 
 # Benchmarks: one program per file under benchmarks/.
+if(REPLAN_BENCHMARKS)
 find_package(benchmark REQUIRED)
 file(GLOB REPLAN_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/benchmarks/*.cc)
 foreach(src ${REPLAN_BENCH_SOURCES})
@@ -113,6 +140,7 @@ foreach(src ${REPLAN_BENCH_SOURCES})
   target_compile_options(${name} PRIVATE ${REPLAN_WARNINGS})
   target_link_libraries(${name} PRIVATE replan_core benchmark::benchmark)
 endforeach()
+endif()
 
 # The benchmark runner's tests run the replan executable itself.
 if(TARGET harness_tests)
