@@ -39,6 +39,17 @@ void CheckStructured(const nlohmann::json& schema, ChatResponse* response) {
   }
 }
 
+// Every string of `response` that came from the server, cleaned of secrets. The raw body was
+// cleaned before it was parsed; this catches a key the server wrote with JSON escapes.
+void ScrubResponse(const Redactor& redactor, ChatResponse* response) {
+  response->text = redactor.Redact(std::move(response->text));
+  response->refusal = redactor.Redact(std::move(response->refusal));
+  response->model = redactor.Redact(std::move(response->model));
+  response->request_id = redactor.Redact(std::move(response->request_id));
+  response->json_error = redactor.Redact(std::move(response->json_error));
+  if (response->json) *response->json = redactor.RedactJson(*response->json);
+}
+
 }  // namespace
 
 std::string TagPrefix(const ChatRequest& request) {
@@ -92,9 +103,15 @@ ChatResponse HttpChatModel::Complete(const ChatRequest& request) {
   context.policy = config_.retry;
   context.redactor = &redactor_;
   context.observer = config_.observer;
-  if (request.deadline_s > 0) {
+  context.stop = config_.stop;
+  // The request's own deadline, or the model's default one, whichever is shorter.
+  double deadline_s = config_.deadline_s;
+  if (request.deadline_s > 0 && (deadline_s <= 0 || request.deadline_s < deadline_s)) {
+    deadline_s = request.deadline_s;
+  }
+  if (deadline_s > 0) {
     context.deadline = start + std::chrono::duration_cast<Clock::duration>(
-                                   std::chrono::duration<double>(request.deadline_s));
+                                   std::chrono::duration<double>(deadline_s));
   }
 
   std::vector<std::string> modes = request.json_schema ? modes_ : std::vector<std::string>{"none"};
@@ -108,6 +125,7 @@ ChatResponse HttpChatModel::Complete(const ChatRequest& request) {
     http.body = DumpJson(BuildBody(request, mode));
     http.connect_timeout_s = config_.connect_timeout_s;
     http.timeout_s = config_.timeout_s;
+    http.max_body_bytes = config_.max_answer_bytes;
     SendResult sent;
     try {
       sent = SendWithRetries(std::move(http), context);
@@ -131,8 +149,10 @@ ChatResponse HttpChatModel::Complete(const ChatRequest& request) {
     if (response.request_id.empty()) response.request_id = sent.response.Header("request-id");
     response.structured_mode = request.json_schema ? mode : "";
     ParseBody(body, mode, &response);
+    ScrubResponse(redactor_, &response);
 
     if (request.json_schema) CheckStructured(request.json_schema->schema, &response);
+    ScrubResponse(redactor_, &response);
     response.usage.retries = attempts - 1;
     response.usage.latency_s = std::chrono::duration<double>(Clock::now() - start).count();
     return response;

@@ -22,12 +22,17 @@ struct BackendConfig {
   std::string key_env;              // Variable the key came from, for messages ("" if none).
   double connect_timeout_s = 10.0;  // Connect timeout per attempt.
   double timeout_s = 120.0;         // Total timeout per attempt.
+  double deadline_s = 300.0;        // Total time of one call, retries and waits included; 0 = none.
+  size_t max_answer_bytes = 4 << 20;  // Larger answers fail with kTooLarge; 0 = no limit.
   RetryPolicy retry;                // Retry counts and delays.
   AttemptObserver observer;         // Sees every attempt (optional).
+  const std::atomic<bool>* stop = nullptr;  // Set: calls under way end with kInterrupted.
 };
 
 // A ChatModel over HTTP. Subclasses say how to write the body and read the answer for each
-// structured-output mode; this class sends, retries, falls back and parses.
+// structured-output mode; this class sends, retries, falls back and parses. Every answer and
+// every error is cleaned of the key (and of anything shaped like a key) here, before a cache,
+// a trace or a terminal sees it.
 class HttpChatModel : public ChatModel {
  public:
   // Sends the request, stepping down the structured-output modes when the server rejects one.

@@ -88,8 +88,18 @@ const char* ChatErrorKindName(ChatErrorKind kind) {
       return "malformed_response";
     case ChatErrorKind::kReplayMiss:
       return "replay_miss";
+    case ChatErrorKind::kInterrupted:
+      return "interrupted";
+    case ChatErrorKind::kTooLarge:
+      return "answer_too_large";
   }
   return "unknown";
+}
+
+bool IsUnreachable(ChatErrorKind kind) {
+  return kind == ChatErrorKind::kConnection || kind == ChatErrorKind::kTimeout ||
+         kind == ChatErrorKind::kDeadline || kind == ChatErrorKind::kServer ||
+         kind == ChatErrorKind::kRateLimited;
 }
 
 ChatError::ChatError(ChatErrorKind kind, const std::string& message, int http_status, int attempts)

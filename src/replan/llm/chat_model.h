@@ -110,7 +110,13 @@ enum class ChatErrorKind {
   kDeadline,           // The call's total deadline passed.
   kMalformedResponse,  // The server answered something that is not the documented shape.
   kReplayMiss,         // Replay mode and the request is not in the cache.
+  kInterrupted,        // The caller's stop flag was set (Ctrl-C) while the call was under way.
+  kTooLarge,           // The answer was larger than the configured limit (max_answer_bytes).
 };
+
+// True for the kinds that mean the server could not be reached or kept failing after every
+// retry (connection, timeout, deadline, 5xx, 429): an outage, not a problem with one request.
+bool IsUnreachable(ChatErrorKind kind);
 
 // "quota", "timeout", ... for messages.
 const char* ChatErrorKindName(ChatErrorKind kind);

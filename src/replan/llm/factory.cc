@@ -70,6 +70,10 @@ std::unique_ptr<ChatModel> MakeChatModel(const std::string& spec_text,
     config.connect_timeout_s =
         NumberOption(config.spec, "connect_timeout_s", options.connect_timeout_s);
     config.timeout_s = NumberOption(config.spec, "timeout_s", options.timeout_s);
+    config.deadline_s = NumberOption(config.spec, "deadline_s", options.deadline_s);
+    config.max_answer_bytes = static_cast<size_t>(NumberOption(
+        config.spec, "max_answer_bytes", static_cast<double>(options.max_answer_bytes)));
+    config.stop = options.stop;
     config.retry = options.retry;
     config.retry.max_retries =
         static_cast<int>(NumberOption(config.spec, "retries", options.retry.max_retries));

@@ -12,18 +12,20 @@
 
 namespace replan {
 
-// How the model is wrapped. Spec options (timeout_s, connect_timeout_s, retries) override the
-// matching fields here.
+// How the model is wrapped. Spec options (timeout_s, connect_timeout_s, deadline_s, retries,
+// max_answer_bytes) override the matching fields here.
 struct ChatModelOptions {
   double connect_timeout_s = 10.0;           // Connect timeout per attempt.
   double timeout_s = 120.0;                  // Total timeout per attempt.
+  double deadline_s = 300.0;                 // Total time per call, retries included; 0 = none.
+  size_t max_answer_bytes = 4 << 20;         // Answers above this fail (kTooLarge); 0 = no limit.
   RetryPolicy retry;                         // Retry counts and delays.
   AttemptObserver observer;                  // Sees every HTTP attempt (e.g. the trace).
   CacheMode cache_mode = CacheMode::kOff;    // off, read-write or replay.
   std::string cache_dir = "llm-cache";       // Where cache files live.
   std::shared_ptr<const PriceTable> prices;  // Optional: fills usage.cost_usd.
   std::shared_ptr<UsageLedger> ledger;       // Optional: run totals.
-  const std::atomic<bool>* stop = nullptr;   // Optional: set, the file relay stops waiting.
+  const std::atomic<bool>* stop = nullptr;   // Optional: set, calls under way end (kInterrupted).
 };
 
 // A model for `spec` (see model_spec.h for the syntax), or "files:DIR[?timeout_s=N]" for the

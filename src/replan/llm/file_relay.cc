@@ -135,7 +135,7 @@ ChatResponse FileRelayChatModel::Complete(const ChatRequest& request) {
   for (;;) {
     const double waited = std::chrono::duration<double>(Clock::now() - start).count();
     if (stop_ && stop_->load()) {
-      throw ChatError(ChatErrorKind::kDeadline, fmt::format("stopped while waiting for {}", answer.string()));
+      throw ChatError(ChatErrorKind::kInterrupted, fmt::format("stopped (interrupted) while waiting for {}", answer.string()));
     }
     if (waited > limit) {
       throw ChatError(ChatErrorKind::kTimeout,

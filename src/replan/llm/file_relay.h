@@ -27,7 +27,7 @@ namespace replan {
 class FileRelayChatModel : public ChatModel {
  public:
   // `timeout_s`: how long to wait for an answer (and at most the request's own deadline).
-  // `stop` (may be null): set, the wait ends with a ChatError of kind kDeadline.
+  // `stop` (may be null): set, the wait ends with a ChatError of kind kInterrupted.
   FileRelayChatModel(std::filesystem::path dir, double timeout_s, const std::atomic<bool>* stop = nullptr);
 
   ChatResponse Complete(const ChatRequest& request) override;

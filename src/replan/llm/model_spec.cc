@@ -26,7 +26,8 @@ constexpr ProviderInfo kProviders[] = {
 };
 
 const std::vector<std::string> kOptionNames = {
-    "key_env", "timeout_s", "connect_timeout_s", "retries", "structured", "detail", "tokens_field"};
+    "key_env",    "timeout_s", "connect_timeout_s", "deadline_s",  "retries",
+    "structured", "detail",    "tokens_field",      "max_answer_bytes"};
 
 std::string Host(const std::string& url) {
   size_t scheme = url.find("://");
@@ -41,7 +42,7 @@ std::string Host(const std::string& url) {
   throw ChatError(
       ChatErrorKind::kConfig,
       fmt::format("model spec '{}': {}; the form is PROVIDER:MODEL[@BASE_URL][?key_env=VAR"
-                  "&timeout_s=S&retries=N&structured=MODE]",
+                  "&timeout_s=S&deadline_s=S&retries=N&max_answer_bytes=N&structured=MODE]",
                   spec, why));
 }
 

@@ -41,4 +41,19 @@ std::string Redactor::Redact(std::string text) const {
   return text;
 }
 
+nlohmann::json Redactor::RedactJson(const nlohmann::json& value) const {
+  if (value.is_string()) return Redact(value.get<std::string>());
+  if (value.is_array()) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& item : value) out.push_back(RedactJson(item));
+    return out;
+  }
+  if (value.is_object()) {
+    nlohmann::json out = nlohmann::json::object();
+    for (const auto& [name, item] : value.items()) out[Redact(name)] = RedactJson(item);
+    return out;
+  }
+  return value;
+}
+
 }  // namespace replan

@@ -1,6 +1,7 @@
 // Keeps secrets out of every string the client logs, throws or writes.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,8 @@ class Redactor {
 
   // `text` with secrets and key-shaped tokens (sk-..., sk-ant-...) replaced.
   std::string Redact(std::string text) const;
+  // `value` with Redact applied to every string in it, object member names included.
+  nlohmann::json RedactJson(const nlohmann::json& value) const;
 
  private:
   std::string secret_;

@@ -102,7 +102,19 @@ struct Failure {
 Failure JudgeFailure(const HttpResponse& response, const HttpRequest& request,
                      bool cut_by_deadline) {
   Failure f;
-  if (response.transport == HttpResponse::Transport::kTimeout) {
+  if (response.transport == HttpResponse::Transport::kStopped) {
+    f.kind = ChatErrorKind::kInterrupted;
+    f.outcome = "interrupted";
+    f.what = "stopped (interrupted) while waiting for " + request.url;
+  } else if (response.transport == HttpResponse::Transport::kTooLarge) {
+    f.kind = ChatErrorKind::kTooLarge;
+    f.outcome = "answer_too_large";
+    f.what = fmt::format(
+        "the answer is larger than the limit of {} bytes ({:.1f} MB); the server sent more than "
+        "any chat answer needs (raise the limit with ?max_answer_bytes=N if it is really that "
+        "large)",
+        request.max_body_bytes, static_cast<double>(request.max_body_bytes) / (1024.0 * 1024.0));
+  } else if (response.transport == HttpResponse::Transport::kTimeout) {
     f.kind = cut_by_deadline ? ChatErrorKind::kDeadline : ChatErrorKind::kTimeout;
     f.retryable = !cut_by_deadline;
     f.outcome = "timeout";
@@ -141,6 +153,25 @@ double AttemptTimeout(double timeout_s, const SendContext& context, const std::s
   if (remaining_s >= timeout_s) return timeout_s;
   *cut = true;
   return remaining_s;
+}
+
+// `response` with every secret taken out of what the server sent: the body, the header values
+// and libcurl's error text (which may quote the URL).
+void Scrub(const Redactor& redactor, HttpResponse* response) {
+  response->body = redactor.Redact(std::move(response->body));
+  for (auto& [name, value] : response->headers) value = redactor.Redact(std::move(value));
+  response->transport_error = redactor.Redact(std::move(response->transport_error));
+}
+
+// Sleeps `seconds`, waking every 50 ms to look at the stop flag; false when it was set.
+bool Wait(double seconds, const std::atomic<bool>* stop) {
+  const Clock::time_point end =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+  while (Clock::now() < end) {
+    if (stop != nullptr && stop->load()) return false;
+    std::this_thread::sleep_for(std::min<Clock::duration>(std::chrono::milliseconds(50), end - Clock::now()));
+  }
+  return stop == nullptr || !stop->load();
 }
 
 }  // namespace
@@ -224,8 +255,15 @@ SendResult SendWithRetries(HttpRequest request, const SendContext& context) {
   for (int attempt = 1;; ++attempt) {
     bool cut_by_deadline = false;
     request.timeout_s = AttemptTimeout(base_timeout_s, context, label, attempt, &cut_by_deadline);
+    if (context.stop != nullptr && context.stop->load()) {
+      throw ChatError(ChatErrorKind::kInterrupted,
+                      fmt::format("{}: stopped (interrupted) before attempt {}", label, attempt), 0,
+                      attempt - 1);
+    }
+    request.stop = context.stop;
     Clock::time_point start = Clock::now();
     HttpResponse response = HttpPost(request);
+    Scrub(redactor, &response);
     AttemptRecord record{context.model,       context.tag, attempt,
                          response.status,     "ok",        RequestId(response),
                          SecondsSince(start), 0.0,         ""};
@@ -271,7 +309,13 @@ SendResult SendWithRetries(HttpRequest request, const SendContext& context) {
                                   attempt == 1 ? "" : "s", fix.empty() ? "" : "; " + fix),
                       response.status, attempt);
     }
-    std::this_thread::sleep_for(std::chrono::duration<double>(wait_s));
+    if (!Wait(wait_s, context.stop)) {
+      throw ChatError(ChatErrorKind::kInterrupted,
+                      fmt::format("{}: stopped (interrupted) while waiting to retry after attempt "
+                                  "{} ({})",
+                                  label, attempt, what),
+                      response.status, attempt);
+    }
   }
 }
 

@@ -1,6 +1,7 @@
 // The retry policy of the official OpenAI/Anthropic SDKs, plus fatal quota errors and deadlines.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <functional>
 #include <optional>
@@ -63,8 +64,9 @@ struct SendContext {
   std::string key_hint;  // "$OPENAI_API_KEY", or "" if no key.
   RetryPolicy policy;    // Retry counts and delays.
   std::optional<std::chrono::steady_clock::time_point> deadline;  // Total deadline of the call.
-  const Redactor* redactor = nullptr;                             // Cleans every message.
-  AttemptObserver observer;                                       // Optional.
+  const Redactor* redactor = nullptr;     // Cleans every message and every answer received.
+  AttemptObserver observer;               // Optional.
+  const std::atomic<bool>* stop = nullptr;  // Set: the attempt or wait under way is abandoned.
 };
 
 // The final 2xx answer and the number of attempts it took.
@@ -74,7 +76,9 @@ struct SendResult {
 };
 
 // Sends `request`, retrying by the policy; throws ChatError (kind, status, attempts) when no 2xx
-// answer comes. Each attempt's timeout is cut to what remains of the deadline.
+// answer comes. Each attempt's timeout is cut to what remains of the deadline. Every answer is
+// cleaned of secrets (body, header values, transport error) before anything reads it. A stop
+// ends the call with ChatError(kInterrupted) within a fraction of a second, also during a wait.
 SendResult SendWithRetries(HttpRequest request, const SendContext& context);
 
 }  // namespace replan
