@@ -73,13 +73,15 @@ json ToJson(const RunSummary& s) {
                    {"cost_usd", r.cost_usd},
                    {"latency_s", r.latency_s}};
   }
-  return {{"task_success", s.task_success}, {"agent_success", s.agent_success},
+  json j = {{"task_success", s.task_success}, {"agent_success", s.agent_success},
           {"stop_reason", s.stop_reason},   {"subtasks", s.subtasks},
           {"replans", s.replans},           {"motion_calls", s.motion_calls},
           {"model_calls", s.model_calls},   {"input_tokens", s.input_tokens},
           {"output_tokens", s.output_tokens}, {"cost_usd", s.cost_usd},
           {"wall_time_s", s.wall_time_s},   {"motion_time_s", s.motion_time_s},
           {"observe_time_s", s.observe_time_s}, {"roles", roles}};
+  if (!s.model_error.empty()) j["model_error"] = s.model_error;
+  return j;
 }
 
 ReplanLoop::ReplanLoop(LoopSettings settings, Roles roles, Executor& executor,
@@ -177,10 +179,14 @@ RunSummary ReplanLoop::Run(const std::string& goal) {
     }
   } catch (const LoopStopped& e) {
     summary.stop_reason = e.what();
+    summary.model_error = e.detail();
     summary.agent_success = false;
-    context_.trace().Write({{"event", summary.stop_reason == "interrupted" ? "interrupted"
-                                                                          : "limit_reached"},
-                            {"reason", summary.stop_reason}});
+    const char* kind = summary.stop_reason == "interrupted"       ? "interrupted"
+                       : summary.stop_reason == kModelUnreachable ? "model_unreachable"
+                                                                  : "limit_reached";
+    json event = {{"event", kind}, {"reason", summary.stop_reason}};
+    if (!summary.model_error.empty()) event["error"] = summary.model_error;
+    context_.trace().Write(std::move(event));
   }
   summary.subtasks = subtasks_;
   summary.replans = replans_;

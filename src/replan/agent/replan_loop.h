@@ -75,6 +75,7 @@ struct RunSummary {
   bool task_success = false;    // by the task's predicate: set by the harness, never by the loop
   bool agent_success = false;   // as the agent believes (plan done and, with a verifier, confirmed)
   std::string stop_reason;      // "" when the loop ran to its end, else e.g. "interrupted"
+  std::string model_error;      // stop_reason "model unreachable": the model's last error
   int subtasks = 0;             // subtasks executed (or attempted)
   int replans = 0;              // recursive replanning stages started
   int motion_calls = 0;

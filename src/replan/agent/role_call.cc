@@ -7,6 +7,40 @@
 #include "replan/llm/structured.h"
 
 namespace replan {
+namespace {
+
+// Answers longer than this are cut in the trace (the whole answer was still judged): a server
+// that sends megabytes must not make the trace that large.
+constexpr size_t kMaxRawInTrace = 64 * 1024;
+
+// `text` cut to `max` bytes at a UTF-8 character boundary, saying how much was left out.
+std::string CutForTrace(const std::string& text, size_t max) {
+  if (text.size() <= max) return text;
+  size_t end = max;
+  while (end > 0 && (static_cast<unsigned char>(text[end]) & 0xC0) == 0x80) --end;
+  return text.substr(0, end) + fmt::format("... [{} more bytes not kept in the trace]",
+                                           text.size() - end);
+}
+
+// `value` with every string longer than `max` cut as CutForTrace does.
+nlohmann::json CutStringsForTrace(const nlohmann::json& value, size_t max) {
+  if (value.is_string()) return CutForTrace(value.get<std::string>(), max);
+  if (value.is_array() || value.is_object()) {
+    nlohmann::json out = value;
+    for (auto& item : out) item = CutStringsForTrace(item, max);
+    return out;
+  }
+  return value;
+}
+
+// The stop a failed model call means for the run: a stop asked while it was under way, or a
+// model that cannot be reached. Anything else is the role's failure, not the run's.
+void StopIfTheRunCannotGoOn(const ChatError& e) {
+  if (e.kind() == ChatErrorKind::kInterrupted) throw LoopStopped("interrupted");
+  if (IsUnreachable(e.kind())) throw LoopStopped(kModelUnreachable, e.what());
+}
+
+}  // namespace
 
 RoleContext::RoleContext(ChatModel& model, RunContext& run) : model_(model), run_(run) {}
 
@@ -42,7 +76,7 @@ std::string RoleContext::Judge(const RoleCall& call, const ChatResponse& respons
 
 void RoleContext::Record(const RoleCall& call, int attempt, const ChatResponse* response,
                          const std::string& error, const std::optional<nlohmann::json>& parsed,
-                         bool last) {
+                         bool last, const ChatError* chat_error) {
   nlohmann::json event = {{"event", "role_call"},
                           {"role", call.role},
                           {"prompt", call.prompt->file},
@@ -53,17 +87,22 @@ void RoleContext::Record(const RoleCall& call, int attempt, const ChatResponse* 
   const bool final_failure = !parsed && last;
   RoleStats delta;
   if (response) {
-    delta.calls = 1;
+    delta.calls = 1 + response->usage.retries;
+    run_.CountExtra(response->usage.retries);
     delta.input_tokens = response->usage.input_tokens;
     delta.output_tokens = response->usage.output_tokens;
     delta.cost_usd = response->usage.cost_usd.value_or(0.0);
     delta.latency_s = response->usage.latency_s;
   }
+  if (chat_error) {
+    delta.calls = chat_error->attempts();
+    run_.CountExtra(chat_error->attempts() - 1);
+  }
   if (final_failure) delta.failures = 1;
   run_.Add(call.role, delta);
   if (final_failure) event["failed"] = true;
   if (response) {
-    event["raw"] = response->text;
+    event["raw"] = CutForTrace(response->text, kMaxRawInTrace);
     event["served_model"] = response->model;
     event["tokens"] = {{"input", response->usage.input_tokens},
                        {"output", response->usage.output_tokens}};
@@ -72,11 +111,12 @@ void RoleContext::Record(const RoleCall& call, int attempt, const ChatResponse* 
     if (response->usage.cost_usd) event["cost_usd"] = *response->usage.cost_usd;
   }
   if (parsed) {
-    event["parsed"] = *parsed;
+    event["parsed"] = CutStringsForTrace(*parsed, kMaxRawInTrace);
     if (parsed->is_object() && parsed->contains("accept")) event["verdict"] = (*parsed)["accept"];
     if (parsed->is_object() && parsed->contains("verdict")) event["verdict"] = (*parsed)["verdict"];
   }
   if (!error.empty()) event["error"] = error;
+  if (chat_error) event["error_kind"] = ChatErrorKindName(chat_error->kind());
   run_.trace().Write(std::move(event));
 }
 
@@ -94,7 +134,8 @@ std::optional<nlohmann::json> RoleContext::Retry(const RoleCall& call, ChatReque
     try {
       response = ModelFor(call).Complete(request);
     } catch (const ChatError& e) {
-      Record(call, attempt, nullptr, e.what(), std::nullopt, true);
+      Record(call, attempt, nullptr, e.what(), std::nullopt, true, &e);
+      StopIfTheRunCannotGoOn(e);
       return std::nullopt;
     }
     error = Judge(call, response);
@@ -136,12 +177,21 @@ std::vector<std::optional<nlohmann::json>> RoleContext::AskAll(const std::vector
     outcomes = CompleteAll(model, requests, static_cast<int>(calls.size()));
   }
   std::vector<std::optional<nlohmann::json>> answers(calls.size());
+  // A stop during the batch ends the run; so does a model that failed every call of it.
+  const ChatError* interrupted = nullptr;
+  const ChatError* unreachable = nullptr;
+  size_t outages = 0;
   for (size_t i = 0; i < calls.size(); ++i) {
     const RoleCall& call = calls[i];
     if (!outcomes[i].response) {
-      std::string error = outcomes[i].error ? outcomes[i].error->what() : "no answer";
-      Record(call, 0, nullptr, error, std::nullopt, true);  // transport errors: no retry here
-      continue;
+      const ChatError* e = outcomes[i].error ? &*outcomes[i].error : nullptr;
+      Record(call, 0, nullptr, e ? e->what() : "no answer", std::nullopt, true, e);
+      if (e && e->kind() == ChatErrorKind::kInterrupted) interrupted = e;
+      if (e && IsUnreachable(e->kind())) {
+        unreachable = e;
+        ++outages;
+      }
+      continue;  // transport errors: no retry here
     }
     const ChatResponse& response = *outcomes[i].response;
     std::string error = Judge(call, response);
@@ -151,8 +201,10 @@ std::vector<std::optional<nlohmann::json>> RoleContext::AskAll(const std::vector
       continue;
     }
     Record(call, 0, &response, error, std::nullopt, call.retries == 0);
-    answers[i] = Retry(call, requests[i], response, error);
+    if (interrupted == nullptr) answers[i] = Retry(call, requests[i], response, error);
   }
+  if (interrupted) StopIfTheRunCannotGoOn(*interrupted);
+  if (unreachable && outages == calls.size()) StopIfTheRunCannotGoOn(*unreachable);
   return answers;
 }
 

@@ -42,7 +42,10 @@ class RoleContext {
 
   // Sends `call`, validates the answer against its schema and `check`, and on bad output asks
   // again (with the error) up to `call.retries` times. Returns the answer, or nullopt after a
-  // clear failure event in the trace. Throws LoopStopped at the budget or a stop.
+  // clear failure event in the trace. Throws LoopStopped at the budget or a stop (also one
+  // that comes while the model is answering), and LoopStopped(kModelUnreachable) when the
+  // model cannot be reached (the call, or every call of a batch, failed with a connection
+  // error, a timeout, the deadline, 5xx or 429 after the client's own retries).
   std::optional<nlohmann::json> Ask(const RoleCall& call);
   // Sends `calls` concurrently (CompleteAll), then retries each bad answer on its own.
   std::vector<std::optional<nlohmann::json>> AskAll(const std::vector<RoleCall>& calls);
@@ -60,9 +63,12 @@ class RoleContext {
   ChatRequest BuildRequest(const RoleCall& call) const;
   // Checks one answer; "" when usable.
   std::string Judge(const RoleCall& call, const ChatResponse& response) const;
-  // Records one attempt in the counters and the trace; `last`: no attempt follows it.
+  // Records one attempt in the counters and the trace; `last`: no attempt follows it;
+  // `chat_error`: the model client's error when no answer came. The client's HTTP retries
+  // count in the run's budget and the role's calls.
   void Record(const RoleCall& call, int attempt, const ChatResponse* response,
-              const std::string& error, const std::optional<nlohmann::json>& parsed, bool last);
+              const std::string& error, const std::optional<nlohmann::json>& parsed, bool last,
+              const ChatError* chat_error = nullptr);
   // Continues `call` after a bad first answer: attempts 1..retries.
   std::optional<nlohmann::json> Retry(const RoleCall& call, ChatRequest request,
                                       const ChatResponse& last, std::string error);

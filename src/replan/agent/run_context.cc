@@ -18,6 +18,12 @@ void RunContext::Reserve(int n) {
   role_calls_ += n;
 }
 
+void RunContext::CountExtra(int n) {
+  if (n <= 0) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  role_calls_ += n;
+}
+
 void RunContext::Add(const std::string& role, const RoleStats& delta) {
   std::lock_guard<std::mutex> lock(mutex_);
   RoleStats& s = stats_[role];

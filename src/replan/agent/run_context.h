@@ -14,16 +14,27 @@
 
 namespace replan {
 
-// Thrown when a run limit is reached or a stop was asked; the loop ends at the next event
-// boundary with this reason ("interrupted", "model call limit", "motion call limit").
+// Thrown when a run limit is reached, a stop was asked or the model cannot be reached; the loop
+// ends at the next event boundary with this reason ("interrupted", "model call limit", "motion
+// call limit", "model unreachable") and, for the last, the model's last error as the detail.
 class LoopStopped : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit LoopStopped(const std::string& reason, std::string detail = "")
+      : std::runtime_error(reason), detail_(std::move(detail)) {}
+  // What caused the stop beyond its reason (the last transport error); "" when nothing.
+  const std::string& detail() const { return detail_; }
+
+ private:
+  std::string detail_;
 };
+
+// The stop reason of a run whose model could not be reached (connection, timeout, deadline, 5xx
+// or 429 after the client's retries).
+inline constexpr const char* kModelUnreachable = "model unreachable";
 
 // Counters of one role.
 struct RoleStats {
-  int64_t calls = 0;          // requests made (each retry counts)
+  int64_t calls = 0;          // requests made (each HTTP retry and each repair counts)
   int64_t failures = 0;       // role calls that gave no usable answer after all retries
   int64_t input_tokens = 0;   // 0 for the offline backend
   int64_t output_tokens = 0;
@@ -41,6 +52,9 @@ class RunContext {
   // Reserves `n` requests of the budget; throws LoopStopped("model call limit") when they do
   // not fit, or LoopStopped("interrupted") after a stop.
   void Reserve(int n);
+  // Counts `n` requests that were made beyond those reserved (the model client's HTTP retries),
+  // so that the budget holds every request sent; the next Reserve sees them.
+  void CountExtra(int n);
   // Adds `delta` to role `role`'s counters.
   void Add(const std::string& role, const RoleStats& delta);
 
