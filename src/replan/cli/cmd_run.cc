@@ -78,8 +78,13 @@ std::string ProgressLine(const nlohmann::json& e) {
   auto s = [&](const char* k) { return e.contains(k) ? e[k].dump() : std::string("?"); };
   auto str = [&](const char* k) { return e.value(k, std::string()); };
   if (kind == "role_call") {
-    std::string line = fmt::format("  {} ({}) {}", str("role"), str("prompt"),
-                                   e.contains("error") ? "bad answer: " + str("error") : "ok");
+    // A call that got no answer says what the model client met; one whose answer could not be
+    // used says what was wrong with it.
+    const std::string outcome =
+        !e.contains("error")     ? std::string("ok")
+        : e.contains("error_kind") ? fmt::format("no answer ({}): {}", str("error_kind"), str("error"))
+                                   : "bad answer: " + str("error");
+    std::string line = fmt::format("  {} ({}) {}", str("role"), str("prompt"), outcome);
     if (e.contains("latency_s")) line += fmt::format(", {:.1f} s", e["latency_s"].get<double>());
     return Shorten(line, 140);
   }
@@ -103,6 +108,7 @@ std::string ProgressLine(const nlohmann::json& e) {
                                                            : "accept";
     return fmt::format("  {}: {} {}", kind, verdict, Shorten(str("reason")));
   }
+  if (kind == "model_unreachable") return "stopped: model unreachable: " + str("error");
   if (kind == "image" || kind == "config" || kind == "run_end") return "";
   return kind + (e.contains("reason") ? ": " + str("reason") : "");
 }
@@ -242,7 +248,20 @@ REPLAN_COMMAND(Run) {
       model_options.cache_mode = replan::ParseCacheMode(o->cache);
       model_options.cache_dir = o->cache_dir;
       model_options.ledger = std::make_shared<replan::UsageLedger>();
-      model_options.stop = &g_stop;  // a Ctrl-C also ends a wait for the file relay
+      model_options.stop = &g_stop;  // a Ctrl-C also ends a model call under way
+      if (!o->quiet) {
+        // A failed HTTP attempt is shown as it happens, so a run waiting on a slow or broken
+        // server says so instead of printing nothing.
+        model_options.observer = [](const replan::AttemptRecord& r) {
+          if (r.error.empty()) return;
+          std::cerr << "\r" << Shorten(fmt::format("    model attempt {} ({}) failed: {}{}", r.attempt,
+                                                   r.tag, r.error,
+                                                   r.wait_s > 0 ? fmt::format("; retrying in {:.1f} s", r.wait_s)
+                                                                : std::string()),
+                                       200)
+                    << "\n";
+        };
+      }
       if (!o->prices_file.empty()) {
         model_options.prices =
             std::make_shared<replan::PriceTable>(replan::PriceTable::Load(o->prices_file));
@@ -372,7 +391,11 @@ REPLAN_COMMAND(Run) {
         judged ? "task " + task.id : "goal", o->seed, o->method, offline ? "offline" : o->llm,
         judged ? "task predicate" : "no task file: the agent's own verdict",
         s.task_success ? "yes" : "no", s.agent_success ? "yes" : "no",
-        s.stop_reason.empty() ? "" : "  stopped: " + s.stop_reason + "\n", s.subtasks, s.replans,
+        s.stop_reason.empty() ? ""
+                              : "  stopped: " + s.stop_reason +
+                                    (s.model_error.empty() ? "" : " (last error: " + s.model_error + ")") +
+                                    "\n",
+        s.subtasks, s.replans,
         s.motion_calls, offline ? "role" : "model", s.model_calls,
         offline ? ""
                 : fmt::format("  tokens in {}, out {}, cost {}\n", s.input_tokens, s.output_tokens,
@@ -380,6 +403,7 @@ REPLAN_COMMAND(Run) {
                                                    : std::string("unknown (no --prices)")),
         s.wall_time_s, run_dir, page.string(), video ? "  video: " + video_path + "\n" : "");
     if (s.stop_reason == "interrupted") return 130;
+    if (s.stop_reason == replan::kModelUnreachable) return 4;
     return s.task_success ? 0 : 1;
   };
 }
