@@ -8,6 +8,7 @@
 #include <ctime>
 #include <iostream>
 #include <memory>
+#include <mutex>
 
 #include <nlohmann/json.hpp>
 
@@ -252,8 +253,11 @@ REPLAN_COMMAND(Run) {
       if (!o->quiet) {
         // A failed HTTP attempt is shown as it happens, so a run waiting on a slow or broken
         // server says so instead of printing nothing.
-        model_options.observer = [](const replan::AttemptRecord& r) {
+        // Attempts of the perceiver's parallel calls end on several threads at once.
+        auto print_mutex = std::make_shared<std::mutex>();
+        model_options.observer = [print_mutex](const replan::AttemptRecord& r) {
           if (r.error.empty()) return;
+          std::lock_guard<std::mutex> lock(*print_mutex);
           std::cerr << "\r" << Shorten(fmt::format("    model attempt {} ({}) failed: {}{}", r.attempt,
                                                    r.tag, r.error,
                                                    r.wait_s > 0 ? fmt::format("; retrying in {:.1f} s", r.wait_s)
