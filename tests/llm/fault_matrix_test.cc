@@ -314,3 +314,46 @@ TEST(FaultMatrix, AnEchoedKeyReachesNeitherTheAnswerNorTheCacheNorAnError) {
 
 }  // namespace
 }  // namespace replan
+
+namespace replan {
+namespace {
+
+using namespace replan::testing;
+
+// The spec's own deadline_s and max_answer_bytes bound a call; a bad value is a clear error.
+TEST(FaultMatrix, TheSpecSetsTheCallsDeadlineAndTheLargestAnswer) {
+  RawServer silent([](RawConnection& c) {
+    if (c.ReadRequest()) c.Hold();
+  });
+  setenv(kTestKeyEnv, kTestKey, 1);
+  const std::string base = "openai:test-model@" + silent.Url() + "/v1?key_env=" + kTestKeyEnv;
+  ChatModelOptions options = FastOptions();
+  options.timeout_s = 30;
+  auto model = MakeChatModel(base + "&deadline_s=0.6", options);
+  Row row = Call("silent, deadline_s=0.6", *model, Hello());
+  EXPECT_EQ(row.outcome, "deadline") << row.message;
+  EXPECT_LT(row.seconds, 1.2) << row.message;
+  EXPECT_NE(row.message.find("no answer before the call's deadline"), std::string::npos)
+      << row.message;
+
+  FakeServer server;
+  server.SetDefault({200, OpenAiAnswer(std::string(500, 'a'))});
+  auto small = MakeChatModel(OpenAiSpec(server, "&max_answer_bytes=100"), options);
+  row = Call("max_answer_bytes=100", *small, Hello());
+  EXPECT_EQ(row.outcome, "answer_too_large") << row.message;
+  EXPECT_NE(row.message.find("larger than the limit of 100 bytes"), std::string::npos)
+      << row.message;
+
+  try {
+    MakeChatModel(OpenAiSpec(server, "&max_answer_bytes=lots"), options);
+    ADD_FAILURE() << "max_answer_bytes=lots must be refused";
+  } catch (const ChatError& e) {
+    EXPECT_EQ(e.kind(), ChatErrorKind::kConfig);
+    EXPECT_NE(std::string(e.what()).find("max_answer_bytes=lots is not a non-negative number"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace replan
