@@ -357,3 +357,34 @@ TEST(FaultMatrix, TheSpecSetsTheCallsDeadlineAndTheLargestAnswer) {
 
 }  // namespace
 }  // namespace replan
+
+namespace replan {
+namespace {
+
+using namespace replan::testing;
+
+// A cache file that holds a key (written by hand, or before answers were cleaned) is cleaned
+// when it is read back, in replay mode too, where no key is read to send.
+TEST(FaultMatrix, AKeyInACacheFileIsCleanedWhenTheAnswerIsReplayed) {
+  const auto dir = std::filesystem::temp_directory_path() / "replan-replay-key-cache";
+  std::filesystem::remove_all(dir);
+  setenv(kTestKeyEnv, kTestKey, 1);
+  const std::string spec =
+      std::string("openai:test-model@http://127.0.0.1:9/v1?key_env=") + kTestKeyEnv;
+  ResponseCache cache(dir.string());
+  ChatResponse stored;
+  stored.text = std::string("the key is ") + kTestKey;
+  cache.Store(RequestKey("openai:test-model", Hello()), DescribeRequest("openai:test-model", Hello()),
+              stored);
+  ChatModelOptions options;
+  options.cache_mode = CacheMode::kReplay;
+  options.cache_dir = dir.string();
+  auto model = MakeChatModel(spec, options);
+  ChatResponse replayed = model->Complete(Hello());
+  EXPECT_TRUE(replayed.usage.cache_hit);
+  EXPECT_EQ(replayed.text, "the key is [redacted]");
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace replan

@@ -39,17 +39,6 @@ void CheckStructured(const nlohmann::json& schema, ChatResponse* response) {
   }
 }
 
-// Every string of `response` that came from the server, cleaned of secrets. The raw body was
-// cleaned before it was parsed; this catches a key the server wrote with JSON escapes.
-void ScrubResponse(const Redactor& redactor, ChatResponse* response) {
-  response->text = redactor.Redact(std::move(response->text));
-  response->refusal = redactor.Redact(std::move(response->refusal));
-  response->model = redactor.Redact(std::move(response->model));
-  response->request_id = redactor.Redact(std::move(response->request_id));
-  response->json_error = redactor.Redact(std::move(response->json_error));
-  if (response->json) *response->json = redactor.RedactJson(*response->json);
-}
-
 }  // namespace
 
 std::string TagPrefix(const ChatRequest& request) {
@@ -149,10 +138,11 @@ ChatResponse HttpChatModel::Complete(const ChatRequest& request) {
     if (response.request_id.empty()) response.request_id = sent.response.Header("request-id");
     response.structured_mode = request.json_schema ? mode : "";
     ParseBody(body, mode, &response);
-    ScrubResponse(redactor_, &response);
-
+    // The raw body was cleaned before it was parsed; this catches a key the server wrote with
+    // JSON escapes, in the answer and in the JSON read from it.
+    RedactResponse(redactor_, &response);
     if (request.json_schema) CheckStructured(request.json_schema->schema, &response);
-    ScrubResponse(redactor_, &response);
+    RedactResponse(redactor_, &response);
     response.usage.retries = attempts - 1;
     response.usage.latency_s = std::chrono::duration<double>(Clock::now() - start).count();
     return response;

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 
@@ -10,6 +11,7 @@
 #include "replan/llm/file_relay.h"
 #include "replan/llm/model_spec.h"
 #include "replan/llm/openai_model.h"
+#include "replan/llm/redact.h"
 
 namespace replan {
 namespace {
@@ -30,6 +32,44 @@ double NumberOption(const ModelSpec& spec, const std::string& name, double fallb
 }  // namespace
 
 namespace {
+
+// The outermost layer of every model: whatever the layers below return or throw (an HTTP
+// answer, a cache hit recorded before keys were cleaned, a relayed answer) is cleaned of the
+// known secrets and of key-shaped tokens before the caller sees it.
+class RedactingChatModel : public ChatModel {
+ public:
+  RedactingChatModel(std::unique_ptr<ChatModel> inner, Redactor redactor)
+      : inner_(std::move(inner)), redactor_(std::move(redactor)) {}
+
+  ChatResponse Complete(const ChatRequest& request) override {
+    try {
+      ChatResponse response = inner_->Complete(request);
+      RedactResponse(redactor_, &response);
+      return response;
+    } catch (const ChatError& e) {
+      throw ChatError(e.kind(), redactor_.Redact(e.what()), e.http_status(), e.attempts());
+    }
+  }
+  std::string Name() const override { return inner_->Name(); }
+
+ private:
+  std::unique_ptr<ChatModel> inner_;
+  Redactor redactor_;
+};
+
+// The values of the variables a key may come from: the providers' defaults and the spec's
+// key_env (read only to clean answers, whether or not the key is sent).
+std::vector<std::string> KnownSecrets(const std::string& spec_text) {
+  std::vector<std::string> names = {"OPENAI_API_KEY", "ANTHROPIC_API_KEY"};
+  if (size_t at = spec_text.find("key_env="); at != std::string::npos) {
+    names.push_back(spec_text.substr(at + 8, spec_text.find('&', at) - at - 8));
+  }
+  std::vector<std::string> secrets;
+  for (const auto& name : names) {
+    if (const char* value = std::getenv(name.c_str()); value != nullptr) secrets.push_back(value);
+  }
+  return secrets;
+}
 
 // "files:DIR[?timeout_s=N]": the file relay, waiting `timeout_s` (default an hour) per answer.
 std::unique_ptr<ChatModel> MakeFileRelay(const std::string& spec_text, const ChatModelOptions& options) {
@@ -84,14 +124,18 @@ std::unique_ptr<ChatModel> MakeChatModel(const std::string& spec_text,
       model = std::make_unique<OpenAiChatModel>(std::move(config));
     }
   }
+  const Redactor redactor(KnownSecrets(spec_text));
   if (options.cache_mode != CacheMode::kOff) {
+    // Cleaned below the cache, so that no cache file holds a secret, and above it for answers
+    // read from files written elsewhere or before.
+    model = std::make_unique<RedactingChatModel>(std::move(model), redactor);
     model =
         std::make_unique<CachingChatModel>(std::move(model), options.cache_mode, options.cache_dir);
   }
   if (options.prices || options.ledger) {
     model = std::make_unique<MeteredChatModel>(std::move(model), options.prices, options.ledger);
   }
-  return model;
+  return std::make_unique<RedactingChatModel>(std::move(model), redactor);
 }
 
 }  // namespace replan

@@ -31,6 +31,9 @@ struct ChatModelOptions {
 // A model for `spec` (see model_spec.h for the syntax), or "files:DIR[?timeout_s=N]" for the
 // file relay (file_relay.h). Reads the key from the environment;
 // in replay mode no key is needed. Throws ChatError(kConfig) on a bad spec or missing key.
+// Every answer and error of the model it returns, and every cache file it writes, is cleaned of
+// the values of OPENAI_API_KEY, ANTHROPIC_API_KEY and the spec's key_env variable and of
+// anything shaped like a provider key.
 std::unique_ptr<ChatModel> MakeChatModel(const std::string& spec,
                                          const ChatModelOptions& options = {});
 

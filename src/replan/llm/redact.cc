@@ -1,5 +1,6 @@
 #include "replan/llm/redact.h"
 
+#include <algorithm>
 #include <cctype>
 
 namespace replan {
@@ -12,14 +13,23 @@ bool IsKeyChar(char c) {
 }  // namespace
 
 Redactor::Redactor(std::string secret) {
-  if (secret.size() >= 4) secret_ = std::move(secret);
+  if (secret.size() >= 4) secrets_.push_back(std::move(secret));
+}
+
+Redactor::Redactor(const std::vector<std::string>& secrets) {
+  for (const auto& secret : secrets) {
+    if (secret.size() >= 4) secrets_.push_back(secret);
+  }
+  // A secret that holds another is removed first, whole.
+  std::sort(secrets_.begin(), secrets_.end(),
+            [](const std::string& a, const std::string& b) { return a.size() > b.size(); });
 }
 
 std::string Redactor::Redact(std::string text) const {
   static const std::string kMark = "[redacted]";
-  if (!secret_.empty()) {
-    for (size_t pos = text.find(secret_); pos != std::string::npos; pos = text.find(secret_, pos)) {
-      text.replace(pos, secret_.size(), kMark);
+  for (const auto& secret : secrets_) {
+    for (size_t pos = text.find(secret); pos != std::string::npos; pos = text.find(secret, pos)) {
+      text.replace(pos, secret.size(), kMark);
       pos += kMark.size();
     }
   }
@@ -54,6 +64,15 @@ nlohmann::json Redactor::RedactJson(const nlohmann::json& value) const {
     return out;
   }
   return value;
+}
+
+void RedactResponse(const Redactor& redactor, ChatResponse* response) {
+  response->text = redactor.Redact(std::move(response->text));
+  response->refusal = redactor.Redact(std::move(response->refusal));
+  response->model = redactor.Redact(std::move(response->model));
+  response->request_id = redactor.Redact(std::move(response->request_id));
+  response->json_error = redactor.Redact(std::move(response->json_error));
+  if (response->json) *response->json = redactor.RedactJson(*response->json);
 }
 
 }  // namespace replan

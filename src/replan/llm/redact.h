@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "replan/llm/chat_model.h"
+
 namespace replan {
 
 // Replaces known secrets, and anything shaped like a provider key, with "[redacted]".
@@ -13,6 +15,8 @@ class Redactor {
   Redactor() = default;
   // A redactor that also removes the exact `secret` (ignored when shorter than 4 characters).
   explicit Redactor(std::string secret);
+  // A redactor that removes every one of `secrets` (those shorter than 4 characters ignored).
+  explicit Redactor(const std::vector<std::string>& secrets);
 
   // `text` with secrets and key-shaped tokens (sk-..., sk-ant-...) replaced.
   std::string Redact(std::string text) const;
@@ -20,7 +24,11 @@ class Redactor {
   nlohmann::json RedactJson(const nlohmann::json& value) const;
 
  private:
-  std::string secret_;
+  std::vector<std::string> secrets_;
 };
+
+// Applies `redactor` to every string of `response` that came from a server: text, JSON,
+// refusal, model name, request id and the JSON error.
+void RedactResponse(const Redactor& redactor, ChatResponse* response);
 
 }  // namespace replan
