@@ -135,6 +135,7 @@ std::optional<nlohmann::json> RoleContext::Retry(const RoleCall& call, ChatReque
       response = ModelFor(call).Complete(request);
     } catch (const ChatError& e) {
       Record(call, attempt, nullptr, e.what(), std::nullopt, true, &e);
+      run_.CheckStop();  // a stop asked meanwhile is the reason, whatever the call met
       StopIfTheRunCannotGoOn(e);
       return std::nullopt;
     }
@@ -203,6 +204,7 @@ std::vector<std::optional<nlohmann::json>> RoleContext::AskAll(const std::vector
     Record(call, 0, &response, error, std::nullopt, call.retries == 0);
     if (interrupted == nullptr) answers[i] = Retry(call, requests[i], response, error);
   }
+  if (interrupted || unreachable) run_.CheckStop();  // a stop asked meanwhile is the reason
   if (interrupted) StopIfTheRunCannotGoOn(*interrupted);
   if (unreachable && outages == calls.size()) StopIfTheRunCannotGoOn(*unreachable);
   return answers;
