@@ -13,7 +13,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace replan;
   static const auto& scenes = fuzz::Scenes();
   const std::string text(reinterpret_cast<const char*>(data), size);
-  for (const auto& [name, scene] : scenes) {
+  for (const auto& entry : scenes) {
+    const Scene* scene = entry.second.get();
     const ProgramNames names = NamesOf(*scene);
     fuzz::ExpectOnlyInputErrors("reward program", [&] {
       ParseResult result = ParseRewardProgram(text, names);

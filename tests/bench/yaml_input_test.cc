@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -59,6 +60,45 @@ TEST(YamlInput, ADuplicateKeyInANestedMapIsAnError) {
                          "on line 8)"),
             std::string::npos)
       << message;
+}
+
+// Nested aliases: a0 is ten items, each further level ten uses of the one before, so a8 stands
+// for 10^9 items in a few hundred bytes. `inline_list` writes them as the items of one list.
+std::string NestedAnchors(bool inline_list) {
+  std::string text = inline_list ? "[&a0 [x, x, x, x, x, x, x, x, x, x]" : "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int i = 1; i <= 8; ++i) {
+    std::string level = "&a" + std::to_string(i) + " [";
+    for (int j = 0; j < 10; ++j) level += (j ? ", *a" : "*a") + std::to_string(i - 1);
+    level += "]";
+    text += inline_list ? ", " + level : "a" + std::to_string(i) + ": " + level + "\n";
+  }
+  return inline_list ? text + "]" : text;
+}
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Walking every use of an alias took exponential time: the duplicate-key check of these lines
+// did not end (found by fuzzing the task and catalogue loaders).
+TEST(YamlInput, NestedAliasesAreReadInLinearTime) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::string message =
+      LoadErrorOf("aliases.yaml", NestedAnchors(false) + kTask + "success: true\n");
+  EXPECT_NE(message.find("aliases.yaml:1: unknown key 'a0'"), std::string::npos) << message;
+  EXPECT_LT(SecondsSince(start), 30) << message;
+}
+
+// A number given as an alias of such a list was printed whole in the error (10^9 items).
+TEST(YamlInput, ANumberGivenAsAnAliasedListIsNamedNotPrinted) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::string message = LoadErrorOf(
+      "alias_number.yaml", "id: x\nscene: cabinet\ninstruction: Open it.\nsuccess: true\n"
+                           "settle_s: " + NestedAnchors(true) + "\ntime_budget_s: *a8\n");
+  EXPECT_NE(message.find("alias_number.yaml:6: time_budget_s: must be a number, not a list"),
+            std::string::npos)
+      << message;
+  EXPECT_LT(SecondsSince(start), 30) << message;
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // without any motion), run as real `replan run` processes.
 #include "replan/harness/bench_runner.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -85,6 +86,31 @@ TEST(BenchRecords, TheRecordAfterATornLineStartsALineOfItsOwn) {
   const auto records = ReadBenchRecords(dir);
   ASSERT_EQ(records.size(), 2u);
   EXPECT_EQ(records[1]["seed"], 1);
+}
+
+// A record whose fields have the wrong type (here a task given as a number, found by fuzzing
+// the records reader) made the tables throw a JSON library type error; it is an InputError
+// naming the file, the line and the field.
+TEST(BenchRecords, AFieldOfTheWrongTypeIsAnErrorNamingFileLineAndField) {
+  const fs::path dir = FreshDir("wrong_type");
+  fs::create_directories(dir);
+  std::ofstream(dir / "records.jsonl") << "{\"task\": \"t1\", \"method\": \"replan\", \"seed\": 0}\n"
+                                       << "{\"task\": 5, \"method\": \"replan\"}\n";
+  try {
+    ReadBenchRecords(dir);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("records.jsonl:2: record field 'task' must be a string, not 5"));
+  }
+  for (const char* line : {"{\"task\": \"t1\", \"seed\": -1}", "{\"task\": \"t1\", \"success\": null}",
+                           "{\"task\": \"t1\", \"wall_s\": \"slow\"}",
+                           "{\"task\": \"t1\", \"failure_cause\": [1]}"}) {
+    std::ofstream(dir / "records.jsonl") << line << "\n";
+    EXPECT_THROW(ReadBenchRecords(dir), InputError) << line;
+  }
+  std::ofstream(dir / "records.jsonl") << "{\"task\": \"t1\", \"method\": \"replan\", \"seed\": 3, "
+                                          "\"success\": true, \"wall_s\": 1.5, \"roles\": {}}\n";
+  EXPECT_EQ(Tabulate(ReadBenchRecords(dir)).cells.size(), 1u);
 }
 
 TEST(BenchRunner, RecordsEachCellOnceAndResumes) {

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 #include <vector>
 
 #include "replan/common/error.h"
@@ -18,11 +19,16 @@ namespace {
 
 // Throws for the first map in `root` (depth first, in file order) that holds a key twice;
 // yaml-cpp keeps both and a lookup sees only one. Iterative: nesting depth costs no stack.
+// Each list and map is visited once: an alias (*name) is the anchored node itself, and walking
+// it again at every use would take exponential time on a few lines of nested aliases. A node is
+// known by where its text starts, which no two lists or maps share.
 void CheckDuplicateKeys(const YAML::Node& root, const std::string& display) {
   std::vector<YAML::Node> pending{root};
+  std::set<int> visited;  // start offsets of the lists and maps already checked
   while (!pending.empty()) {
     const YAML::Node node = pending.back();
     pending.pop_back();
+    if ((node.IsMap() || node.IsSequence()) && !visited.insert(node.Mark().pos).second) continue;
     std::vector<YAML::Node> children;
     if (node.IsMap()) {
       std::map<std::string, int> lines;  // scalar key -> its first line
@@ -102,8 +108,11 @@ bool DecodeNumber(const YAML::Node& value, double& out) {
 std::optional<std::string> NumberProblem(const YAML::Node& value) {
   double out = 0;
   if (DecodeNumber(value, out)) return std::nullopt;
-  return fmt::format("must be a number, not '{}'",
-                     Printable(value.IsScalar() ? value.Scalar() : YAML::Dump(value)));
+  // A list or map is named, not printed: through aliases it may stand for a huge text.
+  if (value.IsMap()) return "must be a number, not a map";
+  if (value.IsSequence()) return "must be a number, not a list";
+  if (!value.IsScalar()) return "must be a number, not empty";
+  return fmt::format("must be a number, not '{}'", Printable(value.Scalar()));
 }
 
 std::optional<std::string> RangeProblem(double v, double lo, double hi, const char* unit,

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -19,7 +20,9 @@
 
 #include "replan/common/build_info.h"
 #include "replan/common/error.h"
+#include "replan/common/files.h"
 #include "replan/common/jsonl.h"
+#include "replan/common/strings.h"
 
 namespace replan {
 
@@ -97,6 +100,50 @@ fs::path RecordsFile(const BenchSettings& s) {
                                 : fmt::format("records-{}of{}.jsonl", s.shard, s.shards));
 }
 
+namespace {
+
+// What a field of a bench record must be, for the fields the tables and pages read.
+struct RecordField {
+  const char* key;
+  const char* what;  // for the message
+  bool (*ok)(const json&);
+};
+
+bool IsString(const json& v) { return v.is_string(); }
+bool IsBool(const json& v) { return v.is_boolean(); }
+bool IsNumber(const json& v) { return v.is_number() && std::isfinite(v.get<double>()); }
+bool IsCount(const json& v) { return v.is_number_unsigned() || (v.is_number_integer() && v.get<int64_t>() >= 0); }
+bool IsInteger(const json& v) { return v.is_number_integer(); }
+bool IsObject(const json& v) { return v.is_object(); }
+
+const RecordField kRecordFields[] = {
+    {"task", "a string", IsString},           {"method", "a string", IsString},
+    {"seed", "a whole number >= 0", IsCount}, {"success", "true or false", IsBool},
+    {"agent_success", "true or false", IsBool}, {"run_dir", "a string", IsString},
+    {"failure_cause", "a string", IsString},  {"stop_reason", "a string", IsString},
+    {"exit_code", "a whole number", IsInteger}, {"roles", "an object", IsObject},
+    {"wall_s", "a number", IsNumber},         {"sim_s", "a number", IsNumber},
+    {"motion_time_s", "a number", IsNumber},  {"observe_time_s", "a number", IsNumber},
+    {"motion_calls", "a number", IsNumber},   {"replans", "a number", IsNumber},
+    {"role_calls", "a number", IsNumber},     {"input_tokens", "a number", IsNumber},
+    {"output_tokens", "a number", IsNumber},  {"cost_usd", "a number", IsNumber},
+};
+
+// Throws InputError "<file>:<line>: field 'x' must be ..., not ..." for a record whose known
+// fields have the wrong type (an edited or foreign file), so no reader meets them later.
+void CheckRecordFields(const json& record, const fs::path& file, int line) {
+  for (const RecordField& f : kRecordFields) {
+    const auto it = record.find(f.key);
+    if (it == record.end() || f.ok(*it)) continue;
+    std::string shown = DumpJson(*it);
+    if (shown.size() > 60) shown = shown.substr(0, 57) + "...";
+    throw InputError(fmt::format("{}:{}: record field '{}' must be {}, not {}", file.string(), line,
+                                 f.key, f.what, Printable(shown)));
+  }
+}
+
+}  // namespace
+
 std::vector<json> ReadBenchRecords(const fs::path& dir) {
   std::vector<json> out;
   if (!fs::is_directory(dir)) return out;
@@ -108,9 +155,13 @@ std::vector<json> ReadBenchRecords(const fs::path& dir) {
   std::sort(files.begin(), files.end());
   for (const auto& f : files) {
     std::ifstream in(f);
+    int line_no = 0;
     for (std::string line; std::getline(in, line);) {
+      ++line_no;
       json j = json::parse(line, nullptr, false);
-      if (!j.is_discarded() && j.is_object() && j.contains("task")) out.push_back(std::move(j));
+      if (j.is_discarded() || !j.is_object() || !j.contains("task")) continue;
+      CheckRecordFields(j, f, line_no);
+      out.push_back(std::move(j));
     }
   }
   return out;
@@ -191,17 +242,7 @@ void WriteBenchConfig(const BenchSettings& s) {
   const fs::path file = s.out / "config.json";
   // Written whole under a name of its own, then linked into place: a reader sees a whole file
   // or none, and of writers racing to create it exactly one succeeds; the others compare.
-  std::string temp = (s.out / ".config.json.XXXXXX").string();
-  const int fd = mkstemp(temp.data());
-  if (fd < 0) throw std::runtime_error("cannot write into '" + s.out.string() + "'");
-  const std::string text = DumpJson(config, 2) + "\n";
-  const bool written = fchmod(fd, 0644) == 0 &&
-                       write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
-  close(fd);
-  if (!written) {
-    fs::remove(temp);
-    throw std::runtime_error("cannot write '" + temp + "'");
-  }
+  const std::string temp = WriteTemporaryBeside(file, DumpJson(config, 2) + "\n").string();
   const int linked = link(temp.c_str(), file.c_str());
   const int link_errno = errno;
   fs::remove(temp);
