@@ -20,6 +20,7 @@
 
 #include "replan/common/build_info.h"
 #include "replan/common/error.h"
+#include "replan/common/files.h"
 #include "replan/common/jsonl.h"
 #include "replan/common/strings.h"
 
@@ -241,17 +242,7 @@ void WriteBenchConfig(const BenchSettings& s) {
   const fs::path file = s.out / "config.json";
   // Written whole under a name of its own, then linked into place: a reader sees a whole file
   // or none, and of writers racing to create it exactly one succeeds; the others compare.
-  std::string temp = (s.out / ".config.json.XXXXXX").string();
-  const int fd = mkstemp(temp.data());
-  if (fd < 0) throw std::runtime_error("cannot write into '" + s.out.string() + "'");
-  const std::string text = DumpJson(config, 2) + "\n";
-  const bool written = fchmod(fd, 0644) == 0 &&
-                       write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
-  close(fd);
-  if (!written) {
-    fs::remove(temp);
-    throw std::runtime_error("cannot write '" + temp + "'");
-  }
+  const std::string temp = WriteTemporaryBeside(file, DumpJson(config, 2) + "\n").string();
   const int linked = link(temp.c_str(), file.c_str());
   const int link_errno = errno;
   fs::remove(temp);

@@ -1,13 +1,12 @@
 #include "replan/harness/bench_slurm.h"
 
 #include <fmt/format.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <vector>
 
 #include "replan/common/error.h"
+#include "replan/common/files.h"
 
 namespace replan {
 
@@ -102,18 +101,7 @@ fs::path WriteSlurmScript(const BenchSettings& s) {
   const std::string script = SlurmScript(s, fs::current_path());
   WriteBenchConfig(s);
   const fs::path file = s.out / "bench.sbatch";
-  // Written under a name of its own, then renamed into place: never half a script.
-  std::string temp = (s.out / ".bench.sbatch.XXXXXX").string();
-  const int fd = mkstemp(temp.data());
-  if (fd < 0) throw std::runtime_error("cannot write into '" + s.out.string() + "'");
-  const bool written = fchmod(fd, 0755) == 0 &&
-                       write(fd, script.data(), script.size()) == static_cast<ssize_t>(script.size());
-  close(fd);
-  if (!written) {
-    fs::remove(temp);
-    throw std::runtime_error("cannot write '" + temp + "'");
-  }
-  fs::rename(temp, file);
+  WriteFileWhole(file, script, 0755);  // never half a script
   return fs::absolute(file).lexically_normal();
 }
 

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <thread>
 
+#include "replan/common/files.h"
 #include "replan/llm/structured.h"
 
 namespace replan {
@@ -20,16 +21,14 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Writes `text` to `path` whole: to a temporary name first, then renamed into place.
+// Writes `text` to `path` whole (a reader never sees half a request); a failure is the relay's
+// configuration error.
 void WriteWhole(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw ChatError(ChatErrorKind::kConfig, "cannot write '" + tmp.string() + "'");
-    out << text;
-    if (!out) throw ChatError(ChatErrorKind::kConfig, "cannot write '" + tmp.string() + "'");
+  try {
+    WriteFileWhole(path, text);
+  } catch (const std::runtime_error& e) {
+    throw ChatError(ChatErrorKind::kConfig, e.what());
   }
-  fs::rename(tmp, path);
 }
 
 // The number past the highest req-N.json already in `dir`.
