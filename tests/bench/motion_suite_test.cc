@@ -64,6 +64,19 @@ TEST(MotionSuite, TableCountsRatesOverRunsAndMediansPerPrimitive) {
   EXPECT_NE(table.find("Total wall time: 235 s"), std::string::npos) << table;
 }
 
+TEST(MotionSuite, RealTimeFactorIsSimulatedOverWallTimeOfTheRunsThatRecordedIt) {
+  auto records = Synthetic();
+  records[0].steps[0].sim_time_s = 5;   // remove: 5 s simulated in 10 s of wall time
+  records[1].steps[0].sim_time_s = 15;  // ... and 15 s in 20 s
+  const std::string table = FormatSuiteTable(records);
+  // (5 + 15) / (10 + 20); seed 2's run has no simulated time (an older record) and is left out.
+  EXPECT_NE(table.find("| t3 | remove | 2/3 (67 %) | 200 | 20.0 | 0.67 |"), std::string::npos)
+      << table;
+  EXPECT_NE(table.find("| t1 | open | 1/1 (100 %) | 250 | 25.0 | – |"), std::string::npos) << table;
+  // The simulated time survives a round trip through the records.
+  EXPECT_DOUBLE_EQ(SuiteRecordFromJson(ToJson(records[0])).steps[0].sim_time_s, 5);
+}
+
 TEST(MotionSuite, ResumeSkipsRecordedSeedsAndSurvivesACutLine) {
   const fs::path file = fs::temp_directory_path() / "replan_suite_test.jsonl";
   fs::remove(file);

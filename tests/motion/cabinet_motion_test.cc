@@ -110,7 +110,7 @@ TEST_F(CabinetMotion, PushesTheYellowCubeTwentyCentimetresForAtLeastNineOfTenSee
   EXPECT_GE(successes, 9);
 }
 
-TEST_F(CabinetMotion, ALockedDoorTimesOutAfterTheImprovementWindow) {
+TEST_F(CabinetMotion, ALockedDoorStallsAfterTheImprovementWindow) {
   auto world = MakeWorld(7);
   const Articulation* door = scene_->FindArticulation("wooden_cabinet");
   // A lock the planner does not know about: the World holds the door shut.
@@ -126,9 +126,11 @@ TEST_F(CabinetMotion, ALockedDoorTimesOutAfterTheImprovementWindow) {
   settings.sampling.num_rollouts = 20;
   MotionResult r = Run(*world, kOpenRightDoor, 7, settings);
   EXPECT_FALSE(r.success);
-  EXPECT_EQ(r.reason, MotionReason::kTimeout);
+  // Ended for lack of progress, long before the step cap of each attempt.
+  EXPECT_EQ(r.reason, MotionReason::kStalled);
   EXPECT_EQ(r.attempts, 2);
   EXPECT_GE(r.control_steps, 120);
+  EXPECT_LT(r.control_steps, 2 * settings.max_steps_per_attempt);
   ASSERT_EQ(r.terms.size(), 2u);
   EXPECT_GT(r.terms[1].end_cost, 1.0);  // the door did not move
 }

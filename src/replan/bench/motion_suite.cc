@@ -30,7 +30,8 @@ nlohmann::json ToJson(const SuiteRecord& record) {
                      {"success", s.success},
                      {"reason", s.reason},
                      {"control_steps", s.control_steps},
-                     {"wall_time_s", s.wall_time_s}});
+                     {"wall_time_s", s.wall_time_s},
+                     {"sim_time_s", s.sim_time_s}});
   }
   return {{"task", record.task},
           {"seed", record.seed},
@@ -60,6 +61,7 @@ SuiteRecord SuiteRecordFromJson(const nlohmann::json& json) {
     step.reason = field(s, "reason").get<std::string>();
     step.control_steps = field(s, "control_steps").get<int>();
     step.wall_time_s = field(s, "wall_time_s").get<double>();
+    step.sim_time_s = s.value("sim_time_s", 0.0);
     r.steps.push_back(std::move(step));
   }
   return r;
@@ -131,6 +133,7 @@ std::string FormatSuiteTable(const std::vector<SuiteRecord>& records) {
     std::string task, step;
     int runs = 0, successes = 0;
     std::vector<double> steps, wall;
+    double sim_s = 0, timed_wall_s = 0;  // sums over the runs that recorded simulated time
   };
   std::vector<Row> rows;
   std::vector<std::string> tasks;
@@ -152,26 +155,33 @@ std::string FormatSuiteTable(const std::vector<SuiteRecord>& records) {
         auto last = std::find_if(rows.rbegin(), rows.rend(),
                                  [&](const Row& row) { return row.task == r.task; });
         const auto at = last == rows.rend() ? rows.end() : last.base();
-        it = rows.insert(at, Row{r.task, s.name, 0, 0, {}, {}});
+        it = rows.insert(at, Row{r.task, s.name, 0, 0, {}, {}, 0, 0});
       }
       if (!s.run) continue;
       it->runs += 1;
       it->successes += s.success ? 1 : 0;
       it->steps.push_back(s.control_steps);
       it->wall.push_back(s.wall_time_s);
+      if (s.sim_time_s > 0) {
+        it->sim_s += s.sim_time_s;
+        it->timed_wall_s += s.wall_time_s;
+      }
     }
   }
   std::string out =
-      "| task | primitive | success | median control steps | median wall time (s) |\n"
-      "|---|---|---|---|---|\n";
+      "| task | primitive | success | median control steps | median wall time (s) | real-time "
+      "factor |\n"
+      "|---|---|---|---|---|---|\n";
   for (const Row& row : rows) {
     if (row.runs == 0) {
-      out += fmt::format("| {} | {} | not run | – | – |\n", row.task, row.step);
+      out += fmt::format("| {} | {} | not run | – | – | – |\n", row.task, row.step);
       continue;
     }
-    out += fmt::format("| {} | {} | {}/{} ({:.0f} %) | {:.0f} | {:.1f} |\n", row.task, row.step,
-                       row.successes, row.runs, 100.0 * row.successes / row.runs,
-                       Median(row.steps), Median(row.wall));
+    const std::string factor =
+        row.timed_wall_s > 0 ? fmt::format("{:.2f}", row.sim_s / row.timed_wall_s) : "–";
+    out += fmt::format("| {} | {} | {}/{} ({:.0f} %) | {:.0f} | {:.1f} | {} |\n", row.task,
+                       row.step, row.successes, row.runs, 100.0 * row.successes / row.runs,
+                       Median(row.steps), Median(row.wall), factor);
   }
   out += "\n| task | chained end to end |\n|---|---|\n";
   for (const std::string& task : tasks) {
@@ -218,6 +228,7 @@ SuiteRecord RunSuiteSeed(const Task& task, const Solution& solution, uint64_t se
       s.reason = MotionReasonName(result.reason);
       s.control_steps = result.control_steps;
       s.wall_time_s = result.wall_time_s;
+      s.sim_time_s = result.total_sim_time_s;
       failed = !result.success;
     }
     record.steps.push_back(std::move(s));

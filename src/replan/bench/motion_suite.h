@@ -25,6 +25,7 @@ struct SuiteStepRecord {
   std::string reason;        // MotionReasonName, e.g. "converged", "timeout"
   int control_steps = 0;     // control steps of the program (without the retract)
   double wall_time_s = 0;    // s, retract included
+  double sim_time_s = 0;     // s simulated, retract included (0 in records older than it)
 };
 
 // One (task, seed): the chain of steps and the task's success predicate after the last.

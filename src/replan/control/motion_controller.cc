@@ -167,6 +167,7 @@ const char* MotionReasonName(MotionReason reason) {
   switch (reason) {
     case MotionReason::kConverged: return "converged";
     case MotionReason::kTimeout: return "timeout";
+    case MotionReason::kStalled: return "stalled";
     case MotionReason::kDiverged: return "diverged";
     case MotionReason::kInvalidProgram: return "invalid program";
   }
@@ -222,6 +223,7 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
   const double sim_start = d->time;
   std::vector<CostSample> curve;
   bool done = false;
+  bool stalled = false;  // the last attempt ended for lack of progress
   for (int attempt = 1; attempt <= s.max_attempts && !done; ++attempt) {
     result.attempts = attempt;
     planner.ResetPolicy(world.controller().CurrentAction(d), d->time);
@@ -229,6 +231,7 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
     double best = std::numeric_limits<double>::infinity();
     const auto attempt_wall = Clock::now();
     const double attempt_sim = d->time;
+    stalled = false;
     for (int step = 0; step < max_steps; ++step) {
       HandMode next = hand;
       next.gripper = stager.Update(world);
@@ -273,12 +276,13 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
       }
       if (step + 1 >= s.min_steps && step >= s.improvement_window &&
           best_so_far[step - s.improvement_window] - best < s.min_improvement) {
-        break;  // this attempt stopped improving
+        stalled = true;  // this attempt stopped improving
+        break;
       }
     }
   }
   if (!result.success && result.reason != MotionReason::kDiverged) {
-    result.reason = MotionReason::kTimeout;
+    result.reason = stalled ? MotionReason::kStalled : MotionReason::kTimeout;
   }
   result.sim_time_s = d->time - sim_start;
   result.cost_curve = ThinCurve(curve, kCostCurvePoints);
@@ -291,6 +295,7 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
   if (s.retract && !world.diverged()) Retract(world, planner, cost, hand, progress, frame);
   result.rollout_steps = planner.stats().rollout_steps;
   result.max_speed_ratio = std::max(result.max_speed_ratio, world.max_speed_ratio());
+  result.total_sim_time_s = d->time - sim_start;
   result.wall_time_s = Seconds(wall_start);
   return result;
 }

@@ -45,7 +45,9 @@ struct MotionSettings {
                                        // what was achieved is kept
 };
 
-enum class MotionReason { kConverged, kTimeout, kDiverged, kInvalidProgram };
+// kTimeout: the last attempt used all its control steps; kStalled: it stopped early because the
+// primary term had stopped improving (min_steps, improvement_window, min_improvement).
+enum class MotionReason { kConverged, kTimeout, kStalled, kDiverged, kInvalidProgram };
 const char* MotionReasonName(MotionReason reason);
 
 struct TermReport {
@@ -72,6 +74,7 @@ struct MotionResult {
   int attempts = 0;
   int control_steps = 0;         // control steps of the program (without the retract)
   double sim_time_s = 0;         // simulated time of the program (without the retract)
+  double total_sim_time_s = 0;   // simulated time of everything, retract included
   double wall_time_s = 0;        // wall time of everything, retract included
   std::vector<TermReport> terms;
   std::vector<std::string> touched;  // catalogue objects the robot touched

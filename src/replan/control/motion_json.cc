@@ -25,6 +25,7 @@ nlohmann::json ToJson(const MotionResult& r) {
           {"attempts", r.attempts},
           {"control_steps", r.control_steps},
           {"sim_time_s", r.sim_time_s},
+          {"total_sim_time_s", r.total_sim_time_s},
           {"wall_time_s", r.wall_time_s},
           {"terms", terms},
           {"touched", r.touched},
@@ -35,9 +36,10 @@ nlohmann::json ToJson(const MotionResult& r) {
 
 std::string Summary(const MotionResult& r) {
   std::string out = fmt::format(
-      "{} ({}) after {} control steps, {:.2f} s simulated, {:.2f} s wall, {} attempt(s)\n",
+      "{} ({}) after {} control steps, {:.2f} s simulated, {:.2f} s wall, {} attempt(s); "
+      "{:.2f}x real time with the retract\n",
       r.success ? "success" : "failure", MotionReasonName(r.reason), r.control_steps, r.sim_time_s,
-      r.wall_time_s, r.attempts);
+      r.wall_time_s, r.attempts, r.wall_time_s > 0 ? r.total_sim_time_s / r.wall_time_s : 0.0);
   if (!r.detail.empty()) out += r.detail + (r.detail.back() == '\n' ? "" : "\n");
   for (const auto& t : r.terms) {
     out += fmt::format("  {:<60} {:>8.4f} -> {:>8.4f}{}\n", t.label, t.start_cost, t.end_cost,

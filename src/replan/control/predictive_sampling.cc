@@ -45,6 +45,10 @@ PredictiveSampling::PredictiveSampling(const mjModel* model, const Servo& servo,
   settings_.num_rollouts = std::max(1, settings_.num_rollouts);
   settings_.num_threads = std::max(1, settings_.num_threads);
   model_->opt.timestep = settings_.rollout_timestep_s;
+  if (settings_.rollout_solver_iterations > 0) {
+    model_->opt.iterations = settings_.rollout_solver_iterations;
+  }
+  if (settings_.rollout_solver_tolerance > 0) model_->opt.tolerance = settings_.rollout_solver_tolerance;
   steps_per_rollout_ = std::max(1, static_cast<int>(std::lround(settings_.horizon_s /
                                                                 settings_.rollout_timestep_s)));
   for (int w = 0; w < settings_.num_threads; ++w) worker_data_.push_back(mj_makeData(model_));

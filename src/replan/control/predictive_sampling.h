@@ -28,6 +28,10 @@ struct SamplingSettings {
                                       // planner both explores and refines
   double smoothness_weight = 0.05;    // cost per squared knot-to-knot change (in action ranges)
   double rollout_timestep_s = 0.009;  // s: physics step inside rollouts (the World uses its own)
+  int rollout_solver_iterations = 0;  // constraint-solver iterations inside rollouts (0: the
+                                      // scene's own setting)
+  double rollout_solver_tolerance = 0;  // constraint-solver tolerance inside rollouts (0: the
+                                        // scene's own setting)
   int num_threads = 2;                // rollout threads, including the caller
   uint64_t seed = 0;                  // noise seed; same seed + thread count -> same result
 };

@@ -1,0 +1,155 @@
+#include "replan/control/motion_settings_text.h"
+
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+
+#include "replan/common/error.h"
+
+namespace replan {
+namespace {
+
+// One key: a reference to the field it sets, read back for descriptions.
+struct Field {
+  MotionSettingKey key;
+  double lo, hi;
+  bool integer;
+  std::function<double&(MotionSettings&)> real;  // for double fields
+  std::function<int&(MotionSettings&)> whole;    // for int fields
+  std::function<bool&(MotionSettings&)> flag;    // for bool fields (0 or 1)
+};
+
+Field Real(std::string name, std::string help, double lo, double hi,
+           std::function<double&(MotionSettings&)> f) {
+  return {{std::move(name), std::move(help)}, lo, hi, false, std::move(f), {}, {}};
+}
+Field Whole(std::string name, std::string help, double lo, double hi,
+            std::function<int&(MotionSettings&)> f) {
+  return {{std::move(name), std::move(help)}, lo, hi, true, {}, std::move(f), {}};
+}
+Field Flag(std::string name, std::string help, std::function<bool&(MotionSettings&)> f) {
+  return {{std::move(name), std::move(help)}, 0, 1, true, {}, {}, std::move(f)};
+}
+
+const std::vector<Field>& Fields() {
+  static const std::vector<Field> fields = {
+      Whole("rollouts", "rollouts per planning iteration, nominal included (1-1000)", 1, 1000,
+            [](MotionSettings& s) -> int& { return s.sampling.num_rollouts; }),
+      Real("horizon_s", "s: length of each rollout (0.05-5)", 0.05, 5,
+           [](MotionSettings& s) -> double& { return s.sampling.horizon_s; }),
+      Whole("knots", "spline knots over the horizon (2-50)", 2, 50,
+            [](MotionSettings& s) -> int& { return s.sampling.num_knots; }),
+      Real("noise_scale", "sampling noise, a fraction of each action's range (0.001-1)", 0.001, 1,
+           [](MotionSettings& s) -> double& { return s.sampling.noise_scale; }),
+      Real("smoothness_weight", "cost per squared knot-to-knot change (0-100)", 0, 100,
+           [](MotionSettings& s) -> double& { return s.sampling.smoothness_weight; }),
+      Real("rollout_timestep_s", "s: physics step inside rollouts (0.0005-0.05)", 0.0005, 0.05,
+           [](MotionSettings& s) -> double& { return s.sampling.rollout_timestep_s; }),
+      Whole("solver_iterations", "constraint-solver iterations inside rollouts (0: the scene's; 0-1000)",
+            0, 1000, [](MotionSettings& s) -> int& { return s.sampling.rollout_solver_iterations; }),
+      Real("solver_tolerance", "constraint-solver tolerance inside rollouts (0: the scene's; 0-1)", 0, 1,
+           [](MotionSettings& s) -> double& { return s.sampling.rollout_solver_tolerance; }),
+      Whole("threads", "rollout threads, the caller included (1-64)", 1, 64,
+            [](MotionSettings& s) -> int& { return s.sampling.num_threads; }),
+      Whole("physics_steps_per_control", "World physics steps per control step (1-100)", 1, 100,
+            [](MotionSettings& s) -> int& { return s.physics_steps_per_control; }),
+      Whole("warmup_steps", "control steps before success may be declared (0-10000)", 0, 10000,
+            [](MotionSettings& s) -> int& { return s.warmup_steps; }),
+      Real("success_cost", "primary cost at or under which a motion succeeds (0-10)", 0, 10,
+           [](MotionSettings& s) -> double& { return s.success_cost; }),
+      Whole("min_steps", "control steps before an attempt may stop for lack of progress (0-100000)",
+            0, 100000, [](MotionSettings& s) -> int& { return s.min_steps; }),
+      Whole("improvement_window", "control steps over which progress is judged (1-100000)", 1,
+            100000, [](MotionSettings& s) -> int& { return s.improvement_window; }),
+      Real("min_improvement", "least fall of the best primary cost over the window that counts as "
+           "progress (0-10)", 0, 10, [](MotionSettings& s) -> double& { return s.min_improvement; }),
+      Whole("max_steps_per_attempt", "hard cap on control steps per attempt (1-100000)", 1, 100000,
+            [](MotionSettings& s) -> int& { return s.max_steps_per_attempt; }),
+      Whole("max_attempts", "attempts, each from the state the previous left (1-100)", 1, 100,
+            [](MotionSettings& s) -> int& { return s.max_attempts; }),
+      Flag("retract", "retract to a camera-clear pose afterwards (0 or 1)",
+           [](MotionSettings& s) -> bool& { return s.retract; }),
+  };
+  return fields;
+}
+
+double Value(const Field& f, MotionSettings& s) {
+  if (f.real) return f.real(s);
+  if (f.whole) return f.whole(s);
+  return f.flag(s) ? 1 : 0;
+}
+
+std::string Format(const Field& f, double v) {
+  return f.integer ? fmt::format("{}", static_cast<long>(v)) : fmt::format("{:g}", v);
+}
+
+std::string KeyList() {
+  std::string out;
+  for (const Field& f : Fields()) out += (out.empty() ? "" : ", ") + f.key.name;
+  return out;
+}
+
+}  // namespace
+
+const std::vector<MotionSettingKey>& MotionSettingKeys() {
+  static const std::vector<MotionSettingKey> keys = [] {
+    std::vector<MotionSettingKey> out;
+    for (const Field& f : Fields()) out.push_back(f.key);
+    return out;
+  }();
+  return keys;
+}
+
+void ApplyMotionSetting(MotionSettings& settings, const std::string& assignment) {
+  const size_t eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw InputError(fmt::format("motion setting '{}': write key=value; keys: {}", assignment,
+                                 KeyList()));
+  }
+  const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+  const Field* field = nullptr;
+  for (const Field& f : Fields()) {
+    if (f.key.name == key) field = &f;
+  }
+  if (!field) {
+    throw InputError(fmt::format("motion setting '{}': unknown key; keys: {}", key, KeyList()));
+  }
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  const bool parsed = !text.empty() && end && *end == '\0' && errno == 0 && std::isfinite(v);
+  if (!parsed || v < field->lo || v > field->hi || (field->integer && v != std::floor(v))) {
+    throw InputError(fmt::format("motion setting {}: '{}' is not {} in [{}, {}] ({})", key, text,
+                                 field->integer ? "a whole number" : "a number",
+                                 Format(*field, field->lo), Format(*field, field->hi),
+                                 field->key.help));
+  }
+  if (field->real) field->real(settings) = v;
+  if (field->whole) field->whole(settings) = static_cast<int>(v);
+  if (field->flag) field->flag(settings) = v != 0;
+}
+
+std::string DescribeMotionSettings(const MotionSettings& settings) {
+  MotionSettings s = settings;
+  std::string out;
+  for (const Field& f : Fields()) {
+    out += (out.empty() ? "" : " ") + f.key.name + "=" + Format(f, Value(f, s));
+  }
+  return out;
+}
+
+std::string DescribeMotionSettingChanges(const MotionSettings& settings,
+                                         const MotionSettings& base) {
+  MotionSettings s = settings, b = base;
+  std::string out;
+  for (const Field& f : Fields()) {
+    if (Value(f, s) == Value(f, b)) continue;
+    out += (out.empty() ? "" : " ") + f.key.name + "=" + Format(f, Value(f, s));
+  }
+  return out.empty() ? "defaults" : out;
+}
+
+}  // namespace replan
