@@ -30,9 +30,9 @@ for t in "${targets[@]}"; do
   # A hang is an input taking over 10 s; inputs up to 16 KB (the largest seeds are ~2 KB).
   nice -n "${NICE:-10}" "build-fuzz/fuzz/${t}_fuzz" "$corpus" "build-fuzz/seeds/$t" \
     -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=16384 \
-    -print_final_stats=1 -artifact_prefix="$crashes/" >"$log" 2>&1 || true
-  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1)
-  rate=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1)
+    -dict="fuzz/dicts/$t.dict" -print_final_stats=1 -artifact_prefix="$crashes/" >"$log" 2>&1 || true
+  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1 || true)
+  rate=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1 || true)
   new=$(( $(ls "$crashes" | wc -l) - before ))
   line=$(printf '%-15s %10s execs %7s/s  corpus %5s  new crashes %s' "$t" "${execs:-?}" \
          "${rate:-?}" "$(ls "$corpus" | wc -l)" "$new")
