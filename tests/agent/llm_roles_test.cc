@@ -36,7 +36,7 @@ void ScriptVariants(ScriptedModel& model) {
   model.On("perceiver/perceiver_answer", [](const ChatRequest& r) {
     std::string text = UserText(r);
     bool blind = text.find("Look carefully") != std::string::npos ||
-                 text.find("precisely") != std::string::npos;
+                 text.find("say exactly where") != std::string::npos;
     return std::string(blind ? R"({"answer":"Nothing."})" : R"({"answer":"The red block."})");
   });
 }
@@ -108,8 +108,10 @@ TEST(LlmPerceiver, ShowsWhereTheFailedMotionEndedAsASecondPicture) {
     ASSERT_EQ(r.messages[0].parts.size(), 3u);  // text, now, where the motion ended
     EXPECT_EQ(r.messages[0].parts[2].kind, ContentPart::Kind::kImage);
     EXPECT_NE(r.messages[0].parts[1].image_bytes, r.messages[0].parts[2].image_bytes);
-    EXPECT_NE(UserText(r).find("the second shows it at the moment the failed motion ended"),
+    EXPECT_NE(UserText(r).find("the second shows the moment the failed motion ended"),
               std::string::npos);
+    // The arm drew back but may still be in the first picture: the text must not say otherwise.
+    EXPECT_EQ(UserText(r).find("out of the camera"), std::string::npos);
   }
   // Without that view: one picture, said so.
   perceiver.Answer(kQuestion, Look(), executor.Objects());
@@ -407,8 +409,18 @@ TEST(Prompts, NoVariantAsksForMoreThanTheAnswerFormatAllows) {
   EXPECT_EQ(variants.user.find("Describe"), std::string::npos);
   EXPECT_NE(LoadPrompt("perceiver_question").user.find("what you see that decides it"),
             std::string::npos);
+  // "Answer briefly" fought the format's "one to three sentences: what you see ..., then the answer".
+  EXPECT_EQ(variants.user.find("briefly"), std::string::npos);
   // The consensus says whether a part counts as an object: its object is named.
   EXPECT_NE(LoadPrompt("perceiver_consensus").user.find("for a part"), std::string::npos);
+}
+
+TEST(Prompts, ThePlannerMakesSubtasksThatEndInACheckableStateNotAGraspAlone) {
+  // A subtask "Grasp the cube" has no end state a reward term can mark as done; the controller
+  // grasps on its way when a subtask carries the object.
+  const PromptTemplate planner = LoadPrompt("planner");
+  EXPECT_NE(planner.system.find("must end in a state that can be\nchecked"), std::string::npos);
+  EXPECT_NE(planner.system.find("Grasping is\nnot a subtask of its own"), std::string::npos);
 }
 
 TEST(LlmTranslator, TheApiDefinesZeroAndOneOfEveryArticulationByItsClosedAndOpenValues) {

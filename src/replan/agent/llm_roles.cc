@@ -66,8 +66,9 @@ std::string Lower(std::string s) {
 // The perceiver question's `pictures`: what each image shows.
 constexpr const char* kOnePicture = "The picture shows the scene now.";
 constexpr const char* kTwoPictures =
-    "The first picture shows the scene now, with the arm moved out of the camera's way; the "
-    "second shows it at the moment the failed motion ended, with the hand where it stopped.";
+    "The first picture shows the scene now, after the arm drew back from where it worked (it "
+    "may still be in view, but it no longer touches anything); the second shows the moment the "
+    "failed motion ended, with the hand where it stopped.";
 
 // The goal check's `stage`: at the end of the plan, or before it (an acceptance skips the rest).
 constexpr const char* kPlanEnded = "The robot has carried out its whole plan.";
