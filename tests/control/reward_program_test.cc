@@ -626,6 +626,18 @@ TEST(RewardProgramTest, ImportIsRejected) {
   EXPECT_EQ(e.message, "imports are not allowed; the reward functions need no import");
 }
 
+// `from(` and `import(` start like a call but are refused before anything is read; recovery
+// stopped right there and the parser looped forever, adding errors (found by fuzzing).
+TEST(RewardProgramTest, ARefusedNameBeforeAParenthesisEndsWithAnError) {
+  const std::vector<ProgramError> errors =
+      ParseErrors("from('yellow_cube', 5.1)\nimport(x)\nlift('yellow_cube', 0.1, primary_reward=True)\n");
+  ASSERT_EQ(errors.size(), 2u) << FormatProgramErrors(errors);
+  EXPECT_EQ(errors[0].line, 1);
+  EXPECT_EQ(errors[0].message, "imports are not allowed; the reward functions need no import");
+  EXPECT_EQ(errors[1].line, 2);
+  EXPECT_EQ(OnlyError("from(").message, "imports are not allowed; the reward functions need no import");
+}
+
 TEST(RewardProgramTest, ExpressionInAnArgumentIsRejected) {
   const ProgramError e = OnlyError("lift('yellow_cube', 0.1 + 0.1, True)");
   EXPECT_ERROR_AT(e, 1, 25);

@@ -207,7 +207,11 @@ class CallParser {
       }
       Call call;
       depth_ = 0;
+      const size_t start = next_;
       if (!ParseCall(&call)) {
+        // A refused statement loses at least its first token: `from(...)` looks like the start
+        // of a call, where recovery stops, and would otherwise be parsed again forever.
+        if (next_ == start) Next();
         Recover();
         continue;
       }
