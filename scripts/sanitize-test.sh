@@ -15,11 +15,20 @@ jobs=${JOBS:-$(nproc)}
 start=$(date +%s)
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DREPLAN_SANITIZE=address,undefined -DREPLAN_BENCHMARKS=OFF >/dev/null
-nice -n "${NICE:-10}" cmake --build build-asan -j"$jobs"
+# Only what the fast tests need: the CLI (the harness tests run it) and every tests/<folder>
+# but the slow physics ones; their placeholders for the executables not built are left out.
+slow='motion|e2e'
+targets=(replan)
+for dir in tests/*/; do
+  name=$(basename "$dir")
+  [[ "$name" =~ ^($slow)$ ]] && continue
+  compgen -G "$dir*_test.cc" >/dev/null && targets+=("${name}_tests")
+done
+nice -n "${NICE:-10}" cmake --build build-asan -j"$jobs" --target "${targets[@]}"
 built=$(date +%s)
 status=0
 nice -n "${NICE:-10}" ctest --test-dir build-asan --output-on-failure -j"$jobs" \
-  -LE '^(motion|e2e|pages|slurm)$' "$@" || status=$?
+  -LE "^($slow|pages|slurm)\$" -E "^($slow)_tests_NOT_BUILT\$" "$@" || status=$?
 end=$(date +%s)
 echo "sanitizer build: $((built - start)) s, tests: $((end - built)) s"
 exit $status
