@@ -57,6 +57,28 @@ TEST(GroundName, KitchenAndLeverScenes) {
   EXPECT_EQ(Ground("lever knob", lever), "red_lever_handle");
 }
 
+// A vision model often adds where a thing is or how it looks to its name; the name still counts.
+TEST(GroundSeenName, ANoteOnWhereAThingIsOrHowItLooksDoesNotHideItsName) {
+  auto Ground = [](const std::string& phrase, const std::vector<ObjectEntry>& objects) {
+    return GroundSeenName(phrase, objects).value_or("<none>");
+  };
+  const auto kitchen = ObjectsOf("t4");
+  EXPECT_EQ(Ground("green apple inside the microwave", kitchen), "green_apple");
+  EXPECT_EQ(Ground("blue kettle (mostly hidden behind the open microwave door)", kitchen),
+            "blue_kettle");
+  EXPECT_EQ(Ground("silver microwave with its door wide open", kitchen), "microwave");
+  EXPECT_EQ(Ground("blue kettle, lying on its side", kitchen), "blue_kettle");
+  const auto cabinet = ObjectsOf("t3");
+  EXPECT_EQ(Ground("red bar lying across both door handles", cabinet), "red_block");
+  // The note is dropped only when the whole phrase names nothing: a part named with its
+  // object's words keeps them, and a head that is itself ambiguous still grounds to nothing.
+  EXPECT_EQ(Ground("inside of the cabinet", cabinet), "wooden_cabinet_inside");
+  EXPECT_EQ(Ground("handle on the cabinet door", cabinet), "<none>");
+  EXPECT_EQ(Ground("green ball on the floor", cabinet), "<none>");
+  // In a program the same words mean a place, and are not grounded to the object.
+  EXPECT_EQ(GroundName("red bar lying across both door handles", cabinet), std::nullopt);
+}
+
 TEST(GroundProgramNames, SubstitutesOnlyUnknownLiteralsThatGround) {
   const auto objects = ObjectsOf("t3");
   const ProgramNames names = NamesOf(*LoadTask("t3").scene);

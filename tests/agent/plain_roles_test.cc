@@ -184,3 +184,26 @@ TEST(ReplanLoop, PlainRolesStopAtTheRunsRoleCallLimit) {
 
 }  // namespace
 }  // namespace replan
+
+namespace replan {
+namespace {
+
+// A subtask replanned into steps of its own: the report for its diagnosis is its own last
+// motion and, after it, the latest motion of those steps, whose state the pictures show.
+TEST(Knowledge, TheLastReportOfAReplannedSubtaskNamesTheLatestMotionSinceItsOwn) {
+  Knowledge k;
+  k.attempts.push_back({"Push the kettle away", 1, false, "stalled after 2 attempts", "p1"});
+  EXPECT_EQ(k.LastReport("Push the kettle away"), "stalled after 2 attempts");
+  k.attempts.push_back({"Put the kettle on the cabinet", 2, false, "timeout after 1 attempt", "p2"});
+  const std::string report = k.LastReport("Push the kettle away");
+  EXPECT_EQ(report.rfind("stalled after 2 attempts", 0), 0u) << report;
+  EXPECT_NE(report.find("the latest motion since, for \"Put the kettle on the cabinet\" (depth 2), "
+                        "FAILED: timeout after 1 attempt"),
+            std::string::npos)
+      << report;
+  // A subtask that never ran a motion of its own says so.
+  EXPECT_EQ(k.LastReport("Open the door").rfind("no motion of its own", 0), 0u);
+}
+
+}  // namespace
+}  // namespace replan

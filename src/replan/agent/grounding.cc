@@ -121,9 +121,70 @@ std::vector<std::string> LowerCaseWords(const std::string& text) {
   return words;
 }
 
+namespace {
+
+// `phrase` without what it says about where the thing is or how it looks now: text in
+// parentheses is dropped and the phrase is cut at the first word that starts such a clause
+// ("green apple inside the microwave" -> "green apple", "microwave with its door open" ->
+// "microwave"). Empty when nothing is left or nothing was cut.
+std::string HeadPhrase(const std::string& phrase) {
+  static const WordSet clause = {"inside", "in",     "into",   "on",      "onto",    "under",
+                                 "beneath", "behind", "beside", "next",    "near",    "against",
+                                 "with",   "lying",  "standing", "sitting", "hanging", "leaning",
+                                 "at",     "by",     "between", "above",   "below",   "mostly",
+                                 "partly", "half",   "now",    "still",   "where",   "which",
+                                 "that",   "seen",   "visible", "hidden",  "through", "across"};
+  std::string plain;
+  int depth = 0;
+  for (const char c : phrase) {
+    if (c == '(' || c == '[') ++depth;
+    if (depth == 0) plain += c;
+    if ((c == ')' || c == ']') && depth > 0) --depth;
+  }
+  std::string head;
+  bool cut = plain.size() != phrase.size();
+  size_t i = 0;
+  while (i < plain.size()) {
+    while (i < plain.size() && (std::isspace(static_cast<unsigned char>(plain[i])) || plain[i] == ',')) ++i;
+    size_t j = i;
+    while (j < plain.size() && !std::isspace(static_cast<unsigned char>(plain[j])) && plain[j] != ',') ++j;
+    if (j == i) break;
+    std::string word = plain.substr(i, j - i);
+    std::string lower = word;
+    std::transform(lower.begin(), lower.end(), lower.begin(),
+                   [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+    if (!head.empty() && clause.count(lower)) {
+      cut = true;
+      break;
+    }
+    head += (head.empty() ? "" : " ") + word;
+    i = j;
+  }
+  return cut ? head : "";
+}
+
+std::optional<std::string> GroundWords(const std::vector<std::string>& words,
+                                       const std::vector<ObjectEntry>& objects);
+
+}  // namespace
+
 std::optional<std::string> GroundName(const std::string& phrase,
                                       const std::vector<ObjectEntry>& objects) {
-  const std::vector<std::string> words = Words(phrase);
+  return GroundWords(Words(phrase), objects);
+}
+
+std::optional<std::string> GroundSeenName(const std::string& phrase,
+                                          const std::vector<ObjectEntry>& objects) {
+  if (auto full = GroundName(phrase, objects)) return full;
+  const std::string head = HeadPhrase(phrase);
+  if (head.empty()) return std::nullopt;
+  return GroundWords(Words(head), objects);
+}
+
+namespace {
+
+std::optional<std::string> GroundWords(const std::vector<std::string>& words,
+                                       const std::vector<ObjectEntry>& objects) {
   if (words.empty()) return std::nullopt;
   static const WordSet hand = {"gripper", "hand", "palm", "end", "effector", "robot", "finger"};
   if (std::all_of(words.begin(), words.end(), [](const std::string& w) { return hand.count(w); })) {
@@ -150,6 +211,8 @@ std::optional<std::string> GroundName(const std::string& phrase,
   if (scored.size() > 1 && scored[1].first >= scored[0].first) return std::nullopt;  // a tie
   return scored[0].second;
 }
+
+}  // namespace
 
 GroundedProgram GroundProgramNames(const std::string& program,
                                    const std::vector<ObjectEntry>& objects,

@@ -23,6 +23,12 @@ std::vector<std::string> LowerCaseWords(const std::string& text);
 std::optional<std::string> GroundName(const std::string& phrase,
                                       const std::vector<ObjectEntry>& objects);
 
+// GroundName for a name a vision model listed: when the whole phrase names nothing, its head
+// without a note on where the thing is or how it looks ("green apple inside the microwave",
+// "blue kettle (partly hidden)"). Not for program literals, where such a phrase means a place.
+std::optional<std::string> GroundSeenName(const std::string& phrase,
+                                          const std::vector<ObjectEntry>& objects);
+
 struct GroundedProgram {
   std::string text;                           // the program with grounded names substituted
   std::map<std::string, std::string> names;  // each substituted literal -> its catalogue name

@@ -45,10 +45,24 @@ std::vector<Attempt> Knowledge::AttemptsAt(const std::string& subtask) const {
 }
 
 std::string Knowledge::LastReport(const std::string& subtask) const {
-  for (auto it = attempts.rbegin(); it != attempts.rend(); ++it) {
-    if (it->subtask == subtask) return it->summary;
+  int own = -1;
+  for (int i = static_cast<int>(attempts.size()) - 1; i >= 0; --i) {
+    if (attempts[i].subtask == subtask) {
+      own = i;
+      break;
+    }
   }
-  return "no motion of its own: a plan for it ran to its end and it is not seen achieved";
+  std::string out = own >= 0
+                        ? attempts[own].summary
+                        : "no motion of its own: a plan for it ran to its end and it is not seen achieved";
+  // Motions of the steps it was replanned into ran after its own: the pictures show the state
+  // the latest of them left, so it is named too.
+  if (own >= 0 && own < static_cast<int>(attempts.size()) - 1) {
+    const Attempt& latest = attempts.back();
+    out += fmt::format("; the latest motion since, for \"{}\" (depth {}), {}: {}", latest.subtask,
+                       latest.depth, latest.success ? "succeeded" : "FAILED", latest.summary);
+  }
+  return out;
 }
 
 std::string Knowledge::SeenText() const {
@@ -57,7 +71,7 @@ std::string Knowledge::SeenText() const {
   for (const auto& name : seen_objects) {
     const bool listed = std::any_of(objects.begin(), objects.end(),
                                     [&](const ObjectEntry& o) { return o.name == name; }) ||
-                        GroundName(name, objects).has_value();
+                        GroundSeenName(name, objects).has_value();
     out.push_back(listed ? name : name + " (matches no object in the list)");
   }
   return fmt::format("{}", fmt::join(out, ", "));

@@ -77,7 +77,9 @@ struct Knowledge {
   std::string HistoryText() const;
   // The attempts at `subtask`, in order.
   std::vector<Attempt> AttemptsAt(const std::string& subtask) const;
-  // The motion report of the last attempt at `subtask`, or a sentence saying there was none.
+  // The motion report of the last attempt at `subtask`, or a sentence saying there was none;
+  // when motions of other subtasks (the steps it was replanned into) ran after it, the latest
+  // of those too.
   std::string LastReport(const std::string& subtask) const;
   // seen_objects as one line, each name that matches no catalogue object marked as such
   // (it may be the robot itself or a mistake); "(not listed)" when empty.
