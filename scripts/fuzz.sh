@@ -18,7 +18,7 @@ CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=
   -DREPLAN_FUZZ=ON >/dev/null
 nice -n "${NICE:-10}" cmake --build build-fuzz -j"$jobs" --target fuzz_targets
 python3 fuzz/make_seeds.py . build-fuzz/seeds >/dev/null
-export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1"
+export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1:allocator_may_return_null=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 export LSAN_OPTIONS="suppressions=$(pwd)/scripts/lsan.supp:print_suppressions=0"
 found=0

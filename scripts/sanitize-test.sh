@@ -6,9 +6,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 root=$(pwd)
-# Leaks are checked; the only ones suppressed are inside the system's graphics and physics
-# libraries (scripts/lsan.supp), which are not built with the sanitizer.
-export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1:detect_stack_use_after_return=0:strict_string_checks=1:check_initialization_order=1"
+# Leaks are checked; the only ones suppressed are inside the system's graphics libraries
+# (scripts/lsan.supp), which are not built with the sanitizer. An allocation too large returns
+# null as it does without the sanitizer (MuJoCo turns that into its error, which a test checks).
+export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1:allocator_may_return_null=1:detect_stack_use_after_return=0:strict_string_checks=1:check_initialization_order=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 export LSAN_OPTIONS="suppressions=$root/scripts/lsan.supp:print_suppressions=0"
 jobs=${JOBS:-$(nproc)}
