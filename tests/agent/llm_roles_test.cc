@@ -430,7 +430,7 @@ TEST(LlmTranslator, TheApiDefinesZeroAndOneOfEveryArticulationByItsClosedAndOpen
   const std::string section = api.substr(fn, api.find("###", fn + 3) - fn);
   for (const char* words : {"For every articulation", "declares as its\n  closed one",
                             "declares as open", "a lever, switch or button is at rest at 0",
-                            "(pulled, pushed, turned on"}) {
+                            "(pulled, pushed, turned on", "To open or to move something all the way, use 1"}) {
     EXPECT_NE(section.find(words), std::string::npos) << words;
   }
 }
