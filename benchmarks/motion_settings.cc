@@ -53,17 +53,14 @@ json ToJson(const Cell& c) {
 
 std::vector<Cell> ReadCells(const std::filesystem::path& file) {
   std::vector<Cell> cells;
-  std::ifstream in(file);
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty()) continue;
+  replan::ForEachJsonLine(file, [&](const json& j, int) {
     try {
-      const json j = json::parse(line);
       cells.push_back({j.at("variant").get<std::string>(), j.at("settings").get<std::string>(),
                        replan::SuiteRecordFromJson(j.at("record"))});
     } catch (const std::exception&) {
-      // A line cut short by an interrupted write: that seed runs again.
+      // Not one of this program's records: that seed runs again.
     }
-  }
+  });
   return cells;
 }
 

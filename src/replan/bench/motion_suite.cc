@@ -69,15 +69,13 @@ SuiteRecord SuiteRecordFromJson(const nlohmann::json& json) {
 
 std::vector<SuiteRecord> ReadSuiteRecords(const std::filesystem::path& file) {
   std::vector<SuiteRecord> records;
-  std::ifstream in(file);
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty()) continue;
+  ForEachJsonLine(file, [&](const nlohmann::json& j, int) {
     try {
-      records.push_back(SuiteRecordFromJson(nlohmann::json::parse(line)));
+      records.push_back(SuiteRecordFromJson(j));
     } catch (const std::exception&) {
-      // A line cut short by an interrupted write: that seed runs again.
+      // Not a suite record (a field missing or of another type): that seed runs again.
     }
-  }
+  });
   return records;
 }
 

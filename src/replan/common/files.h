@@ -8,6 +8,10 @@
 
 namespace replan {
 
+// Writes all of `text` to the file descriptor `fd`, retrying short and interrupted writes;
+// false when a write fails (errno says why).
+bool WriteAll(int fd, const std::string& text);
+
 // Writes `text` into a new, uniquely named temporary file in the folder of `path` with
 // permissions `mode` and returns its name; the caller renames or links it into place (and
 // removes it if it does not). Throws std::runtime_error naming the file when it cannot be

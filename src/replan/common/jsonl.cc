@@ -7,7 +7,10 @@
 
 #include <cerrno>
 #include <cstring>
+#include <fstream>
 #include <stdexcept>
+
+#include "replan/common/files.h"
 
 namespace replan {
 namespace fs = std::filesystem;
@@ -17,18 +20,6 @@ namespace {
 std::runtime_error WriteError(const fs::path& file, const char* what) {
   return std::runtime_error("cannot " + std::string(what) + " '" + file.string() +
                             "': " + std::strerror(errno));
-}
-
-// Writes all of `text` at the end of `fd`, retrying short writes.
-bool WriteAll(int fd, const std::string& text) {
-  size_t done = 0;
-  while (done < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    done += static_cast<size_t>(n);
-  }
-  return true;
 }
 
 // The length of `fd`'s content up to and including its last '\n' (0 when it has none).
@@ -103,6 +94,17 @@ void JsonlWriter::WriteLine(const std::string& line) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (fd_ < 0) return;
   if (!WriteAll(fd_, line + "\n") || (sync_ && fdatasync(fd_) != 0)) throw WriteError(file_, "write");
+}
+
+void ForEachJsonLine(const fs::path& file,
+                     const std::function<void(const nlohmann::json&, int line)>& fn) {
+  std::ifstream in(file);
+  int line_no = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++line_no;
+    const nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+    if (!j.is_discarded()) fn(j, line_no);
+  }
 }
 
 }  // namespace replan

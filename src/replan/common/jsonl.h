@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <functional>
 #include <mutex>
 #include <string>
 
@@ -16,6 +17,11 @@ std::string DumpJson(const nlohmann::json& value, int indent = -1);
 // Cuts an incomplete last line (text after the last '\n', left by a writer killed mid-line)
 // off `file`; returns whether there was one. A missing file has none.
 bool DropIncompleteLastLine(const std::filesystem::path& file);
+
+// Calls `fn` with each line of `file` that is JSON and its 1-based line number, in order;
+// lines that are not (a write cut short, an empty line) are skipped. A missing file has none.
+void ForEachJsonLine(const std::filesystem::path& file,
+                     const std::function<void(const nlohmann::json&, int line)>& fn);
 
 // Appends `record` to `file` as one complete line: under an exclusive lock on the file, an
 // incomplete last line is dropped, the line is written with a single write() and fsync'd.

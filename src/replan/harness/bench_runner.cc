@@ -154,15 +154,11 @@ std::vector<json> ReadBenchRecords(const fs::path& dir) {
   }
   std::sort(files.begin(), files.end());
   for (const auto& f : files) {
-    std::ifstream in(f);
-    int line_no = 0;
-    for (std::string line; std::getline(in, line);) {
-      ++line_no;
-      json j = json::parse(line, nullptr, false);
-      if (j.is_discarded() || !j.is_object() || !j.contains("task")) continue;
+    ForEachJsonLine(f, [&](const json& j, int line_no) {
+      if (!j.is_object() || !j.contains("task")) return;
       CheckRecordFields(j, f, line_no);
-      out.push_back(std::move(j));
-    }
+      out.push_back(j);
+    });
   }
   return out;
 }
