@@ -23,6 +23,15 @@ TEST(ExtractJson, ReadsPlainFencedAndProseWrappedAnswers) {
   EXPECT_TRUE(ExtractJson("[1, 2]")->is_array());
 }
 
+// An answer of unbalanced brackets used to take time quadratic in its length (64 KB of '[': about
+// two minutes a call); the starts tried are bounded, so a few MB are read in moments.
+TEST(ExtractJson, AnAnswerOfUnbalancedBracketsEndsWithNoJson) {
+  EXPECT_EQ(ExtractJson(std::string(1 << 20, '[')), std::nullopt);
+  EXPECT_EQ(ExtractJson("{" + std::string(1 << 20, '[')), std::nullopt);
+  // A few stray brackets in prose before the object are still passed over.
+  EXPECT_EQ(ExtractJson("see [a] and [b: {x} then {\"a\": 1}"), nlohmann::json({{"a", 1}}));
+}
+
 TEST(ExtractJson, SkipsBracesThatAreNotJson) {
   EXPECT_EQ((*ExtractJson("Use {braces} like this: {\"a\": 5}"))["a"], 5);
   EXPECT_FALSE(ExtractJson("no json here").has_value());

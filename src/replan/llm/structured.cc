@@ -161,9 +161,13 @@ std::optional<nlohmann::json> ExtractJson(const std::string& raw) {
   }
   // 2. The whole text.
   if (auto j = ParseContainer(text)) return j;
-  // 3. A balanced object or array after prose.
-  for (size_t begin = text.find_first_of("{["); begin != std::string::npos;
-       begin = text.find_first_of("{[", begin + 1)) {
+  // 3. A balanced object or array after prose. Each start scans to its end, so the starts tried
+  // are bounded: an answer of unbalanced brackets would otherwise take time quadratic in its
+  // length.
+  constexpr int kMaxStarts = 64;
+  int starts = 0;
+  for (size_t begin = text.find_first_of("{["); begin != std::string::npos && starts < kMaxStarts;
+       begin = text.find_first_of("{[", begin + 1), ++starts) {
     size_t end = BalancedEnd(text, begin);
     if (end == std::string::npos) continue;
     if (auto j = ParseContainer(text.substr(begin, end - begin))) return j;
