@@ -423,6 +423,13 @@ TEST(Prompts, ThePlannerMakesSubtasksThatEndInACheckableStateNotAGraspAlone) {
   EXPECT_NE(planner.system.find("Grasping is\nnot a subtask of its own"), std::string::npos);
 }
 
+TEST(Prompts, TheFailurePromptNamesALockWorkedFromElsewhere) {
+  // A lock worked by a lever or a weight on a sensor shows nothing at the door it holds.
+  const PromptTemplate why = LoadPrompt("planner_why_failed");
+  EXPECT_NE(why.system.find("a mechanism worked from elsewhere in the scene"), std::string::npos);
+  EXPECT_NE(why.system.find("a weight on a sensor pad"), std::string::npos);
+}
+
 TEST(LlmTranslator, TheApiDefinesZeroAndOneOfEveryArticulationByItsClosedAndOpenValues) {
   const std::string api = ReadRewardApiDoc();
   const size_t fn = api.find("### `set_joint_fraction_reward(");
