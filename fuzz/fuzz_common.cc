@@ -51,6 +51,12 @@ void WriteFile(const fs::path& file, const std::string& text) {
   }
 }
 
+DataPtr ReferenceData(const mjModel* m) {
+  DataPtr d(mj_makeData(m), &mj_deleteData);
+  mj_forward(m, d.get());
+  return d;
+}
+
 const std::map<std::string, std::shared_ptr<const Scene>>& Scenes() {
   static const auto scenes = [] {
     InstallMujocoErrorHandlers();

@@ -13,6 +13,8 @@
 #include <memory>
 #include <string>
 
+#include <mujoco/mujoco.h>
+
 #include "replan/sim/scene.h"
 
 namespace replan::fuzz {
@@ -25,6 +27,11 @@ void WriteFile(const std::filesystem::path& file, const std::string& text);
 
 // Every scene package of the source tree (scenes/*/catalogue.yaml), by name, loaded once.
 const std::map<std::string, std::shared_ptr<const Scene>>& Scenes();
+
+// mjData of `m` at its reference pose (positions computed), freed when it goes out of scope, so
+// a target that throws from the code under test leaks nothing.
+using DataPtr = std::unique_ptr<mjData, decltype(&mj_deleteData)>;
+DataPtr ReferenceData(const mjModel* m);
 
 // The value of a top-level `key:` line of a YAML text ("" when there is none), e.g. the scene a
 // task file names, so a target can pick the matching preloaded scene.

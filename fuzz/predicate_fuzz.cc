@@ -1,8 +1,6 @@
 // Fuzzes the predicate language of task files: parsing and name resolution against every scene,
 // then evaluation at the scene's reference pose (predicates that need a rendered image are
 // parsed only).
-#include <mujoco/mujoco.h>
-
 #include <string>
 
 #include "fuzz_common.h"
@@ -17,18 +15,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     fuzz::ExpectOnlyInputErrors("predicate", [&] {
       const Predicate p = Predicate::Parse(text, *scene);
       if (p.needs_renderer()) return;
-      mjData* d = mj_makeData(scene->model());
-      mj_forward(scene->model(), d);
+      const fuzz::DataPtr d = fuzz::ReferenceData(scene->model());
       PredicateContext ctx;
       ctx.m = scene->model();
-      ctx.d = d;
-      try {
-        (void)p.Evaluate(ctx);
-      } catch (...) {
-        mj_deleteData(d);
-        throw;
-      }
-      mj_deleteData(d);
+      ctx.d = d.get();
+      (void)p.Evaluate(ctx);
     });
   }
   return 0;

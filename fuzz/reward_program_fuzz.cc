@@ -1,8 +1,6 @@
 // Fuzzes the reward-program parser and validator: the text as a model would write it, checked
 // against the names of every scene; a program that validates is compiled into a Cost, which must
 // never meet a name or an argument the validator let through but the cost cannot use.
-#include <mujoco/mujoco.h>
-
 #include <string>
 
 #include "fuzz_common.h"
@@ -23,15 +21,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         (void)FormatProgramErrors(result.errors());
         return;
       }
-      mjData* d = mj_makeData(scene->model());
-      mj_forward(scene->model(), d);
-      try {
-        (void)Cost::Compile(result.program(), *scene, d);
-      } catch (...) {
-        mj_deleteData(d);
-        throw;
-      }
-      mj_deleteData(d);
+      const fuzz::DataPtr d = fuzz::ReferenceData(scene->model());
+      (void)Cost::Compile(result.program(), *scene, d.get());
     });
   }
   return 0;

@@ -1,8 +1,6 @@
 // Fuzzes the task loader: YAML (or JSON) text as a task file, loaded with the preloaded scene it
 // names (so no MJCF is compiled per input); a task that loads has its success predicate and its
 // locks' conditions evaluated at the scene's reference pose.
-#include <mujoco/mujoco.h>
-
 #include <string>
 
 #include "fuzz_common.h"
@@ -13,24 +11,17 @@ namespace {
 void EvaluateAtReference(const replan::Task& task) {
   using namespace replan;
   const mjModel* m = task.scene->model();
-  mjData* d = mj_makeData(m);
-  mj_forward(m, d);
+  const fuzz::DataPtr d = fuzz::ReferenceData(m);
   PredicateContext ctx;
   ctx.m = m;
-  ctx.d = d;
-  try {
-    if (!task.success.needs_renderer()) (void)task.success.Evaluate(ctx);
-    for (const Lock& lock : task.locks) {
-      if (!lock.unlocked_while.needs_renderer()) (void)lock.unlocked_while.Evaluate(ctx);
-    }
-    for (const Placement& p : task.placements) {
-      if (p.when && !p.when->needs_renderer()) (void)p.when->Evaluate(ctx);
-    }
-  } catch (...) {
-    mj_deleteData(d);
-    throw;
+  ctx.d = d.get();
+  if (!task.success.needs_renderer()) (void)task.success.Evaluate(ctx);
+  for (const Lock& lock : task.locks) {
+    if (!lock.unlocked_while.needs_renderer()) (void)lock.unlocked_while.Evaluate(ctx);
   }
-  mj_deleteData(d);
+  for (const Placement& p : task.placements) {
+    if (p.when && !p.when->needs_renderer()) (void)p.when->Evaluate(ctx);
+  }
 }
 
 }  // namespace
