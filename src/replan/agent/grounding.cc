@@ -123,11 +123,11 @@ std::vector<std::string> LowerCaseWords(const std::string& text) {
 
 namespace {
 
-// `phrase` without what it says about where the thing is or how it looks now: text in
-// parentheses is dropped and the phrase is cut at the first word that starts such a clause
-// ("green apple inside the microwave" -> "green apple", "microwave with its door open" ->
-// "microwave"). Empty when nothing is left or nothing was cut.
-std::string HeadPhrase(const std::string& phrase) {
+// The words of `phrase` (as Words() gives them) without what it says about where the thing is
+// or how it looks now: text in parentheses is dropped and the phrase is cut at the first word
+// that starts such a clause ("green apple inside the microwave" -> green, apple; "microwave with
+// its door open" -> microwave). Empty when nothing is left or nothing was cut.
+std::vector<std::string> HeadWords(const std::string& phrase) {
   static const WordSet clause = {"inside", "in",     "into",   "on",      "onto",    "under",
                                  "beneath", "behind", "beside", "next",    "near",    "against",
                                  "with",   "lying",  "standing", "sitting", "hanging", "leaning",
@@ -141,26 +141,19 @@ std::string HeadPhrase(const std::string& phrase) {
     if (depth == 0) plain += c;
     if ((c == ')' || c == ']') && depth > 0) --depth;
   }
-  std::string head;
   bool cut = plain.size() != phrase.size();
-  size_t i = 0;
-  while (i < plain.size()) {
-    while (i < plain.size() && (std::isspace(static_cast<unsigned char>(plain[i])) || plain[i] == ',')) ++i;
-    size_t j = i;
-    while (j < plain.size() && !std::isspace(static_cast<unsigned char>(plain[j])) && plain[j] != ',') ++j;
-    if (j == i) break;
-    std::string word = plain.substr(i, j - i);
-    std::string lower = word;
-    std::transform(lower.begin(), lower.end(), lower.begin(),
-                   [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
-    if (!head.empty() && clause.count(lower)) {
+  std::vector<std::string> head;
+  bool first = true;
+  for (const std::string& w : LowerCaseWords(plain)) {
+    if (!first && clause.count(w)) {
       cut = true;
       break;
     }
-    head += (head.empty() ? "" : " ") + word;
-    i = j;
+    first = false;
+    if (!StopWords().count(w)) head.push_back(Stem(w));
   }
-  return cut ? head : "";
+  if (!cut) head.clear();
+  return head;
 }
 
 std::optional<std::string> GroundWords(const std::vector<std::string>& words,
@@ -176,9 +169,9 @@ std::optional<std::string> GroundName(const std::string& phrase,
 std::optional<std::string> GroundSeenName(const std::string& phrase,
                                           const std::vector<ObjectEntry>& objects) {
   if (auto full = GroundName(phrase, objects)) return full;
-  const std::string head = HeadPhrase(phrase);
+  const std::vector<std::string> head = HeadWords(phrase);
   if (head.empty()) return std::nullopt;
-  return GroundWords(Words(head), objects);
+  return GroundWords(head, objects);
 }
 
 namespace {
