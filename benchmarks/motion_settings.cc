@@ -53,12 +53,15 @@ json ToJson(const Cell& c) {
 
 std::vector<Cell> ReadCells(const std::filesystem::path& file) {
   std::vector<Cell> cells;
+  // A line that is not one of this program's records is left out: that seed runs again.
   replan::ForEachJsonLine(file, [&](const json& j, int) {
-    try {
+    if (!j.is_object() || !j.contains("variant") || !j.at("variant").is_string() ||
+        !j.contains("settings") || !j.at("settings").is_string() || !j.contains("record")) {
+      return;
+    }
+    if (auto record = replan::ParseSuiteRecord(j.at("record"))) {
       cells.push_back({j.at("variant").get<std::string>(), j.at("settings").get<std::string>(),
-                       replan::SuiteRecordFromJson(j.at("record"))});
-    } catch (const std::exception&) {
-      // Not one of this program's records: that seed runs again.
+                       std::move(*record)});
     }
   });
   return cells;

@@ -3,8 +3,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include "replan/bench/motion_suite.h"
+#include "replan/common/error.h"
 
 namespace replan {
 namespace {
@@ -95,6 +97,49 @@ TEST(MotionSuite, ResumeSkipsRecordedSeedsAndSurvivesACutLine) {
   EXPECT_EQ(PendingSuiteSeeds(read, "t1", 2), (std::vector<uint64_t>{0, 1}));
   EXPECT_EQ(PendingSuiteSeeds(read, "t3", 4, 2), (std::vector<uint64_t>{3}));  // --first-seed 2
   fs::remove(file);
+}
+
+TEST(MotionSuite, ARecordWithAFieldMissingOrOfAnotherTypeIsRefusedByName) {
+  const nlohmann::json good = ToJson(Synthetic()[0]);
+  ASSERT_TRUE(ParseSuiteRecord(good));
+  auto refused = [&](const std::function<void(nlohmann::json&)>& edit) {
+    nlohmann::json j = good;
+    edit(j);
+    std::string error;
+    EXPECT_FALSE(ParseSuiteRecord(j, &error)) << j.dump();
+    return error;
+  };
+  EXPECT_EQ(refused([](auto& j) { j.erase("seed"); }), "missing field 'seed'");
+  EXPECT_EQ(refused([](auto& j) { j["seed"] = "one"; }), "field 'seed' is not a whole number >= 0");
+  EXPECT_EQ(refused([](auto& j) { j["steps"] = 3; }), "field 'steps' is not a list");
+  EXPECT_EQ(refused([](auto& j) { j["steps"][0]["control_steps"] = -2; }),
+            "field 'control_steps' is not a whole number >= 0");
+  EXPECT_EQ(refused([](auto& j) { j["steps"][0]["control_steps"] = 1e12; }),
+            "field 'control_steps' is not a whole number >= 0");
+  EXPECT_EQ(refused([](auto& j) { j["steps"][0]["control_steps"] = 5000000000ull; }),
+            "field 'control_steps' is out of range");
+  EXPECT_EQ(refused([](auto& j) { j["wall_time_s"] = nullptr; }),
+            "field 'wall_time_s' is not a number");
+  EXPECT_EQ(refused([](auto& j) { j["steps"][0]["sim_time_s"] = true; }),
+            "field 'sim_time_s' is not a number");
+  // An older record without the simulated time still reads, with 0.
+  nlohmann::json old = good;
+  old["steps"][0].erase("sim_time_s");
+  ASSERT_TRUE(ParseSuiteRecord(old));
+  EXPECT_EQ(ParseSuiteRecord(old)->steps[0].sim_time_s, 0);
+  // The throwing form says which field.
+  nlohmann::json bad = good;
+  bad["task"] = 7;
+  EXPECT_THROW(
+      {
+        try {
+          SuiteRecordFromJson(bad);
+        } catch (const InputError& e) {
+          EXPECT_STREQ(e.what(), "suite record: field 'task' is not a string");
+          throw;
+        }
+      },
+      InputError);
 }
 
 TEST(MotionSuite, AReMeasuredSeedCountsOnceWithItsLatestRecord) {

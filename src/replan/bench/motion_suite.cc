@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <memory>
 
@@ -41,40 +42,93 @@ nlohmann::json ToJson(const SuiteRecord& record) {
           {"wall_time_s", record.wall_time_s}};
 }
 
-SuiteRecord SuiteRecordFromJson(const nlohmann::json& json) {
-  auto field = [](const nlohmann::json& j, const char* key) -> const nlohmann::json& {
-    if (!j.is_object() || !j.contains(key)) {
-      throw InputError(fmt::format("suite record: missing field '{}'", key));
+namespace {
+
+// Reads the fields of one record, stopping at the first one missing or of another type; `error`
+// then names it.
+class FieldReader {
+ public:
+  explicit FieldReader(std::string* error) : error_(error) {}
+  bool ok() const { return ok_; }
+
+  // The member `key` of `j` when it passes `is_type`, else null (and the reader fails).
+  const nlohmann::json* Get(const nlohmann::json& j, const char* key,
+                            bool (*is_type)(const nlohmann::json&), const char* type) {
+    if (!ok_) return nullptr;
+    if (!j.is_object() || !j.contains(key)) return Fail(fmt::format("missing field '{}'", key));
+    const nlohmann::json& v = j.at(key);
+    if (!is_type(v)) return Fail(fmt::format("field '{}' is not {}", key, type));
+    return &v;
+  }
+  void Read(const nlohmann::json& j, const char* key, std::string* out) {
+    if (auto* v = Get(j, key, JsonIsString, "a string")) *out = v->get<std::string>();
+  }
+  void Read(const nlohmann::json& j, const char* key, bool* out) {
+    if (auto* v = Get(j, key, JsonIsBool, "true or false")) *out = v->get<bool>();
+  }
+  void Read(const nlohmann::json& j, const char* key, double* out) {
+    if (auto* v = Get(j, key, JsonIsNumber, "a number")) *out = v->get<double>();
+  }
+  void Read(const nlohmann::json& j, const char* key, uint64_t* out) {
+    if (auto* v = Get(j, key, JsonIsCount, "a whole number >= 0")) *out = v->get<uint64_t>();
+  }
+  void Read(const nlohmann::json& j, const char* key, int* out) {
+    const nlohmann::json* v = Get(j, key, JsonIsCount, "a whole number >= 0");
+    if (v && v->get<uint64_t>() > static_cast<uint64_t>(std::numeric_limits<int>::max())) {
+      v = Fail(fmt::format("field '{}' is out of range", key));
     }
-    return j.at(key);
-  };
+    if (v) *out = v->get<int>();
+  }
+
+ private:
+  const nlohmann::json* Fail(std::string message) {
+    ok_ = false;
+    if (error_) *error_ = std::move(message);
+    return nullptr;
+  }
+  std::string* error_;
+  bool ok_ = true;
+};
+
+}  // namespace
+
+std::optional<SuiteRecord> ParseSuiteRecord(const nlohmann::json& json, std::string* error) {
+  FieldReader f(error);
   SuiteRecord r;
-  r.task = field(json, "task").get<std::string>();
-  r.seed = field(json, "seed").get<uint64_t>();
-  r.task_success = field(json, "task_success").get<bool>();
-  r.wall_time_s = field(json, "wall_time_s").get<double>();
-  for (const auto& s : field(json, "steps")) {
+  f.Read(json, "task", &r.task);
+  f.Read(json, "seed", &r.seed);
+  f.Read(json, "task_success", &r.task_success);
+  f.Read(json, "wall_time_s", &r.wall_time_s);
+  const nlohmann::json* steps = f.Get(json, "steps", JsonIsArray, "a list");
+  if (!f.ok()) return std::nullopt;
+  for (const auto& s : *steps) {
     SuiteStepRecord step;
-    step.name = field(s, "name").get<std::string>();
-    step.run = field(s, "run").get<bool>();
-    step.success = field(s, "success").get<bool>();
-    step.reason = field(s, "reason").get<std::string>();
-    step.control_steps = field(s, "control_steps").get<int>();
-    step.wall_time_s = field(s, "wall_time_s").get<double>();
-    step.sim_time_s = s.value("sim_time_s", 0.0);
+    f.Read(s, "name", &step.name);
+    f.Read(s, "run", &step.run);
+    f.Read(s, "success", &step.success);
+    f.Read(s, "reason", &step.reason);
+    f.Read(s, "control_steps", &step.control_steps);
+    f.Read(s, "wall_time_s", &step.wall_time_s);
+    if (s.is_object() && s.contains("sim_time_s")) f.Read(s, "sim_time_s", &step.sim_time_s);
+    if (!f.ok()) return std::nullopt;
     r.steps.push_back(std::move(step));
   }
   return r;
 }
 
+SuiteRecord SuiteRecordFromJson(const nlohmann::json& json) {
+  std::string error;
+  std::optional<SuiteRecord> r = ParseSuiteRecord(json, &error);
+  if (!r) throw InputError("suite record: " + error);
+  return std::move(*r);
+}
+
 std::vector<SuiteRecord> ReadSuiteRecords(const std::filesystem::path& file) {
   std::vector<SuiteRecord> records;
+  // A line that is not a suite record (a field missing or of another type) is left out: that
+  // seed runs again.
   ForEachJsonLine(file, [&](const nlohmann::json& j, int) {
-    try {
-      records.push_back(SuiteRecordFromJson(j));
-    } catch (const std::exception&) {
-      // Not a suite record (a field missing or of another type): that seed runs again.
-    }
+    if (auto r = ParseSuiteRecord(j)) records.push_back(std::move(*r));
   });
   return records;
 }

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,7 +41,11 @@ struct SuiteRecord {
 };
 
 nlohmann::json ToJson(const SuiteRecord& record);
-// Throws InputError naming the missing field.
+// The record `json` holds, or nullopt when a field is missing or of another type; `error` (when
+// given) then names the field.
+std::optional<SuiteRecord> ParseSuiteRecord(const nlohmann::json& json,
+                                            std::string* error = nullptr);
+// As ParseSuiteRecord; throws InputError naming the field instead of returning nullopt.
 SuiteRecord SuiteRecordFromJson(const nlohmann::json& json);
 
 // Records in a JSONL file, in file order; a missing file is no records, and an unreadable last

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
@@ -13,6 +14,16 @@
 #include "replan/common/files.h"
 
 namespace replan {
+
+bool JsonIsString(const nlohmann::json& v) { return v.is_string(); }
+bool JsonIsBool(const nlohmann::json& v) { return v.is_boolean(); }
+bool JsonIsNumber(const nlohmann::json& v) { return v.is_number() && std::isfinite(v.get<double>()); }
+bool JsonIsCount(const nlohmann::json& v) {
+  return v.is_number_unsigned() || (v.is_number_integer() && v.get<int64_t>() >= 0);
+}
+bool JsonIsInteger(const nlohmann::json& v) { return v.is_number_integer(); }
+bool JsonIsObject(const nlohmann::json& v) { return v.is_object(); }
+bool JsonIsArray(const nlohmann::json& v) { return v.is_array(); }
 namespace fs = std::filesystem;
 
 namespace {

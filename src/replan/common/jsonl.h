@@ -18,6 +18,17 @@ std::string DumpJson(const nlohmann::json& value, int indent = -1);
 // off `file`; returns whether there was one. A missing file has none.
 bool DropIncompleteLastLine(const std::filesystem::path& file);
 
+// Type checks for the fields of records read back from a file that may have been edited or
+// written by something else, so a reader refuses a wrong type instead of meeting it later.
+// JsonIsNumber: finite; JsonIsCount: an integer >= 0.
+bool JsonIsString(const nlohmann::json& v);
+bool JsonIsBool(const nlohmann::json& v);
+bool JsonIsNumber(const nlohmann::json& v);
+bool JsonIsCount(const nlohmann::json& v);
+bool JsonIsInteger(const nlohmann::json& v);
+bool JsonIsObject(const nlohmann::json& v);
+bool JsonIsArray(const nlohmann::json& v);
+
 // Calls `fn` with each line of `file` that is JSON and its 1-based line number, in order;
 // lines that are not (a write cut short, an empty line) are skipped. A missing file has none.
 void ForEachJsonLine(const std::filesystem::path& file,

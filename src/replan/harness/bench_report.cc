@@ -119,15 +119,16 @@ BenchTable Tabulate(const std::vector<nlohmann::json>& records) {
   }
   // The paper's row order for the known methods (the full loop, its ablations, the baseline);
   // any other after them, as first seen.
-  auto rank = [](const std::string& name) {
+  std::map<std::string, int> rank;
+  for (const auto& name : t.methods) {
     try {
-      return static_cast<int>(ParseMethod(name));
+      rank[name] = static_cast<int>(ParseMethod(name));
     } catch (const std::exception&) {
-      return 1000;
+      rank[name] = 1000;
     }
-  };
+  }
   std::stable_sort(t.methods.begin(), t.methods.end(),
-                   [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
+                   [&](const std::string& a, const std::string& b) { return rank[a] < rank[b]; });
   // Tasks in natural order (x2 before x10), whatever order the records files were read in.
   auto natural = [](const std::string& a, const std::string& b) {
     size_t i = 0, j = 0;

@@ -109,24 +109,27 @@ struct RecordField {
   bool (*ok)(const json&);
 };
 
-bool IsString(const json& v) { return v.is_string(); }
-bool IsBool(const json& v) { return v.is_boolean(); }
-bool IsNumber(const json& v) { return v.is_number() && std::isfinite(v.get<double>()); }
-bool IsCount(const json& v) { return v.is_number_unsigned() || (v.is_number_integer() && v.get<int64_t>() >= 0); }
-bool IsInteger(const json& v) { return v.is_number_integer(); }
-bool IsObject(const json& v) { return v.is_object(); }
-
 const RecordField kRecordFields[] = {
-    {"task", "a string", IsString},           {"method", "a string", IsString},
-    {"seed", "a whole number >= 0", IsCount}, {"success", "true or false", IsBool},
-    {"agent_success", "true or false", IsBool}, {"run_dir", "a string", IsString},
-    {"failure_cause", "a string", IsString},  {"stop_reason", "a string", IsString},
-    {"exit_code", "a whole number", IsInteger}, {"roles", "an object", IsObject},
-    {"wall_s", "a number", IsNumber},         {"sim_s", "a number", IsNumber},
-    {"motion_time_s", "a number", IsNumber},  {"observe_time_s", "a number", IsNumber},
-    {"motion_calls", "a number", IsNumber},   {"replans", "a number", IsNumber},
-    {"role_calls", "a number", IsNumber},     {"input_tokens", "a number", IsNumber},
-    {"output_tokens", "a number", IsNumber},  {"cost_usd", "a number", IsNumber},
+    {"task", "a string", JsonIsString},
+    {"method", "a string", JsonIsString},
+    {"seed", "a whole number >= 0", JsonIsCount},
+    {"success", "true or false", JsonIsBool},
+    {"agent_success", "true or false", JsonIsBool},
+    {"run_dir", "a string", JsonIsString},
+    {"failure_cause", "a string", JsonIsString},
+    {"stop_reason", "a string", JsonIsString},
+    {"exit_code", "a whole number", JsonIsInteger},
+    {"roles", "an object", JsonIsObject},
+    {"wall_s", "a number", JsonIsNumber},
+    {"sim_s", "a number", JsonIsNumber},
+    {"motion_time_s", "a number", JsonIsNumber},
+    {"observe_time_s", "a number", JsonIsNumber},
+    {"motion_calls", "a number", JsonIsNumber},
+    {"replans", "a number", JsonIsNumber},
+    {"role_calls", "a number", JsonIsNumber},
+    {"input_tokens", "a number", JsonIsNumber},
+    {"output_tokens", "a number", JsonIsNumber},
+    {"cost_usd", "a number", JsonIsNumber},
 };
 
 // Throws InputError "<file>:<line>: field 'x' must be ..., not ..." for a record whose known
