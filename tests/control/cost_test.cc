@@ -115,15 +115,15 @@ TEST_F(CostOnCabinet, ACarriedBoxIsGraspedAcrossTheFacesThatFitTheOpenFingers) {
   HandMode g = cube.grasp();
   EXPECT_EQ(g.frame_site, -1);
   EXPECT_EQ(g.align_body, scene_->FindObject("yellow_cube")->body_id);
-  EXPECT_DOUBLE_EQ(g.yaw_period, M_PI / 2);  // a 6 cm cube fits either way
+  EXPECT_DOUBLE_EQ(g.yaw_period_rad, M_PI / 2);  // a 6 cm cube fits either way
   // The 40 cm block only fits across its 4.4 cm width (its y axis is the long one): the fingers
   // close along the body's x axis, so the palm yaw is the body's plus a quarter turn.
   Cost block = Compile(R"(minimize_l2_distance_reward("palm", "red_block")
 minimize_l2_distance_reward("red_block", "wooden_cabinet_inside", primary_reward=True))");
   ASSERT_TRUE(block.AddCarryShaping(*scene_));
   EXPECT_EQ(block.grasp().align_body, scene_->FindObject("red_block")->body_id);
-  EXPECT_DOUBLE_EQ(block.grasp().yaw_offset, M_PI / 2);
-  EXPECT_DOUBLE_EQ(block.grasp().yaw_period, M_PI);
+  EXPECT_DOUBLE_EQ(block.grasp().yaw_offset_rad, M_PI / 2);
+  EXPECT_DOUBLE_EQ(block.grasp().yaw_period_rad, M_PI);
 }
 
 TEST_F(CostOnCabinet, ACarriedCubeIsGraspedWithTheFingersClosingAlongTheWayItGoes) {
@@ -138,7 +138,7 @@ minimize_l2_distance_reward("yellow_cube", "red_block", primary_reward=True))");
   const mjtNum* to = Pos("red_block");
   const double way = std::atan2(to[1] - from[1], to[0] - from[0]);
   // The fingers close along the palm's y axis, a quarter turn from its yaw (modulo a half turn).
-  EXPECT_NEAR(std::remainder(g.preferred_yaw - M_PI / 2 - way, M_PI), 0.0, 1e-9);
+  EXPECT_NEAR(std::remainder(g.preferred_yaw_rad - M_PI / 2 - way, M_PI), 0.0, 1e-9);
 }
 
 TEST_F(CostOnCabinet, ACarriedCubeLinesUpWithTheCabinetsOpeningBeforeGoingIn) {
@@ -202,6 +202,25 @@ maximize_l2_distance_reward("red_block_right_side", "wooden_cabinet_right_handle
   EXPECT_EQ(remove.carry().support_term, -1);
 }
 
+TEST_F(CostOnCabinet, TheShapingSettingsSetTheTermsAndTheHand) {
+  CarryShapingSettings settings;
+  settings.clearance_m = 0.12;
+  settings.reach_clearance_m = 0.03;
+  settings.descend_within_fraction = 0.5;
+  settings.descend_slope = 2.0;
+  Cost place = Compile(kPlaceTheCubeInside);
+  ASSERT_TRUE(place.AddCarryShaping(*scene_, nullptr, settings));
+  ASSERT_GE(place.carry().clearance_term, 0);
+  EXPECT_DOUBLE_EQ(place.terms()[place.carry().clearance_term].target, 0.12);
+  ASSERT_GE(place.carry().reach_term, 0);
+  // Half the 6 cm cube, the fingertips 1.5 cm below the palm, and the clearance.
+  EXPECT_NEAR(place.terms()[place.carry().reach_term].target, 0.03 + 0.015 + 0.03, 1e-12);
+  const HandMode hand = place.grasp(world_->data());
+  EXPECT_NEAR(hand.descend_height_m, 0.075, 1e-9);
+  EXPECT_NEAR(hand.descend_within_y_m, 0.005, 1e-9);  // 0.5 of the fingers' 1 cm clearance
+  EXPECT_DOUBLE_EQ(hand.descend_slope, 2.0);
+}
+
 TEST_F(CostOnCabinet, ACubeGoesIntoTheCabinetAlongTheWayItsInsideIsEntered) {
   // The inside declares `enter: x`: through the front, along world +x, whatever the diagonal
   // from the cube to the inside's point.
@@ -212,19 +231,20 @@ TEST_F(CostOnCabinet, ACubeGoesIntoTheCabinetAlongTheWayItsInsideIsEntered) {
   ASSERT_GT(std::abs(std::atan2(to[1] - from[1], to[0] - from[0])), 0.2);  // a real diagonal
   const HandMode g = place.grasp(world_->data());
   ASSERT_TRUE(g.has_preferred_yaw);
-  EXPECT_NEAR(std::remainder(g.preferred_yaw - M_PI / 2, M_PI), 0.0, 1e-9);
+  EXPECT_NEAR(std::remainder(g.preferred_yaw_rad - M_PI / 2, M_PI), 0.0, 1e-9);
   // Taken out again: the same line, the other way.
   Cost out = Compile(R"(minimize_l2_distance_reward("palm", "yellow_cube")
 maximize_l2_distance_reward("yellow_cube", "wooden_cabinet_inside", primary_reward=True))");
   ASSERT_TRUE(out.AddCarryShaping(*scene_));
-  EXPECT_NEAR(std::remainder(out.grasp(world_->data()).preferred_yaw - M_PI / 2, M_PI), 0.0, 1e-9);
+  EXPECT_NEAR(std::remainder(out.grasp(world_->data()).preferred_yaw_rad - M_PI / 2, M_PI), 0.0,
+              1e-9);
 }
 
 // The palm yaw `g` prefers, as the body axis its fingers close along: 0 (x) or 1 (y).
 int ClosingAxis(const HandMode& g, const mjData* d, int body) {
   const double body_yaw = FloorYaw(d->xmat + 9 * body);
   // The fingers close along the palm's y axis, a quarter turn from its yaw.
-  const double across_x = std::abs(std::remainder(g.preferred_yaw - M_PI / 2 - body_yaw, M_PI));
+  const double across_x = std::abs(std::remainder(g.preferred_yaw_rad - M_PI / 2 - body_yaw, M_PI));
   return across_x < M_PI / 4 ? 0 : 1;
 }
 
@@ -343,8 +363,8 @@ maximize_l2_distance_reward("blue_kettle", "microwave_handle", primary_reward=Tr
   const HandMode g = carry.grasp();
   EXPECT_EQ(g.frame_site, -1);
   EXPECT_EQ(g.align_body, scene->FindObject("blue_kettle")->body_id);
-  EXPECT_NEAR(std::remainder(g.yaw_offset, M_PI), 0.0, 1e-9);
-  EXPECT_DOUBLE_EQ(g.yaw_period, M_PI);
+  EXPECT_NEAR(std::remainder(g.yaw_offset_rad, M_PI), 0.0, 1e-9);
+  EXPECT_DOUBLE_EQ(g.yaw_period_rad, M_PI);
   EXPECT_EQ(carry.carry().lift_term, -1);  // no start state, no lift
   // Given the state it starts from, it travels 3 cm above its start height.
   ASSERT_TRUE(lifted.AddCarryShaping(*scene, world.data()));

@@ -41,6 +41,19 @@ TEST(MotionSettingsText, SetsTheFieldsTheKeysName) {
   }
 }
 
+TEST(MotionSettingsText, SetsTheCarrysShapingSettings) {
+  MotionSettings s;
+  ApplyMotionSetting(s, "carry_descend_slope=0.5");
+  ApplyMotionSetting(s, "carry_clearance_m=0.1");
+  ApplyMotionSetting(s, "carry_shaping=0");
+  EXPECT_DOUBLE_EQ(s.shaping.descend_slope, 0.5);
+  EXPECT_DOUBLE_EQ(s.shaping.clearance_m, 0.1);
+  EXPECT_FALSE(s.carry_shaping);
+  EXPECT_EQ(DescribeMotionSettingChanges(s),
+            "carry_shaping=0 carry_clearance_m=0.1 carry_descend_slope=0.5");
+  EXPECT_NE(ErrorOf("carry_descend_within_fraction=2").find("[0, 1]"), std::string::npos);
+}
+
 TEST(MotionSettingsText, BadAssignmentsNameTheKeyAndWhatIsValid) {
   const std::string unknown = ErrorOf("rollout=20");
   EXPECT_NE(unknown.find("unknown key"), std::string::npos) << unknown;

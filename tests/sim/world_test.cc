@@ -162,7 +162,7 @@ TEST_F(CabinetWorld, AlignedGraspTurnsThePalmSquareToTheBodyWhateverTheActionYaw
   mj_forward(world.model(), world.data());
   HandMode grasp;
   grasp.align_body = cube.body_id;
-  grasp.yaw_period = M_PI / 2;
+  grasp.yaw_period_rad = M_PI / 2;
   world.controller().SetGrasp(grasp);
   EXPECT_FALSE(world.controller().active(3));  // the planner no longer samples the yaw
   Action a = world.controller().CurrentAction(world.data());
@@ -183,10 +183,10 @@ TEST_F(CabinetWorld, APreferredYawPicksWhichOfTheBodysFacesThePalmSquaresTo) {
   const SceneObject& cube = *scene_->FindObject("yellow_cube");
   HandMode grasp;
   grasp.align_body = cube.body_id;  // the cube stands square to the world axes
-  grasp.yaw_period = M_PI / 2;
+  grasp.yaw_period_rad = M_PI / 2;
   grasp.has_preferred_yaw = true;
   const double start = world.controller().CurrentAction(world.data())[3];
-  grasp.preferred_yaw = start + M_PI / 2;  // a quarter turn from where the palm is now
+  grasp.preferred_yaw_rad = start + M_PI / 2;  // a quarter turn from where the palm is now
   world.controller().SetGrasp(grasp);
   Action a = world.controller().CurrentAction(world.data());
   a[0] = 0.45, a[1] = 0.1, a[2] = 0.3;
@@ -195,7 +195,7 @@ TEST_F(CabinetWorld, APreferredYawPicksWhichOfTheBodysFacesThePalmSquaresTo) {
   const double yaw = world.controller().CurrentAction(world.data())[3];
   // Square to the cube, and the face nearest the preference (modulo the hand's half turn).
   EXPECT_NEAR(std::remainder(yaw, M_PI / 2), 0.0, 0.05);
-  const double nearest = M_PI / 2 * std::round(grasp.preferred_yaw / (M_PI / 2));
+  const double nearest = M_PI / 2 * std::round(grasp.preferred_yaw_rad / (M_PI / 2));
   EXPECT_NEAR(std::remainder(yaw - nearest, M_PI), 0.0, 0.05);
 }
 
@@ -511,11 +511,11 @@ TEST(KitchenWorld, AFixedYawHoldsAgainstAHeldBodysTwist) {
   const SceneObject& kettle = *scene->FindObject("blue_kettle");
   HandMode grasp;
   grasp.has_fixed_yaw = true;
-  grasp.fixed_yaw = world.controller().CurrentAction(world.data())[3];
+  grasp.fixed_yaw_rad = world.controller().CurrentAction(world.data())[3];
   grasp.align_body = kettle.body_id;  // overridden by the fixed yaw
-  grasp.yaw_period = M_PI;
+  grasp.yaw_period_rad = M_PI;
   const Action up = HangTheKettleAtTheHand(world, grasp);
-  EXPECT_NEAR(world.controller().TopDownYaw(world.data(), 0), grasp.fixed_yaw, 1e-12);
+  EXPECT_NEAR(world.controller().TopDownYaw(world.data(), 0), grasp.fixed_yaw_rad, 1e-12);
   mj_kinematics(world.model(), world.data());
   const double start = world.controller().CurrentAction(world.data())[3];
   // Half a newton metre about the vertical for 1.8 s, as a slipping, swinging load might.

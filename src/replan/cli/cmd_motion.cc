@@ -35,6 +35,7 @@ struct MotionOptions {
   bool json = false;
   bool quiet = false;
   bool keep_going = false;
+  bool realtime = false;
   int threads = 2;
   int rollouts = 60;
   std::string spline = "linear";
@@ -73,6 +74,9 @@ REPLAN_COMMAND(Motion) {
   sub->add_option("--spline", opts->spline, "zero|linear|cubic")->capture_default_str();
   sub->add_option("--rollout-timestep", opts->rollout_timestep_s,
                   "physics step inside rollouts, s (default: the MPC's setting)");
+  sub->add_flag("--realtime", opts->realtime,
+                "plan on threads of its own while the World advances at wall-clock rate, and report "
+                "how far planning lagged (default: lock-step, the same result per seed)");
   sub->add_flag("--json", opts->json, "print the result as JSON");
   sub->add_flag("--quiet", opts->quiet, "no progress line");
   sub->add_flag("--keep-going", opts->keep_going,
@@ -100,6 +104,7 @@ REPLAN_COMMAND(Motion) {
     settings.sampling.num_threads = opts->threads;
     settings.sampling.num_rollouts = opts->rollouts;
     settings.sampling.spline = replan::ParseSplineKind(opts->spline);
+    settings.realtime = opts->realtime;
     if (opts->rollout_timestep_s > 0) settings.sampling.rollout_timestep_s = opts->rollout_timestep_s;
     replan::MotionController controller(settings);
     replan::ProgressFn progress;

@@ -122,33 +122,11 @@ int FitsBetweenFingers(const Scene& scene, const SceneObject& o) {
 
 namespace {
 
+// The hand's geometry (the tuned numbers are in CarryShapingSettings).
 // How far the fingertips reach below the palm site (m).
 constexpr double kFingertipBelowPalm = 0.015;
-// Along the fingers' width a palm this far off a box it reaches from above (m) still brings them
-// down beside its faces: fully from the first, not at all from the second.
-constexpr double kReachAlongFingers[2] = {0.015, 0.04};
-// A box with less room than this (m) beside both pairs of its faces stands between walls (a cube
-// in an 11 cm crate: at most 5 cm; a weight in a cabinet: 10 cm; a cube on the floor: nothing
-// beside it).
-constexpr double kWalledRoom = 0.05;
-// How far the pads must reach down a box's faces for the fingers to close on it from above (m).
-constexpr double kGripDepth = 0.02;
-// The open hand comes down on a box within this fraction of the open fingers' clearance of its
-// faces along their closing axis: within 0.7 of it (7 mm for a 6 cm cube), a palm came down 9 mm
-// off a cube in a crate, a pad caught the cube's top edge and the cube was shoved over.
-constexpr double kDescendWithin = 0.4;
-// On open ground the open hand's floor rises this much per metre the palm is off a box's middle
-// beyond what lets it down: held at one height, 2-4 cm off, a centred palm was only millimetres
-// nearer the cube, and the planner hovered there beside it for 500 control steps.
-constexpr double kDescendSlope = 1.0;
-// How far behind a grasp frame from the side the open palm waits while it turns to it (m): the
-// fingertips 1.5 cm ahead of it stay 4.5 cm off the part.
-constexpr double kFrameStandoff = 0.06;
 // A finger's thickness across its pad, from the pad's face to the finger's outside (m).
 constexpr double kFingerThickness = 0.014;
-// The room beside the two pairs of a box's faces must differ by this much (m) for the grasp to
-// pick the roomier pair over the way the object goes.
-constexpr double kRoomDifference = 0.005;
 
 // How far the open fingers' pads stand from a box's faces along their closing axis with the palm
 // over its middle (m): the opening less the larger half size that fits between them.
@@ -158,9 +136,6 @@ double OpenFingerClearance(const Scene& scene, const SceneObject& o) {
       std::max(fits & 1 ? o.half_extents[0] : 0.0, fits & 2 ? o.half_extents[1] : 0.0);
   return scene.robot().finger_open_m - half;
 }
-
-// An object this far (m) before a target part along its way in is through the opening.
-constexpr double kEntryThrough = 0.05;
 
 // True when the term's second point is a part that declares the way it is entered.
 bool TargetDeclaresEntry(const CostTerm& t) {
@@ -237,8 +212,9 @@ int Cost::AddTerm(CostTerm term) {
   return static_cast<int>(terms_.size()) - 1;
 }
 
-bool Cost::AddCarryShaping(const Scene& scene, const mjData* start, double clearance_m,
-                           double near_m, double far_m, double lift_m) {
+bool Cost::AddCarryShaping(const Scene& scene, const mjData* start,
+                           const CarryShapingSettings& settings) {
+  shaping_ = settings;
   auto is_palm = [&](const PointRef& r) {
     return r.kind == PointRef::Kind::kSite && r.id == scene.robot().palm_site;
   };
@@ -266,32 +242,33 @@ bool Cost::AddCarryShaping(const Scene& scene, const mjData* start, double clear
   const std::string& name = object.name;
   const CostTerm& palm = terms_[carry_.palm_term];
   if (palm.a.part == nullptr && palm.b.part == nullptr && FitsBetweenFingers(scene, object) != 0) {
-    // Level with a cube and beside it, the hand slid along it with a finger's outside against
-    // its face: closer cost a shove, higher cost distance, and a place spent 500 control steps
-    // there. Reached from above, the fingers come down around it.
+    // Level with a box and beside it, the hand can stay there with a finger's outside against
+    // its face: nearer costs a push, higher costs distance. Reached from above, the fingers come
+    // down around it.
     CostTerm reach;
     reach.kind = TermKind::kMinimizeDistance;
     reach.shaping = Shaping::kReachFromAbove;
     reach.label = "reach from above (" + name + ")";
     reach.a = is_palm(palm.a) ? palm.a : palm.b;
     reach.b = is_palm(palm.a) ? palm.b : palm.a;
-    // The fingertips reach 1.5 cm below the palm: they clear the top by 1.5 cm more.
-    reach.target = object.half_extents[2] + kFingertipBelowPalm + 0.015;
-    // Within 1.5-4 cm of it horizontally. But between walls the hand cannot slide off a face
-    // a finger lands on: there, across the fingers' closing axis, it comes down only as near
-    // as the open fingers clear the faces (the opening less the half size, 1 cm for a 6 cm
-    // cube). Allowed down from 4 cm off, a finger landed on the edge of a cube in a small crate,
-    // tipped it against the wall and the fingers never shut. On open ground the same rule (and
-    // the servo's floor, see grasp) kept open pads beside cubes they never closed on: placing a
-    // floor cube in a cabinet timed out in 2 of 10 runs, pushing one along the floor in 3 of 10.
-    reach.near_m = 0.015;
-    reach.far_m = 0.04;
-    carry_.walled = start != nullptr && SideRoom(scene, start, object, 0) < kWalledRoom &&
-                    SideRoom(scene, start, object, 1) < kWalledRoom;
+    // The fingertips reach kFingertipBelowPalm below the palm: they clear the top by
+    // reach_clearance_m.
+    reach.target = object.half_extents[2] + kFingertipBelowPalm + shaping_.reach_clearance_m;
+    // Within reach_near_m..reach_far_m of it horizontally. But between walls the hand cannot
+    // slide off a face a finger lands on: there, across the fingers' closing axis, it comes down
+    // only as near as the open fingers clear the faces (the opening less the half size, 1 cm for
+    // a 6 cm cube), and along their width within reach_along_near_m..reach_along_far_m. On open
+    // ground that strict rule (with the servo's floor, see grasp) keeps open pads hovering
+    // beside a box they never close on, so there the wider band holds in any direction.
+    reach.near_m = shaping_.reach_near_m;
+    reach.far_m = shaping_.reach_far_m;
+    carry_.walled = start != nullptr &&
+                    SideRoom(scene, start, object, 0) < shaping_.walled_room_m &&
+                    SideRoom(scene, start, object, 1) < shaping_.walled_room_m;
     if (carry_.walled) {
       reach.far_m = OpenFingerClearance(scene, object);
-      reach.near_m = kDescendWithin * reach.far_m;
-      carry_.grip_height_m = object.half_extents[2] + kFingertipBelowPalm - kGripDepth;
+      reach.near_m = shaping_.descend_within_fraction * reach.far_m;
+      carry_.grip_height_m = object.half_extents[2] + kFingertipBelowPalm - shaping_.grip_depth_m;
     }
     carry_.reach_term = AddTerm(reach);
   }
@@ -308,28 +285,27 @@ bool Cost::AddCarryShaping(const Scene& scene, const mjData* start, double clear
     return s;
   };
   if (t.kind == TermKind::kMaximizeDistance) {
-    // Taken away: no target to stay above. Dragged along a counter by its handle, a kettle
-    // turned about the grip (the counter's friction at its base, 19 cm below, outweighed what
-    // the pads held) and fell against the microwave beside it; lifted, it hangs from the grip.
-    // Lifted only near its start, it was set down 25 cm on, dragged, turned and stuck.
-    // Only for a grasp from above: a part held from the side (a long block held by its end) may
-    // sit in a slot that does not let it rise.
+    // Taken away: no target to stay above. Dragged along what it stands on, an object held
+    // above its base turns about the grip (the friction at its base outweighs what the pads
+    // hold); lifted, it hangs from the grip. It stays lifted for the whole carry: lifted only
+    // near its start, it is set down on the way and dragged again.
+    // Only for a grasp from above: a part held from the side may sit in a slot that does not let
+    // it rise.
     if (start != nullptr && grasp(start).frame_site < 0) {
       CostTerm lift = shaping(Shaping::kCarryLift, "carry lift");
       lift.b_fixed = true;
       const mjtNum* p = PointPosition(start, t.a);
       lift.fixed_b = {p[0], p[1], p[2]};
-      lift.target = lift_m;
+      lift.target = shaping_.lift_m;
       carry_.lift_term = AddTerm(lift);
-      // Lifted over a counter's front rail, a kettle was carried off the counter towards the
-      // robot and let go over the floor (the primary only asks for distance).
+      // A primary that only asks for distance is met as well with the object carried off what it
+      // stood on and let go over the floor: it stays over that support's top.
       const int support = SupportBox(scene, start, object, t.b.object);
       if (support >= 0) {
         CostTerm over = shaping(Shaping::kCarryOverSupport, "carry over support");
         over.support_geom = support;
         // Its centre stays as far inside the top's edges as its own half-size, or as it began if
-        // that was less: let go with its centre 1 cm inside a counter's edge, a kettle tipped
-        // over it onto the floor.
+        // that was less: let go with its centre nearer an edge, an object can tip over it.
         const double half = std::max(object.half_extents[0], object.half_extents[1]);
         const double inset = -std::max(SupportOverhang(scene, start, over, 0),
                                        SupportOverhang(scene, start, over, 1));
@@ -340,22 +316,22 @@ bool Cost::AddCarryShaping(const Scene& scene, const mjData* start, double clear
     return true;
   }
   CostTerm clearance = shaping(Shaping::kCarryClearance, "carry clearance");
-  clearance.target = clearance_m;
-  clearance.near_m = near_m;
-  clearance.far_m = far_m;
+  clearance.target = shaping_.clearance_m;
+  clearance.near_m = shaping_.clearance_near_m;
+  clearance.far_m = shaping_.clearance_far_m;
   const bool entered = TargetDeclaresEntry(t);
   if (entered) {
     // Measured to the way in behind the target (see UnweightedTermCost): through the opening.
-    clearance.near_m = kEntryThrough / 2;
-    clearance.far_m = kEntryThrough;
+    clearance.near_m = shaping_.entry_through_m / 2;
+    clearance.far_m = shaping_.entry_through_m;
   }
   carry_.clearance_term = AddTerm(clearance);
   if (entered) {
-    // Straight at the target, a cube carried from beside a cabinet meets the closed door next to
-    // the open one and stays there (held 20 cm in front of that closed door for 400 control
-    // steps); lined up with the opening first, it goes straight in.
+    // Carried straight at the target from beside the opening, an object meets what stands next
+    // to the opening (a wall, a closed door) and stays there; lined up with the opening first,
+    // it goes straight in.
     CostTerm entry = shaping(Shaping::kCarryEntry, "carry entry");
-    entry.near_m = kEntryThrough;
+    entry.near_m = shaping_.entry_through_m;
     carry_.entry_term = AddTerm(entry);
   }
   return true;
@@ -367,26 +343,25 @@ HandMode Cost::grasp(const mjData* d, double grasp_distance_m) const {
   if (carry_.object < 0 || scene_ == nullptr) return g;
   const SceneObject& o = scene_->objects()[carry_.object];
   if (g.frame_site >= 0) {
-    // A carried object's top-down grasp frame (a kettle's handle): the hand stays pointing down
-    // with the frame's yaw in the body. Following the whole frame made the hand tilt with the
-    // object it held, which tilted it further (a kettle held by its handle ended on its side).
+    // A carried object's top-down grasp frame (a handle on its top): the hand stays pointing
+    // down with the frame's yaw in the body. Following the whole frame, the hand would tilt with
+    // the object it holds, which tilts the object further.
     const mjModel* m = scene_->model();
     if (m->site_bodyid[g.frame_site] != o.body_id) return g;
     mjtNum mat[9];
     mju_quat2Mat(mat, m->site_quat + 4 * g.frame_site);
     const double approach_z = mat[8];  // the site's z axis (its third column) along body z
     if (approach_z > -0.9) {
-      // Not a grasp from above: the open hand turns to the frame behind it (turning on the way,
-      // still 0.9 rad short of a long block's end frame, the open fingers rammed the block's
-      // end, tilted it and closed on it askew; it ended on its side in its slot).
-      g.frame_standoff_m = kFrameStandoff;
+      // Not a grasp from above: the open hand turns to the frame behind it. Turning on the way,
+      // it reaches the part askew, the open fingers push it and close on it crooked.
+      g.frame_standoff_m = shaping_.frame_standoff_m;
       return g;
     }
     g.frame_site = -1;
     g.align_body = o.body_id;
     // The fingers close along the site's y axis (the second column): its angle from body y.
-    g.yaw_offset = std::atan2(mat[4], mat[1]) - M_PI / 2;
-    g.yaw_period = M_PI;
+    g.yaw_offset_rad = std::atan2(mat[4], mat[1]) - M_PI / 2;
+    g.yaw_period_rad = M_PI;
     return g;
   }
   // The fingers close along the palm's y axis, which is the palm yaw minus a quarter turn.
@@ -396,17 +371,15 @@ HandMode Cost::grasp(const mjData* d, double grasp_distance_m) const {
   if (fits == 0) return g;
   const bool across_x = fits & 1, across_y = fits & 2;
   g.align_body = o.body_id;
-  g.yaw_offset = across_y ? 0 : M_PI / 2;
-  g.yaw_period = across_x && across_y ? M_PI / 2 : M_PI;
-  if (d != nullptr && g.yaw_period < M_PI) {
+  g.yaw_offset_rad = across_y ? 0 : M_PI / 2;
+  g.yaw_period_rad = across_x && across_y ? M_PI / 2 : M_PI;
+  if (d != nullptr && g.yaw_period_rad < M_PI) {
     // The hand is 20 cm long across the fingers' closing direction and 5 cm wide: with the
     // fingers closing along the way the object goes, its narrow side leads through an opening
-    // (carried the other way round, the hand stuck across a half-open cabinet's opening and the
-    // cube fell).
+    // (carried the other way round, the hand can jam across an opening and lose the object).
     // A target part that declares the way it is entered gives the direction; otherwise it is
-    // the straight line from the object to the target. For a cube carried from beside a cabinet
-    // into it, that line was 47-59 degrees off the cabinet's depth axis, so it picked the cube
-    // face nearly at random.
+    // the straight line from the object to the target, which for an object carried in from
+    // beside the opening can be far off the way in.
     const CostTerm& t = terms_[carry_.carry_term];
     double dx = 0, dy = 0;
     if (TargetDeclaresEntry(t)) {
@@ -419,44 +392,44 @@ HandMode Cost::grasp(const mjData* d, double grasp_distance_m) const {
     if (t.kind == TermKind::kMaximizeDistance) dx = -dx, dy = -dy;
     if (std::hypot(dx, dy) > 0.01) {
       g.has_preferred_yaw = true;
-      g.preferred_yaw = std::atan2(dy, dx) + M_PI / 2;  // the fingers close along palm y
+      g.preferred_yaw_rad = std::atan2(dy, dx) + M_PI / 2;  // the fingers close along palm y
     }
-    // Unless the fingers have no room there: the open fingers' outsides stand 5.4 cm from the
-    // middle, so a 6 cm cube needs 2.4 cm beside the faces they close on. A cube sat 2.4 cm off
-    // the middle of an 11 cm crate; closing along that way, a finger came down on the crate's
-    // wall, the fingers never shut and taking the cube out timed out.
+    // Unless the fingers have no room there: the open fingers' outsides stand the opening plus
+    // kFingerThickness from the hand's middle (5.4 cm), so a box needs that less its half size
+    // beside the faces they close on (2.4 cm for a 6 cm cube); with less, a finger comes down
+    // on what stands beside the box and the fingers never shut.
     const double need = scene_->robot().finger_open_m + kFingerThickness;
     const double room_x = SideRoom(*scene_, d, o, 0), room_y = SideRoom(*scene_, d, o, 1);
     const double short_x = need - o.half_extents[0] - room_x;  // > 0: too little room
     const double short_y = need - o.half_extents[1] - room_y;
-    if (std::max(short_x, short_y) > 0 && std::abs(short_x - short_y) > kRoomDifference) {
+    if (std::max(short_x, short_y) > 0 &&
+        std::abs(short_x - short_y) > shaping_.room_difference_m) {
       g.has_preferred_yaw = true;
       // Across x: the fingers close along body x, the palm's y; across y: along body y.
-      g.preferred_yaw = FloorYaw(d->xmat + 9 * o.body_id) + (short_x < short_y ? M_PI / 2 : 0);
+      g.preferred_yaw_rad = FloorYaw(d->xmat + 9 * o.body_id) + (short_x < short_y ? M_PI / 2 : 0);
     }
   }
   if (carry_.reach_term >= 0) {
-    // The servo keeps the open hand up until it is over the box, square to it: a cost alone let
-    // the planner cut the corner (over a cube in a small crate, even weighted 4 times, the palm
-    // came down 2.8 cm off along the closing axis and a finger landed on the cube; over a cube
-    // on the floor, the hand came down 1 cm off and still turning, 0.2 rad from square, a pad
-    // landed on its edge and it tipped over).
+    // The servo keeps the open hand up until it is over the box, square to it: a cost alone,
+    // however weighted, lets the planner cut the corner, and a hand that comes down off the
+    // middle along the closing axis, or still turning, lands a pad on the box's edge and tips
+    // it.
     const CostTerm& reach = terms_[carry_.reach_term];
     g.descend_body = o.body_id;
     g.descend_height_m = reach.target;
-    g.descend_within_y_m = kDescendWithin * OpenFingerClearance(*scene_, o);
+    g.descend_within_y_m = shaping_.descend_within_fraction * OpenFingerClearance(*scene_, o);
     g.descend_half_m = {o.half_extents[0], o.half_extents[1]};
     // On open ground only until the fingertips are down past its top: held up again whenever
-    // the palm left that small window, the open pads beside a cube rose and fell, were never
-    // low enough to close, and a finger pushed the cube over (in 2 of 10 runs pushing a cube
-    // along the floor). Between walls the hand comes down only there.
+    // the palm leaves that small window, the open pads beside a box rise and fall, never get low
+    // enough to close, and a finger pushes the box over. Between walls the hand comes down only
+    // over it.
     if (!carry_.walled) {
       g.descend_above_m = o.half_extents[2] + kFingertipBelowPalm;
-      g.descend_slope = kDescendSlope;
+      g.descend_slope = shaping_.descend_slope;
     }
-    // Along the fingers' width only as far as the fingers still close (kGraspDistance, 1.2 cm,
-    // by default): let down 2 cm off that way, the open pads stood beside a cube, never closed,
-    // and dragged it over when the floor lifted them again.
+    // Along the fingers' width only as far as the fingers still close (`grasp_distance_m`): let
+    // down farther off that way, the open pads stand beside the box, never close, and drag it
+    // when the floor lifts them again.
     g.descend_within_x_m = grasp_distance_m;
   }
   return g;
@@ -494,7 +467,7 @@ double Cost::UnweightedTermCost(const mjData* d, int index) const {
     // The palm's height under `target` above the object, while it is horizontally away from it
     // by more than near_m..far_m. Between walls (carry_.walled) the offset is measured along
     // the palm's axes: across the fingers' closing axis (the palm's y) against near_m..far_m,
-    // along the fingers' width (the palm's x) against kReachAlongFingers.
+    // along the fingers' width (the palm's x) against reach_along_near_m..reach_along_far_m.
     const mjtNum *pa = PointPosition(d, t.a), *pb = PointPosition(d, t.b);
     const double dx = pa[0] - pb[0], dy = pa[1] - pb[1];
     double over = Fade(std::hypot(dx, dy), t.near_m, t.far_m);
@@ -502,7 +475,7 @@ double Cost::UnweightedTermCost(const mjData* d, int index) const {
       const AxesOffset off =
           HorizontalOffsetAlongAxes(d->site_xmat + 9 * scene_->robot().palm_site, dx, dy);
       over = Fade(off.y, t.near_m, t.far_m) *
-             Fade(off.x, kReachAlongFingers[0], kReachAlongFingers[1]);
+             Fade(off.x, shaping_.reach_along_near_m, shaping_.reach_along_far_m);
     }
     r[0] = (1 - over) * std::max(0.0, pb[2] + t.target - pa[2]);
     return SmoothL2(r, 1, t.smoothing);
@@ -526,9 +499,9 @@ double Cost::UnweightedTermCost(const mjData* d, int index) const {
     double ax, ay;
     if (HorizontalEntry(d, t.b, &ax, &ay)) {
       // Entered from the side: the distance to the way in behind the target, so the object
-      // comes down only once through the opening. Fading on the straight distance, a cube
-      // carried into a cabinet came down while still at the cabinet's front edge (10 cm from the
-      // target), caught the edge of its floor and was scraped out of the hand.
+      // comes down only once through the opening. Fading on the straight distance, an object
+      // carried in comes down while still at the opening's front edge, catches on it and is
+      // scraped out of the hand.
       const double before = std::max(0.0, -(dx * ax + dy * ay));
       horizontal = std::hypot(before, -dx * ay + dy * ax);
     }

@@ -31,6 +31,62 @@ enum class Shaping {
 // floor along that width (Cost::grasp), which the motion controller sets from the setting.
 inline constexpr double kGraspDistance = 0.012;
 
+// The tuned numbers of the carry's shaping terms and of the open hand's descent onto a box (see
+// Cost::AddCarryShaping and Cost::grasp); MotionSettings::shaping holds the controller's. What
+// set each default is in docs/motion.md ("Why the tuned constants have their values").
+struct CarryShapingSettings {
+  // An object brought to a point stays clearance_m above the target (m) until it is within
+  // clearance_near_m..clearance_far_m of it horizontally (the term fades over that band), so it
+  // comes down onto the target from above instead of being pushed along at the target's height.
+  double clearance_m = 0.07;
+  double clearance_near_m = 0.04;
+  double clearance_far_m = 0.10;
+  // An object taken away and grasped from above travels this far above its start height (m):
+  // lifted, it hangs from the grip instead of being dragged and turned about it, and the hand
+  // lets it go from there.
+  double lift_m = 0.03;
+  // An object within this distance (m) before a target part along the part's declared way in is
+  // through the opening: the entry term lines it up with the way in until then, and the
+  // clearance term, measured to the way in, lets it down only from there (fully from half of it).
+  double entry_through_m = 0.05;
+  // A box grasped by its body is reached from above: the palm stays at least the box's half
+  // height, the fingertips' reach below the palm and reach_clearance_m (m) above the box's
+  // origin until it is within reach_near_m..reach_far_m of it horizontally, so the fingers come
+  // down around the box rather than beside it (level with it and beside it, nearer costs a push
+  // and higher costs distance).
+  double reach_clearance_m = 0.015;
+  double reach_near_m = 0.015;
+  double reach_far_m = 0.04;
+  // A box with less room than this (m) beside both pairs of its faces at the start stands between
+  // walls (Carry::walled): a hand that comes down off its middle there cannot slide off a face a
+  // finger lands on, so it is reached more strictly.
+  double walled_room_m = 0.05;
+  // Between walls the reach term fades along the fingers' width (the palm's x) over this band
+  // (m); across their closing axis over descend_within_fraction..1 of the open fingers'
+  // clearance of the faces.
+  double reach_along_near_m = 0.015;
+  double reach_along_far_m = 0.04;
+  // Between walls the fingers also close once the palm is over the box and low enough that the
+  // open pads reach this far down its faces (m): the hand's body meets the walls before the palm
+  // is at the box's centre.
+  double grip_depth_m = 0.02;
+  // The open hand comes down on a box (the servo's floor, HandMode::descend_within_y_m) only
+  // while the palm is within this fraction of the open fingers' clearance of its faces off its
+  // middle along the fingers' closing axis: farther off, a pad lands on the box's top edge.
+  double descend_within_fraction = 0.4;
+  // On open ground the open hand's floor rises this much per metre the palm is off a box's middle
+  // beyond what lets it down (HandMode::descend_slope): a funnel, so a palm nearer the middle is
+  // also lower and the planner sees that centring gets it nearer. 0: a step.
+  double descend_slope = 1.0;
+  // How far behind a grasp frame from the side the open palm waits while it turns to it (m)
+  // (HandMode::frame_standoff_m): the fingertips, 1.5 cm ahead of the palm, stay 4.5 cm off the
+  // part.
+  double frame_standoff_m = 0.06;
+  // The room beside a box's two pairs of faces must differ by more than this (m) for the grasp to
+  // close on the roomier pair instead of the pair the carry's direction prefers.
+  double room_difference_m = 0.005;
+};
+
 // A program term that brings a movable object to a point (or away from one) while another
 // sends the palm to the object or one of its parts: the motion controller stages it (reach,
 // grasp, carry) by re-weighting these terms and fixing the gripper's command.
@@ -49,7 +105,7 @@ struct Carry {
   // its faces), so the open hand comes down on it only over it (see Cost::grasp).
   bool walled = false;
   // When walled: the palm's height above the box's origin (m) below which the open pads overlap
-  // its faces by kGripDepth; 0 otherwise.
+  // its faces by CarryShapingSettings::grip_depth_m; 0 otherwise.
   double grip_height_m = 0;
 };
 
@@ -60,7 +116,7 @@ int FitsBetweenFingers(const Scene& scene, const SceneObject& o);
 struct CostTerm {
   TermKind kind = TermKind::kMinimizeDistance;
   Shaping shaping = Shaping::kNone;
-  std::string label;       // e.g. minimize_l2_distance_reward(palm, blue_mug)
+  std::string label;       // e.g. minimize_l2_distance_reward(palm, mug)
   PointRef a, b;           // points (distance terms), objects' bodies (lift, stack)
   bool b_fixed = false;    // distance terms: b is the world point fixed_b instead of a PointRef
   std::array<double, 3> fixed_b{};  // m, world frame
@@ -99,17 +155,18 @@ class Cost {
   double total_weight() const;
   // Finds the first program term that brings a movable object to a point, or away from one,
   // while the palm is sent to that object or a part of it; for one brought to a point, adds a
-  // clearance term: the object stays `clearance_m` above the target until within
-  // `near_m`..`far_m` of it horizontally; when the target part declares the way it is entered
-  // (`enter:` in the catalogue), an entry term: until the object is through the opening, its
-  // horizontal offset across that way. For one taken away from a point and grasped from above,
-  // given the state `start` the carry begins in, a lift term: it travels `lift_m` above its
-  // start height (the hand lets it go from there); and when
-  // it stands on a box (a counter) other than what it is taken away from, a support term: it
-  // stays over that box's top (its centre inside the top's edges).
+  // clearance term: the object stays `settings.clearance_m` above the target until within
+  // `clearance_near_m`..`clearance_far_m` of it horizontally; when the target part declares the
+  // way it is entered (`enter:` in the catalogue), an entry term: until the object is through
+  // the opening, its horizontal offset across that way. For one taken away from a point and
+  // grasped from above, given the state `start` the carry begins in, a lift term: it travels
+  // `lift_m` above its start height (the hand lets it go from there); and when it stands on a
+  // box (a table top) other than what it is taken away from, a support term: it stays over that
+  // box's top (its centre inside the top's edges). For a box grasped by its body, a reach term
+  // (see CarryShapingSettings). Keeps `settings` for grasp() and the terms' costs.
   // Returns whether there is such a carry (see carry()).
-  bool AddCarryShaping(const Scene& scene, const mjData* start = nullptr, double clearance_m = 0.07,
-                       double near_m = 0.04, double far_m = 0.10, double lift_m = 0.03);
+  bool AddCarryShaping(const Scene& scene, const mjData* start = nullptr,
+                       const CarryShapingSettings& settings = {});
   const Carry& carry() const { return carry_; }
   // A term's cost without its weight.
   double UnweightedTermCost(const mjData* d, int index) const;
@@ -129,6 +186,7 @@ class Cost {
   int primary_index_ = -1;
   int grasp_frame_site_ = -1;  // the palm's target part when it declares a grasp frame
   Carry carry_;
+  CarryShapingSettings shaping_;  // as given to AddCarryShaping
 };
 
 // Where a point is in `d` (a site's or a body's position).

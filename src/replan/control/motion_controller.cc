@@ -19,9 +19,9 @@ double Seconds(Clock::time_point since) {
 // Stages a carry from the World's state, once per control step: reach the object with the
 // gripper open, close it once the palm is at the object, and carry (the program's own terms
 // plus clearance) while both fingers hold it. The stage fixes the gripper's command instead of
-// leaving it to the sampler: a sampled opening costs nothing until the fingers move, and the MPC
-// arrived with them two-thirds open, so a 6 cm weight wedged between the fingertips, was lifted
-// by its top edges and fell.
+// leaving it to the sampler: a sampled opening costs nothing until the fingers move, so the hand
+// can arrive with them partly open, and an object wedged between the fingertips is lifted by its
+// top edges and falls.
 class CarryStager {
  public:
   CarryStager(Cost& cost, const Scene& scene, const MotionSettings& settings)
@@ -29,15 +29,14 @@ class CarryStager {
     for (const auto& t : cost.terms()) base_weights_.push_back(t.weight);
     if (active_) {
       // Closing on a finger's touch is for an object grasped by its body from above; a part
-      // approached along its frame (a block's end from the side) is touched long before the
-      // palm is at it (closing on touch, taking a long block out by its end took about 750
-      // control steps instead of 133).
+      // approached along its frame from the side is touched long before the palm is at it, and
+      // closing then shuts the hand short of the part.
       const CostTerm& palm = cost.terms()[cost.carry().palm_term];
       close_on_touch_ = palm.a.part == nullptr && palm.b.part == nullptr;
       // A box grasped by its body is gripped to its width less a squeeze, as a real gripper's
-      // grasp(width, force) does: commanded shut, the light fingers' soft contacts let 70 N
-      // drive them 2.5 cm into a 6 cm cube (opening 0.13 while "held"), which then squirted out
-      // sideways between the pads on the way to its place.
+      // grasp(width, force) does: commanded shut, the light fingers' soft contacts let the full
+      // grip force drive them deep into the box, which then squirts out sideways between the
+      // pads.
       const SceneObject& o = scene.objects()[cost.carry().object];
       const int fits = FitsBetweenFingers(scene, o);
       double width = std::numeric_limits<double>::infinity();
@@ -72,17 +71,15 @@ class CarryStager {
     if (c.entry_term >= 0) terms[c.entry_term].weight = holding ? 1.0 : 0;
     if (c.reach_term >= 0) terms[c.reach_term].weight = holding ? 0 : 1.0;
     // Closing starts at the object, or as soon as a finger touches it with the palm near: an
-    // open finger against a cube shoves it along, and the palm's distance to its target then
-    // stays where it is, so the planner has nothing to prefer and the cube wanders (once pushed
-    // 21 cm towards the robot over 450 control steps, the palm 1.1-1.5 cm off its centre). It
-    // goes on while the palm stays near (the closing fingers nudge the object); the
-    // hand opens again once it has clearly missed.
-    // Only a finger beside it counts: one resting on its top, closed, pinches the top edges
-    // (a hand so lifted a cube by its edges and lost it).
+    // open finger against a box shoves it along, and the palm's distance to its target then
+    // stays where it is, so the planner has nothing to prefer and the box wanders. It goes on
+    // while the palm stays near (the closing fingers nudge the object); the hand opens again
+    // once it has clearly missed.
+    // Only a finger beside it counts: one resting on its top, closed, pinches the top edges, and
+    // an object lifted by its edges is lost.
     // And only a finger centred on the object's face: the fingers centre it along their closing
-    // axis (the palm's y) as they close, but not across it; closed 4 cm off along the palm's x,
-    // the pads caught the cube's edge, turned it 37 degrees and held it by a corner until it fell
-    // (the place timed out so).
+    // axis (the palm's y) as they close, but not across it; closed off the middle along the
+    // palm's x, the pads catch the box's edge, turn it and hold it by a corner.
     const double near = 3 * settings_.carry_grasp_distance_m;
     const double below = std::abs(palm_a[2] - palm_b[2]);
     const mjtNum* palm_x = d->site_xmat + 9 * world.scene().robot().palm_site;  // first column
@@ -92,10 +89,10 @@ class CarryStager {
     const bool beside = close_on_touch_ && touching > 0 &&
                         below < settings_.carry_grasp_distance_m &&
                         across < settings_.carry_grasp_distance_m;
-    // And once the palm is over a box between walls and low enough that the pads reach 2 cm
-    // down its faces: in a crate the hand came no nearer than 2.1 cm above the cube's centre, and
-    // the palm stood centred there, the fingers open around the cube, for 400 control steps,
-    // until it drifted and knocked the cube over.
+    // And once the palm is over a box between walls and low enough that the pads reach
+    // CarryShapingSettings::grip_depth_m down its faces (Carry::grip_height_m): between walls
+    // the hand's body meets them before the palm is within carry_grasp_distance_m of the box's
+    // centre, and the open hand would stand over the box until it drifted into it.
     bool around = false;
     if (c.reach_term >= 0 && c.walled) {
       const CostTerm& reach = terms[c.reach_term];  // from the palm (a) to the box (b)
@@ -129,24 +126,17 @@ class CarryStager {
   std::vector<double> base_weights_;
 };
 
-// The World's servo and the planner's copy take the same hand orientation.
-void SetGrasp(World& world, PredictiveSampling& planner, const HandMode& grasp) {
-  world.controller().SetGrasp(grasp);
-  planner.servo().SetGrasp(grasp);
-}
-
 // The yaw a hand keeps once it holds the body it squared itself to. Following the body's faces
-// instead, the hand turned with it when it slipped, and then turned further (0.8 rad over 240
-// control steps, until the hand jammed across a cabinet's opening). With a preferred yaw (the
-// fingers closing along the way the object goes), the hand turns the held object to it: fixed at
-// the face it closed on, up to 45 degrees off, the 20 cm hand jammed in the opening instead.
-// Else it keeps the face it closed on. Modulo the hand's half turn, the
-// one nearest the palm's yaw now.
+// instead, the hand turns with the body when it slips, and then turns further, until the long
+// hand can jam across an opening. With a preferred yaw (the fingers closing along the way the
+// object goes), the hand turns the held object to it: kept at the face it closed on, which can be
+// up to 45 degrees off that way, the 20 cm hand can jam in the opening instead. Else it keeps
+// the face it closed on. Modulo the hand's half turn, the one nearest the palm's yaw now.
 double HeldYaw(World& world, const HandMode& hand) {
   const mjData* d = world.data();
   if (!hand.has_preferred_yaw) return world.controller().TopDownYaw(d, 0);
   const double now = world.controller().CurrentAction(d)[3];
-  return hand.preferred_yaw + M_PI * std::round((now - hand.preferred_yaw) / M_PI);
+  return hand.preferred_yaw_rad + M_PI * std::round((now - hand.preferred_yaw_rad) / M_PI);
 }
 
 // Points of a motion's cost curve in its result: enough for a plot, small in a trace.
@@ -196,7 +186,7 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
   mj_kinematics(m, d);
 
   Cost cost = Cost::Compile(program, world.scene(), d);
-  if (s.carry_shaping) cost.AddCarryShaping(world.scene(), world.data());
+  if (s.carry_shaping) cost.AddCarryShaping(world.scene(), world.data(), s.shaping);
   CarryStager stager(cost, world.scene(), s);
   // Reported costs are without weights: stages re-weight terms while they run.
   for (int i = 0; i < static_cast<int>(cost.terms().size()); ++i) {
@@ -206,12 +196,13 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
 
   // The planner plans on the scene's model: the World's hidden mechanisms are not in it.
   PredictiveSampling planner(world.scene().model(), world.controller(), s.sampling);
+  PlanDriver driver(planner, world, s.realtime);
   HandMode hand = cost.grasp(d, s.carry_grasp_distance_m);
   // The floor and the stand-off are for the open hand only.
   const int reach_body = hand.descend_body;
   const double standoff = hand.frame_standoff_m;
-  SetGrasp(world, planner, hand);
-  planner.SetCost(&cost);
+  driver.SetGrasp(hand);
+  driver.SetCost(&cost);
   world.ClearStatistics();
 
   const double control_dt = s.physics_steps_per_control * m->opt.timestep;
@@ -226,7 +217,7 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
   bool stalled = false;  // the last attempt ended for lack of progress
   for (int attempt = 1; attempt <= s.max_attempts && !done; ++attempt) {
     result.attempts = attempt;
-    planner.ResetPolicy(world.controller().CurrentAction(d), d->time);
+    driver.ResetPolicy(world.controller().CurrentAction(d), d->time);
     std::vector<double> best_so_far;
     double best = std::numeric_limits<double>::infinity();
     const auto attempt_wall = Clock::now();
@@ -236,17 +227,14 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
       HandMode next = hand;
       next.gripper = stager.Update(world);
       next.has_fixed_yaw = hand.align_body >= 0 && stager.holding();
-      if (next.has_fixed_yaw && !hand.has_fixed_yaw) next.fixed_yaw = HeldYaw(world, hand);
+      if (next.has_fixed_yaw && !hand.has_fixed_yaw) next.fixed_yaw_rad = HeldYaw(world, hand);
       next.descend_body = stager.reaching() ? reach_body : -1;
       next.frame_standoff_m = stager.reaching() ? standoff : 0;
       if (!(next == hand)) {
         hand = next;
-        SetGrasp(world, planner, hand);
+        driver.SetGrasp(hand);
       }
-      planner.Optimize(d);
-      for (int k = 0; k < s.physics_steps_per_control; ++k) {
-        if (!world.Step(planner.ActionAt(d->time))) break;
-      }
+      driver.Step(s.physics_steps_per_control);
       ++result.control_steps;
       if (world.diverged()) {
         result.reason = MotionReason::kDiverged;
@@ -292,7 +280,12 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
   }
   result.touched = world.TouchedObjects();
   result.max_speed_ratio = world.max_speed_ratio();
-  if (s.retract && !world.diverged()) Retract(world, planner, cost, hand, progress, frame);
+  if (s.retract && !world.diverged()) Retract(world, driver, cost, hand, progress, frame);
+  driver.Stop();
+  if (driver.realtime()) {
+    result.realtime = true;
+    result.realtime_stats = driver.stats();
+  }
   result.rollout_steps = planner.stats().rollout_steps;
   result.max_speed_ratio = std::max(result.max_speed_ratio, world.max_speed_ratio());
   result.total_sim_time_s = d->time - sim_start;
@@ -300,7 +293,7 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
   return result;
 }
 
-void MotionController::Retract(World& world, PredictiveSampling& planner, const Cost& program_cost,
+void MotionController::Retract(World& world, PlanDriver& driver, const Cost& program_cost,
                                const HandMode& program_hand, const ProgressFn& progress,
                                const FrameFn& frame) {
   const MotionSettings& s = settings_;
@@ -322,24 +315,22 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
   pose.weight = s.retract_weight;
   const int pose_term = retract.AddTerm(pose);
 
-  planner.SetCost(&retract);
+  driver.SetCost(&retract);
   // The hand opens and backs off as the program held it, and only then turns to point down:
-  // turned at once, a hand with a door's bar handle between its fingers hooked itself into the
-  // loop of bar and standoffs, fingers down, and stayed there (the retract after opening a door
-  // never left the handle, and the place that followed timed out with the palm stuck at it).
+  // turned at once, a hand with a bar handle between its fingers can hook itself into the loop
+  // of bar and standoffs, fingers down, and stay there.
   HandMode withdraw = program_hand;
   withdraw.gripper = 1;
   // Pointing down, the hand keeps the yaw it has then rather than wander: left free (the pose
-  // term does not see it), the planner's sampled yaws swung the palm 2.3 rad while the wrist's
-  // pitch joint sat at its limit, and the arm rolled its base and shoulder onto their limits on
-  // the way to the pose (after a door was opened; the place that followed never reached the
-  // cube). Turned to the home yaw at once, the hand swept a door it had just opened half shut:
-  // the joint leg at the end turns it home.
+  // term does not see it), the planner's sampled yaws swing the palm, and with the wrist's pitch
+  // joint at its limit the arm rolls its base and shoulder onto theirs on the way to the pose.
+  // Turned to the home yaw at once, the turning hand can sweep what it just opened back: the
+  // joint leg at the end turns it home.
   HandMode open_hand;
   open_hand.gripper = 1;
   open_hand.has_fixed_yaw = true;
-  SetGrasp(world, planner, withdraw);
-  planner.ResetPolicy(world.controller().CurrentAction(d), d->time);
+  driver.SetGrasp(withdraw);
+  driver.ResetPolicy(world.controller().CurrentAction(d), d->time);
 
   // Waypoints: back off along the gripper's approach axis, rise above everything nearby when
   // the space over the hand is free (a swung-open door stands between many grasps and the
@@ -351,8 +342,7 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
                                 palm[1] - s.retract_back_off_m * mat[5],
                                 palm[2] - s.retract_back_off_m * mat[8]};
   // The first leg holds the hand where it is until the fingers are open: withdrawing with them
-  // still closed lifted a placed cube along and dropped it (it ended outside the 5 cm of its
-  // target that the task asked for).
+  // still closed lifts a placed object along and drops it off its place.
   const std::array<double, 3> here = {palm[0], palm[1], palm[2]};
   std::vector<std::array<double, 3>> waypoints = {here, back};
   const size_t legs_as_held = waypoints.size();  // then the hand points down
@@ -363,7 +353,8 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
     const mjtNum distance = mj_ray(m, d, back.data(), up, kSceneGeomGroups, 1, -1, &hit);
     if (distance < 0 || distance > room + 0.05) {
       // Up, across at that height, then down onto the pose: going down and across at once
-      // swept the hand through a swung-open door's top edge and pushed the door half shut.
+      // sweeps the hand through what stands below the clear height (a swung-open door's top
+      // edge) and pushes it.
       waypoints.push_back({back[0], back[1], s.retract_clear_height_m});
       waypoints.push_back(
           {s.retract_position[0], s.retract_position[1], s.retract_clear_height_m});
@@ -392,10 +383,7 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
                  bool until_open) {
     retract.mutable_terms()[pose_term].fixed_b = to;
     for (int i = 0; i < budget; ++i, ++step) {
-      if (!straight) planner.Optimize(d);
-      for (int k = 0; k < s.physics_steps_per_control; ++k) {
-        if (!world.Step(straight ? *straight : planner.ActionAt(d->time))) return false;
-      }
+      if (!driver.Step(s.physics_steps_per_control, straight)) return false;
       mj_kinematics(m, d);
       if (frame) frame(world);
       if (progress) {
@@ -409,9 +397,9 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
   };
   auto start_leg = [&](size_t w) {
     if (w == legs_as_held && !(withdraw == open_hand)) {  // backed off: point down from here
-      open_hand.fixed_yaw = world.controller().CurrentAction(d)[3];
-      SetGrasp(world, planner, open_hand);
-      planner.ResetPolicy(world.controller().CurrentAction(d), d->time);
+      open_hand.fixed_yaw_rad = world.controller().CurrentAction(d)[3];
+      driver.SetGrasp(open_hand);
+      driver.ResetPolicy(world.controller().CurrentAction(d), d->time);
     }
   };
   for (size_t w = 0; w + 1 < waypoints.size(); ++w) {
@@ -419,12 +407,10 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
     if (!leg(waypoints[w], s.retract_waypoint_steps, nullptr, w == 0)) return;
   }
   // Down from the clear height, the last leg is a straight line the servo tracks, not a plan:
-  // planned, its palm targets wandered 20-50 cm (back towards a door that had converged at 1.50
-  // of 1.57 rad, whose primary the retract holds) and its budget ran out 9-23 cm from the pose in
-  // 2 of 10 runs opening a cabinet door. Tracked, every leg disturbed the door instead (one run
-  // ended at 1.36 rad). From a hand that could not rise (under a shelf, inside a cabinet) it
-  // stays planned: tracked straight out, the hand dragged the cube it had just placed out of the
-  // cabinet.
+  // planned, its palm targets wander back towards what the held primary term is about, and its
+  // budget can run out short of the pose; tracking every leg instead disturbs what the primary
+  // holds. From a hand that could not rise (under a shelf, inside a container) it stays
+  // planned: tracked straight out, the hand can drag what it just placed out with it.
   start_leg(waypoints.size() - 1);
   const bool rose = waypoints.size() > legs_as_held + 1;
   const Action current = world.controller().CurrentAction(d);
@@ -433,17 +419,16 @@ void MotionController::Retract(World& world, PredictiveSampling& planner, const 
   if (!leg(pose_at, s.retract_steps, rose ? &straight : nullptr, false)) return;
 
   // Last, out of whatever it reached into, the joints go straight to the pose's posture nearest
-  // home: the palm-space legs can end with the arm rolled onto its joint limits (once: a door
-  // pulled open with the wrist's pitch joint at its limit, then base and shoulder at theirs
-  // 30 cm from the pose), a posture from which the next program's palm never reached its cube.
+  // home: the palm-space legs can end with the arm rolled onto its joint limits short of the
+  // pose, a posture from which the next program's palm may not reach its target.
   const std::vector<double> posture =
       world.controller().PostureAt(m, s.retract_position, robot.home_palm_yaw);
   if (posture.empty() || palm[2] < s.retract_position[2] - s.retract_joint_below_m) return;
   HandMode joints = open_hand;
   joints.joint_target = posture;
-  SetGrasp(world, planner, joints);
+  driver.SetGrasp(joints);
   leg(pose_at, s.retract_joint_steps, &straight, false);
-  SetGrasp(world, planner, open_hand);
+  driver.SetGrasp(open_hand);
 }
 
 }  // namespace replan

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "replan/control/cost.h"
+#include "replan/control/plan_driver.h"
 #include "replan/control/predictive_sampling.h"
 #include "replan/control/reward_program.h"
 #include "replan/sim/world.h"
@@ -30,6 +31,11 @@ struct MotionSettings {
   double carry_grip_squeeze_m = 0.015;    // m: a box grasped by its body is gripped to its
                                           // width less this (the fingers' force comes from it)
   double carry_lift_weight = 5;           // an object taken away rises first (Cost's lift term)
+  CarryShapingSettings shaping;           // the carry's shaping terms and the open hand's descent
+                                          // onto a box (Cost::AddCarryShaping, Cost::grasp)
+  // Plan on a thread of its own while the World advances at the wall clock's rate (PlanDriver);
+  // off: lock-step, the same result per seed on any machine (benchmarks).
+  bool realtime = false;
   bool retract = true;                 // retract to a camera-clear pose afterwards
   int retract_steps = 120;             // control steps of the retract motion's last leg
   int retract_waypoint_steps = 50;     // control steps at most for each earlier leg
@@ -81,6 +87,8 @@ struct MotionResult {
   double max_speed_ratio = 0;    // peak |joint speed| / limit over the run
   long rollout_steps = 0;        // physics steps inside the planner
   std::vector<CostSample> cost_curve;  // every attempt's control steps, thinned to a few hundred
+  bool realtime = false;         // run with MotionSettings::realtime
+  RealtimeStats realtime_stats;  // ... and how far its planning lagged (retract included)
 };
 
 // Per-control-step progress: step, primary cost, total cost, sim-time factor (sim s / wall s).
@@ -113,7 +121,7 @@ class MotionController {
  private:
   // `program_hand` is how the program held the hand; the retract keeps that orientation until
   // the hand has backed off.
-  void Retract(World& world, PredictiveSampling& planner, const Cost& program_cost,
+  void Retract(World& world, PlanDriver& driver, const Cost& program_cost,
                const HandMode& program_hand, const ProgressFn& progress, const FrameFn& frame);
 
   MotionSettings settings_;

@@ -19,7 +19,7 @@ nlohmann::json ToJson(const MotionResult& r) {
   nlohmann::json curve = nlohmann::json::array();
   auto round = [](double v) { return std::round(v * 1e4) / 1e4; };
   for (const auto& c : r.cost_curve) curve.push_back({round(c.t), round(c.primary), round(c.total)});
-  return {{"success", r.success},
+  nlohmann::json out = {{"success", r.success},
           {"reason", MotionReasonName(r.reason)},
           {"detail", r.detail},
           {"attempts", r.attempts},
@@ -32,6 +32,16 @@ nlohmann::json ToJson(const MotionResult& r) {
           {"max_speed_ratio", r.max_speed_ratio},
           {"rollout_steps", r.rollout_steps},
           {"cost_curve", curve}};
+  if (r.realtime) {
+    const RealtimeStats& rt = r.realtime_stats;
+    out["realtime"] = {{"plan_iterations", rt.plan_iterations},
+                       {"control_steps", rt.control_steps},
+                       {"mean_plan_age_s", rt.mean_plan_age_s},
+                       {"max_plan_age_s", rt.max_plan_age_s},
+                       {"max_behind_s", rt.max_behind_s},
+                       {"late_steps", rt.late_steps}};
+  }
+  return out;
 }
 
 std::string Summary(const MotionResult& r) {
@@ -47,6 +57,14 @@ std::string Summary(const MotionResult& r) {
   }
   out += fmt::format("  touched: {}\n", r.touched.empty() ? "nothing" : fmt::format("{}", fmt::join(r.touched, ", ")));
   out += fmt::format("  peak joint speed: {:.0f} % of the limit\n", 100 * r.max_speed_ratio);
+  if (r.realtime) {
+    const RealtimeStats& rt = r.realtime_stats;
+    out += fmt::format(
+        "  real time: {} plans for {} control steps; plans were {:.0f} ms old on average, {:.0f} ms "
+        "at most; the World fell {:.0f} ms behind the clock at most ({} late steps)\n",
+        rt.plan_iterations, rt.control_steps, 1e3 * rt.mean_plan_age_s, 1e3 * rt.max_plan_age_s,
+        1e3 * rt.max_behind_s, rt.late_steps);
+  }
   return out;
 }
 

@@ -72,6 +72,61 @@ const std::vector<Field>& Fields() {
             [](MotionSettings& s) -> int& { return s.max_attempts; }),
       Flag("retract", "retract to a camera-clear pose afterwards (0 or 1)",
            [](MotionSettings& s) -> bool& { return s.retract; }),
+      Flag("realtime", "plan on a thread of its own while the World keeps the wall clock's rate "
+           "(0 or 1)", [](MotionSettings& s) -> bool& { return s.realtime; }),
+      Flag("carry_shaping", "stage programs that carry an object: reach, grasp, carry (0 or 1)",
+           [](MotionSettings& s) -> bool& { return s.carry_shaping; }),
+      Real("carry_grasp_distance_m", "m: the gripper closes once the palm is this close to its "
+           "target (0.001-0.05)", 0.001, 0.05,
+           [](MotionSettings& s) -> double& { return s.carry_grasp_distance_m; }),
+      Real("carry_grip_squeeze_m", "m: a box grasped by its body is gripped to its width less "
+           "this (0-0.05)", 0, 0.05,
+           [](MotionSettings& s) -> double& { return s.carry_grip_squeeze_m; }),
+      Real("carry_lift_weight", "weight of the lift term of an object taken away (0-100)", 0, 100,
+           [](MotionSettings& s) -> double& { return s.carry_lift_weight; }),
+      Real("carry_clearance_m", "m: a carried object stays this far above its target until near "
+           "it (0-0.5)", 0, 0.5,
+           [](MotionSettings& s) -> double& { return s.shaping.clearance_m; }),
+      Real("carry_clearance_near_m", "m: ... fully let down this near it horizontally (0-1)", 0, 1,
+           [](MotionSettings& s) -> double& { return s.shaping.clearance_near_m; }),
+      Real("carry_clearance_far_m", "m: ... held up from this far off horizontally (0-1)", 0, 1,
+           [](MotionSettings& s) -> double& { return s.shaping.clearance_far_m; }),
+      Real("carry_lift_m", "m: an object taken away, grasped from above, travels this far above "
+           "its start (0-0.5)", 0, 0.5,
+           [](MotionSettings& s) -> double& { return s.shaping.lift_m; }),
+      Real("carry_entry_through_m", "m: an object this near its target along a declared way in is "
+           "through the opening (0-0.5)", 0, 0.5,
+           [](MotionSettings& s) -> double& { return s.shaping.entry_through_m; }),
+      Real("carry_reach_clearance_m", "m: the open fingertips clear a box reached from above by "
+           "this until over it (0-0.3)", 0, 0.3,
+           [](MotionSettings& s) -> double& { return s.shaping.reach_clearance_m; }),
+      Real("carry_reach_near_m", "m: ... fully let down this near it horizontally (0-0.5)", 0, 0.5,
+           [](MotionSettings& s) -> double& { return s.shaping.reach_near_m; }),
+      Real("carry_reach_far_m", "m: ... held up from this far off horizontally (0-0.5)", 0, 0.5,
+           [](MotionSettings& s) -> double& { return s.shaping.reach_far_m; }),
+      Real("carry_walled_room_m", "m: a box with less room than this beside both pairs of its "
+           "faces stands between walls (0-0.5)", 0, 0.5,
+           [](MotionSettings& s) -> double& { return s.shaping.walled_room_m; }),
+      Real("carry_reach_along_near_m", "m: between walls, along the fingers' width, fully let "
+           "down this near a box (0-0.5)", 0, 0.5,
+           [](MotionSettings& s) -> double& { return s.shaping.reach_along_near_m; }),
+      Real("carry_reach_along_far_m", "m: ... held up from this far off (0-0.5)", 0, 0.5,
+           [](MotionSettings& s) -> double& { return s.shaping.reach_along_far_m; }),
+      Real("carry_grip_depth_m", "m: between walls the fingers close once the pads reach this far "
+           "down a box's faces (0-0.1)", 0, 0.1,
+           [](MotionSettings& s) -> double& { return s.shaping.grip_depth_m; }),
+      Real("carry_descend_within_fraction", "the open hand comes down on a box within this "
+           "fraction of the fingers' clearance of its faces (0-1)", 0, 1,
+           [](MotionSettings& s) -> double& { return s.shaping.descend_within_fraction; }),
+      Real("carry_descend_slope", "m/m: on open ground the open hand's floor rises this much per "
+           "metre off a box's middle (0: a step; 0-100)", 0, 100,
+           [](MotionSettings& s) -> double& { return s.shaping.descend_slope; }),
+      Real("carry_frame_standoff_m", "m: the open palm waits this far behind a side grasp frame "
+           "while it turns to it (0-0.3)", 0, 0.3,
+           [](MotionSettings& s) -> double& { return s.shaping.frame_standoff_m; }),
+      Real("carry_room_difference_m", "m: the fingers close on the roomier pair of a box's faces "
+           "when the room differs by more than this (0-0.1)", 0, 0.1,
+           [](MotionSettings& s) -> double& { return s.shaping.room_difference_m; }),
   };
   return fields;
 }

@@ -91,9 +91,8 @@ void PredictiveSampling::Perturb(int index, SplinePolicy& policy) const {
 
 // Sum over knots of the squared change from the previous knot, in units of each dimension's
 // range: keeps knots that the horizon barely sees from drifting. The first knot is free: measured
-// from the current action too, it freed plans stuck far from a pinned palm but held back the
-// lead a fast carry needs (carrying a kettle away by its handle, the carry reversed and timed out
-// in 2 of 9 runs).
+// from the current action too, it frees plans stuck far from a pinned palm but holds back the
+// lead a fast carry needs, and carries reverse.
 double PredictiveSampling::Roughness(const SplinePolicy& policy) const {
   double sum = 0;
   const Action& lo = servo_->lower();

@@ -60,6 +60,8 @@ class PredictiveSampling {
   double Optimize(const mjData* state);
   // The nominal policy's action at `time`.
   Action ActionAt(double time) const { return nominal_.Evaluate(time); }
+  // The nominal policy.
+  const SplinePolicy& policy() const { return nominal_; }
 
   const SamplingSettings& settings() const { return settings_; }
   const SamplingStats& stats() const { return stats_; }

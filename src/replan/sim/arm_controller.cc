@@ -25,11 +25,11 @@ void ClipNorm(mjtNum* v, int n, mjtNum max_norm) {
   if (norm > max_norm) mju_scl(v, v, max_norm / norm, n);
 }
 
-// Rotates v about the unit axis a by angle (right hand).
-void RotateAbout(mjtNum v[3], const mjtNum a[3], double angle) {
+// Rotates v about the unit axis a by angle_rad (right hand).
+void RotateAbout(mjtNum v[3], const mjtNum a[3], double angle_rad) {
   mjtNum axv[3], out[3];
   mju_cross(axv, a, v);
-  const double c = std::cos(angle), sn = std::sin(angle), along = mju_dot3(a, v) * (1 - c);
+  const double c = std::cos(angle_rad), sn = std::sin(angle_rad), along = mju_dot3(a, v) * (1 - c);
   for (int i = 0; i < 3; ++i) out[i] = v[i] * c + axv[i] * sn + a[i] * along;
   mju_copy3(v, out);
 }
@@ -62,8 +62,8 @@ double TurnedExcess(const mjtNum* palm, const mjtNum* body, const std::array<dou
 // wrist (the last joint, whose axis is the approach axis) to it would take the wrist past its
 // range and the other one is in range: then the other one, approached at most a quarter turn at
 // a time (the cross-product error fades towards a half turn). Always turned to the nearer frame, a
-// hand came down on a cube 30 degrees off square with the wrist at 99 % of its range, landed on an
-// edge and tipped it over, while the other frame was 150 degrees away the other way.
+// wrist near the end of its range cannot finish the turn, and the hand comes down on a box off
+// square, lands on an edge and tips it.
 void ArmController::ChooseHalfTurn(const mjData* d, const mjtNum x[3], mjtNum xd[3],
                                    mjtNum yd[3]) const {
   const int wrist = kArmDof - 1;
@@ -81,8 +81,8 @@ void ArmController::ChooseHalfTurn(const mjData* d, const mjtNum x[3], mjtNum xd
   const double other = turn - std::copysign(M_PI, turn);
   // The other frame must clear the limit by more: the wrist angle a frame needs drifts as the
   // arm moves.
-  if (in_range(turn, settings_.joint_limit_margin) ||
-      !in_range(other, settings_.wrist_turn_margin)) {
+  if (in_range(turn, settings_.joint_limit_margin_rad) ||
+      !in_range(other, settings_.wrist_turn_margin_rad)) {
     return;
   }
   mju_scl3(xd, xd, -1);
@@ -135,14 +135,14 @@ Action ArmController::CurrentAction(const mjData* d) const {
   return {p[0], p[1], p[2], yaw, opening};
 }
 
-double ArmController::TopDownYaw(const mjData* d, double action_yaw) const {
-  if (grasp_.has_fixed_yaw) return grasp_.fixed_yaw;
-  if (grasp_.align_body < 0) return action_yaw;
+double ArmController::TopDownYaw(const mjData* d, double action_yaw_rad) const {
+  if (grasp_.has_fixed_yaw) return grasp_.fixed_yaw_rad;
+  if (grasp_.align_body < 0) return action_yaw_rad;
   // The body's face direction nearest to the preferred yaw, or to the palm's current one.
-  const double face = FloorYaw(d->xmat + 9 * grasp_.align_body) + grasp_.yaw_offset;
-  const double ref = grasp_.has_preferred_yaw ? grasp_.preferred_yaw
+  const double face = FloorYaw(d->xmat + 9 * grasp_.align_body) + grasp_.yaw_offset_rad;
+  const double ref = grasp_.has_preferred_yaw ? grasp_.preferred_yaw_rad
                                               : FloorYaw(d->site_xmat + 9 * robot_.palm_site);
-  return face + grasp_.yaw_period * std::round((ref - face) / grasp_.yaw_period);
+  return face + grasp_.yaw_period_rad * std::round((ref - face) / grasp_.yaw_period_rad);
 }
 
 void ArmController::SetGrasp(const HandMode& grasp) {
@@ -155,13 +155,13 @@ void ArmController::SetGrasp(const HandMode& grasp) {
 
 std::vector<double> ArmController::PostureAt(const mjModel* m,
                                              const std::array<double, 3>& position,
-                                             double yaw) const {
+                                             double yaw_rad) const {
   ArmController solver(m, robot_, settings_);
   HandMode top_down;
   top_down.has_fixed_yaw = true;
-  top_down.fixed_yaw = yaw;
+  top_down.fixed_yaw_rad = yaw_rad;
   solver.grasp_ = top_down;
-  const Action target = {position[0], position[1], position[2], yaw, 1};
+  const Action target = {position[0], position[1], position[2], yaw_rad, 1};
   ArmControllerWorkspace ws(m);
   mjData* d = mj_makeData(m);
   for (int j = 0; j < kArmDof; ++j) d->qpos[robot_.qpos_adr[j]] = robot_.home[j];
@@ -175,15 +175,15 @@ std::vector<double> ArmController::PostureAt(const mjModel* m,
     solver.PalmVelocity(m, d, target, ws, qd);
     for (int j = 0; j < kArmDof; ++j) {
       mjtNum& q = d->qpos[robot_.qpos_adr[j]];
-      q = std::clamp(q + kDt * qd[j], robot_.q_min[j] + settings_.joint_limit_margin,
-                     robot_.q_max[j] - settings_.joint_limit_margin);
+      q = std::clamp(q + kDt * qd[j], robot_.q_min[j] + settings_.joint_limit_margin_rad,
+                     robot_.q_max[j] - settings_.joint_limit_margin_rad);
     }
   }
   mj_kinematics(m, d);
   const mjtNum* p = d->site_xpos + 3 * robot_.palm_site;
   const mjtNum* mat = d->site_xmat + 9 * robot_.palm_site;
   const double down = -mat[8];  // the palm's z axis (third column) against world -z
-  const double turn = std::remainder(FloorYaw(mat) - yaw, M_PI);
+  const double turn = std::remainder(FloorYaw(mat) - yaw_rad, M_PI);
   std::vector<double> q;
   if (mju_dist3(p, position.data()) < 0.005 && std::acos(std::min(1.0, down)) < 0.05 &&
       std::abs(turn) < 0.05) {
@@ -311,8 +311,8 @@ void ArmController::Compute(const mjModel* m, mjData* d, const Action& action,
   double scale = 1.0;
   for (int j = 0; j < kArmDof; ++j) {
     const double q = d->qpos[robot_.qpos_adr[j]];
-    if ((q < robot_.q_min[j] + s.joint_limit_margin && qd[j] < 0) ||
-        (q > robot_.q_max[j] - s.joint_limit_margin && qd[j] > 0)) {
+    if ((q < robot_.q_min[j] + s.joint_limit_margin_rad && qd[j] < 0) ||
+        (q > robot_.q_max[j] - s.joint_limit_margin_rad && qd[j] > 0)) {
       qd[j] = 0;
     }
     scale = std::max(scale, std::abs(qd[j]) / (s.speed_fraction * robot_.speed_max[j]));

@@ -27,10 +27,10 @@ struct ArmControllerSettings {
   double damping = 0.05;                // damped-least-squares lambda
   double posture_gain = 1.5;            // 1/s: null-space pull towards the home posture
   double joint_target_gain = 6.0;       // 1/s: joint speed per radian short of a joint target
-  double joint_limit_margin = 0.05;     // rad: commanded motion into a limit stops this close to it
-  double wrist_turn_margin = 0.15;      // rad: when the wrist cannot turn to the nearer of two
-                                        // half-turn-equivalent frames, it turns to the other one
-                                        // if that ends at least this far inside the wrist's range
+  double joint_limit_margin_rad = 0.05;  // commanded motion into a limit stops this close to it
+  double wrist_turn_margin_rad = 0.15;   // when the wrist cannot turn to the nearer of two
+                                         // half-turn-equivalent frames, it turns to the other one
+                                         // if that ends at least this far inside the wrist's range
   double speed_fraction = 0.8;          // joint speed commands stay under this share of the limit
                                         // (contacts can push a joint past its command)
   std::array<double, kArmDof> velocity_gain = {60, 60, 60, 60, 12, 12, 5};  // N m s/rad
@@ -64,14 +64,14 @@ class ArmController : public Servo {
   HandMode grasp() const override { return grasp_; }
 
   // The yaw a top-down hand turns to under the current grasp at the state `d`: the fixed yaw,
-  // the aligned body's face nearest to the preferred or the palm's yaw, or else `action_yaw`.
-  double TopDownYaw(const mjData* d, double action_yaw) const;
+  // the aligned body's face nearest to the preferred or the palm's yaw, or else `action_yaw_rad`.
+  double TopDownYaw(const mjData* d, double action_yaw_rad) const;
 
-  // The arm's joint positions with the palm at `position` pointing down at `yaw`, nearest the
-  // home posture: damped least squares from home on the kinematics alone (no contacts). Empty
-  // when the pose is out of reach (the residual stays above 5 mm or 0.05 rad).
+  // The arm's joint positions with the palm at `position` pointing down at `yaw_rad`, nearest
+  // the home posture: damped least squares from home on the kinematics alone (no contacts).
+  // Empty when the pose is out of reach (the residual stays above 5 mm or 0.05 rad).
   std::vector<double> PostureAt(const mjModel* m, const std::array<double, 3>& position,
-                                double yaw) const;
+                                double yaw_rad) const;
 
   // Writes arm torques and the gripper command into d->ctrl. Needs mj_step1-level data.
   void Compute(const mjModel* m, mjData* d, const Action& action, ArmControllerWorkspace& ws) const;

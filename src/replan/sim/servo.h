@@ -20,20 +20,20 @@ using Action = std::array<double, kActionDim>;
 struct HandMode {
   // Orient like this site's frame (its z = approach axis) instead of top-down; -1: top-down.
   int frame_site = -1;
-  // Top-down with the yaw taken from this body's horizontal x axis plus yaw_offset, to the
-  // nearest multiple of yaw_period (the fingers close across a box's faces); -1: the action's
+  // Top-down with the yaw taken from this body's horizontal x axis plus yaw_offset_rad, to the
+  // nearest multiple of yaw_period_rad (the fingers close across a box's faces); -1: the action's
   // yaw.
   int align_body = -1;
-  double yaw_offset = 0;
-  double yaw_period = 3.141592653589793;
-  // Of the body's face yaws, the one nearest to preferred_yaw (rad) when has_preferred_yaw,
-  // else the one nearest to the palm's current yaw.
+  double yaw_offset_rad = 0;
+  double yaw_period_rad = 3.141592653589793;
+  // Of the body's face yaws, the one nearest to preferred_yaw_rad when has_preferred_yaw, else
+  // the one nearest to the palm's current yaw.
   bool has_preferred_yaw = false;
-  double preferred_yaw = 0;
-  // Top-down at this yaw (rad) instead of the action's or align_body's: a hand holding the body
-  // it aligns to keeps a fixed yaw (see MotionController).
+  double preferred_yaw_rad = 0;
+  // Top-down at fixed_yaw_rad instead of the action's or align_body's yaw: a hand holding the
+  // body it aligns to keeps a fixed yaw (see MotionController).
   bool has_fixed_yaw = false;
-  double fixed_yaw = 0;
+  double fixed_yaw_rad = 0;
   // While the palm is off this body's origin by more than descend_within_y_m along its y axis
   // (the fingers' closing axis) or descend_within_x_m along its x axis (the fingers' width), its
   // target stays at least descend_height_m above that origin: open fingers come down on a box
@@ -54,8 +54,9 @@ struct HandMode {
   double descend_slope = 0;
   // With frame_site: while the hand is turned from the site's frame by more than
   // frame_standoff_turn_rad[0], the palm's target stays behind the site along its approach axis
-  // (its z), by all of frame_standoff_m from frame_standoff_turn_rad[1] on: an open hand still
-  // turning towards a block's end from the side came at it askew and rammed it. 0: no stand-off.
+  // (its z), by all of frame_standoff_m from frame_standoff_turn_rad[1] on, so an open hand
+  // squares itself to a side grasp before it reaches the part instead of arriving askew and
+  // pushing it. 0: no stand-off.
   double frame_standoff_m = 0;
   std::array<double, 2> frame_standoff_turn_rad = {0.15, 0.35};
   // A fixed gripper opening, 0 (closed) .. 1 (open), instead of the action's; -1: the action's.

@@ -1,0 +1,87 @@
+// The motion controller's real-time mode: the planner on its own thread, the World at the wall
+// clock's rate, and the lag reported.
+#include "replan/control/plan_driver.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "replan/control/motion_controller.h"
+#include "replan/control/motion_json.h"
+#include "replan/sim/world.h"
+
+namespace replan {
+namespace {
+
+// The open hand to the cube on the counter, without carrying it.
+constexpr char kReachCube[] = R"(reset_reward()
+minimize_l2_distance_reward("palm", "yellow_cube", primary_reward=True)
+execute_plan())";
+
+class RealtimeMotion : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { scene_ = Scene::Load("cabinet").release(); }
+  static void TearDownTestSuite() { delete scene_; }
+  static Scene* scene_;
+};
+Scene* RealtimeMotion::scene_ = nullptr;
+
+MotionSettings RealtimeSettings(bool retract) {
+  MotionSettings s;
+  s.realtime = true;
+  s.retract = retract;
+  s.success_cost = 0.05;  // the palm within about 5 cm of the cube's centre
+  s.sampling.num_threads = 1;
+  return s;
+}
+
+TEST_F(RealtimeMotion, KeepsTheWorldAtTheWallClocksRateAndReportsHowOldThePlansWere) {
+  World world(*scene_);
+  MotionController controller(RealtimeSettings(false));
+  const MotionResult r = controller.Run(world, kReachCube);
+  EXPECT_TRUE(r.success) << MotionReasonName(r.reason) << " after " << r.control_steps << " steps";
+  ASSERT_TRUE(r.realtime);
+  const RealtimeStats& rt = r.realtime_stats;
+  // Never ahead of the clock: the simulated time took at least as long in wall time.
+  EXPECT_GE(r.wall_time_s, r.total_sim_time_s - 0.02);
+  EXPECT_EQ(rt.control_steps, r.control_steps);
+  EXPECT_GT(rt.plan_iterations, 0);
+  EXPECT_GE(rt.mean_plan_age_s, 0);
+  EXPECT_GE(rt.max_plan_age_s, rt.mean_plan_age_s);
+  EXPECT_TRUE(std::isfinite(rt.max_plan_age_s));
+  EXPECT_GE(rt.max_behind_s, 0);
+  EXPECT_LE(rt.late_steps, rt.control_steps);
+  EXPECT_LE(r.max_speed_ratio, 1.0);
+}
+
+TEST_F(RealtimeMotion, TheRetractChangesWhatThePlannerWorksOnWhileItRuns) {
+  World world(*scene_);
+  MotionController controller(RealtimeSettings(true));
+  const MotionResult r = controller.Run(world, kReachCube);
+  std::printf("%s", Summary(r).c_str());
+  EXPECT_TRUE(r.success) << MotionReasonName(r.reason);
+  // The retract's steps ran through the same planner thread after the program's.
+  EXPECT_GT(r.realtime_stats.control_steps, r.control_steps);
+  EXPECT_GT(r.total_sim_time_s, r.sim_time_s);
+  EXPECT_GE(r.wall_time_s, r.total_sim_time_s - 0.02);
+  // The hand left the cube for the retract pose.
+  const mjtNum* palm = world.data()->site_xpos + 3 * scene_->robot().palm_site;
+  EXPECT_LT(mju_dist3(palm, MotionSettings{}.retract_position.data()), 0.1);
+}
+
+TEST_F(RealtimeMotion, LockStepIsTheDefaultAndReportsNoRealtimeStatistics) {
+  World world(*scene_);
+  MotionSettings s;
+  s.retract = false;
+  s.success_cost = 0.05;
+  s.sampling.num_threads = 1;
+  MotionController controller(s);
+  const MotionResult r = controller.Run(world, kReachCube);
+  EXPECT_TRUE(r.success);
+  EXPECT_FALSE(r.realtime);
+  EXPECT_EQ(r.realtime_stats.control_steps, 0);
+}
+
+}  // namespace
+}  // namespace replan
