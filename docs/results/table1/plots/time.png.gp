@@ -1,5 +1,5 @@
 set terminal pngcairo size 960,420 font 'sans,10' background '#ffffff'
-set output '/work/main/docs/results/table1/plots/time.png'
+set output 'docs/results/table1/plots/time.png'
 set datafile separator '\t'
 set key outside right top noenhanced
 set grid ytics
@@ -9,4 +9,4 @@ set style data histogram
 set style histogram rowstacked
 set yrange [0:*]
 set ylabel 'wall time per run (s)'
-plot '/work/main/docs/results/table1/plots/time.tsv' using 2:xtic(1) title 'motion', '' using 3 title 'observing', '' using 4 title 'role calls', '' using 5 title 'other'
+plot 'docs/results/table1/plots/time.tsv' using 2:xtic(1) title 'motion', '' using 3 title 'observing', '' using 4 title 'role calls', '' using 5 title 'other'
