@@ -83,5 +83,35 @@ TEST_F(RealtimeMotion, LockStepIsTheDefaultAndReportsNoRealtimeStatistics) {
   EXPECT_EQ(r.realtime_stats.control_steps, 0);
 }
 
+TEST_F(RealtimeMotion, AbandoningDearRolloutsLeavesTheLockStepMotionUnchanged) {
+  // The planner cuts a rollout short once it costs more than a finished one; in lock-step the
+  // World then goes through exactly the same states, for fewer planning physics steps.
+  auto run = [](bool prune, World& world) {
+    MotionSettings s;
+    s.retract = true;
+    s.success_cost = 0.05;
+    s.sampling.num_threads = 2;
+    s.sampling.prune_rollouts = prune;
+    return MotionController(s).Run(world, kReachCube);
+  };
+  World pruned_world(*scene_), full_world(*scene_);
+  const MotionResult pruned = run(true, pruned_world);
+  const MotionResult full = run(false, full_world);
+  EXPECT_TRUE(full.success);
+  EXPECT_EQ(pruned.control_steps, full.control_steps);
+  EXPECT_EQ(pruned.total_sim_time_s, full.total_sim_time_s);
+  ASSERT_EQ(pruned.cost_curve.size(), full.cost_curve.size());
+  for (size_t i = 0; i < full.cost_curve.size(); ++i) {
+    EXPECT_EQ(pruned.cost_curve[i].total, full.cost_curve[i].total) << "sample " << i;
+  }
+  const mjData* a = pruned_world.data();
+  const mjData* b = full_world.data();
+  for (int i = 0; i < scene_->model()->nq; ++i) EXPECT_EQ(a->qpos[i], b->qpos[i]) << "qpos " << i;
+  EXPECT_EQ(full.pruned_rollouts, 0);
+  EXPECT_GT(pruned.pruned_rollouts, 0);
+  EXPECT_LT(pruned.rollout_steps, full.rollout_steps);
+  EXPECT_EQ(pruned.rollouts, full.rollouts);
+}
+
 }  // namespace
 }  // namespace replan

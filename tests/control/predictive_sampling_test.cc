@@ -75,7 +75,8 @@ class PointMassTest : public ::testing::Test {
   }
 
   // Runs `iterations` control steps of 5 physics steps; returns the final distance to target.
-  double Drive(SamplingSettings settings, int iterations, std::vector<double>* trace = nullptr) {
+  double Drive(SamplingSettings settings, int iterations, std::vector<double>* trace = nullptr,
+               SamplingStats* stats = nullptr) {
     mj_resetData(model_, data_);
     mj_forward(model_, data_);
     PredictiveSampling planner(model_, servo_, settings);
@@ -90,6 +91,7 @@ class PointMassTest : public ::testing::Test {
         mj_step2(model_, data_);
       }
     }
+    if (stats) *stats = planner.stats();
     return std::hypot(data_->qpos[0] - 0.6, data_->qpos[1] + 0.4);
   }
 
@@ -164,6 +166,43 @@ TEST_F(PointMassTest, KeepsTheNominalWhenNoRolloutIsBetter) {
   Action a = planner.ActionAt(data_->time);
   EXPECT_NEAR(a[0], 0.6, 0.05);
   EXPECT_NEAR(a[1], -0.4, 0.05);
+}
+
+TEST_F(PointMassTest, AbandoningDearRolloutsChoosesTheSamePolicies) {
+  SamplingSettings settings;
+  settings.num_rollouts = 24;
+  settings.rollout_timestep_s = 0.01;
+  settings.seed = 7;
+  settings.prune_rollouts = false;
+  std::vector<double> full, pruned, pruned_single;
+  SamplingStats full_stats, pruned_stats;
+  const double d_full = Drive(settings, 40, &full, &full_stats);
+  settings.prune_rollouts = true;
+  EXPECT_EQ(Drive(settings, 40, &pruned, &pruned_stats), d_full);
+  EXPECT_EQ(pruned, full);  // every iteration's best cost, bit for bit
+  settings.num_threads = 1;
+  EXPECT_EQ(Drive(settings, 40, &pruned_single), d_full);
+  EXPECT_EQ(pruned_single, full);
+  // ... for fewer physics steps.
+  EXPECT_EQ(full_stats.pruned_rollouts, 0);
+  EXPECT_GT(pruned_stats.pruned_rollouts, 0);
+  EXPECT_LT(pruned_stats.rollout_steps, full_stats.rollout_steps);
+}
+
+TEST_F(PointMassTest, ACostThatCanBeNegativeIsNeverPruned) {
+  // A negative weight makes a rollout's running cost able to fall: abandoning one early could
+  // then drop the cheapest, so the planner rolls every one out.
+  CostTerm away = cost_.terms()[0];
+  away.primary = false;
+  away.weight = -0.1;
+  cost_.AddTerm(away);
+  ASSERT_FALSE(cost_.NonNegative());
+  SamplingSettings settings;
+  settings.num_rollouts = 12;
+  settings.rollout_timestep_s = 0.01;
+  SamplingStats stats;
+  Drive(settings, 10, nullptr, &stats);
+  EXPECT_EQ(stats.pruned_rollouts, 0);
 }
 
 }  // namespace

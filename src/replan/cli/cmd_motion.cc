@@ -15,6 +15,7 @@
 #include "replan/common/error.h"
 #include "replan/common/jsonl.h"
 #include "replan/control/motion_controller.h"
+#include "replan/control/motion_settings_text.h"
 #include "replan/control/motion_json.h"
 #include "replan/sim/renderer.h"
 #include "replan/sim/scene.h"
@@ -40,6 +41,7 @@ struct MotionOptions {
   int rollouts = 60;
   std::string spline = "linear";
   double rollout_timestep_s = 0;
+  std::vector<std::string> assignments;
 };
 
 std::string ReadFile(const std::string& path) {
@@ -77,6 +79,9 @@ REPLAN_COMMAND(Motion) {
   sub->add_flag("--realtime", opts->realtime,
                 "plan on threads of its own while the World advances at wall-clock rate, and report "
                 "how far planning lagged (default: lock-step, the same result per seed)");
+  sub->add_option("--set", opts->assignments,
+                  "KEY=VALUE: any motion setting (`motion_settings --keys` lists them); repeatable, "
+                  "applied after the options above");
   sub->add_flag("--json", opts->json, "print the result as JSON");
   sub->add_flag("--quiet", opts->quiet, "no progress line");
   sub->add_flag("--keep-going", opts->keep_going,
@@ -106,6 +111,7 @@ REPLAN_COMMAND(Motion) {
     settings.sampling.spline = replan::ParseSplineKind(opts->spline);
     settings.realtime = opts->realtime;
     if (opts->rollout_timestep_s > 0) settings.sampling.rollout_timestep_s = opts->rollout_timestep_s;
+    for (const auto& assignment : opts->assignments) replan::ApplyMotionSetting(settings, assignment);
     replan::MotionController controller(settings);
     replan::ProgressFn progress;
     if (!opts->quiet) {

@@ -549,6 +549,15 @@ double Cost::PrimaryCost(const mjData* d) const {
   return primary_index_ >= 0 ? TermCost(d, primary_index_) : Evaluate(d);
 }
 
+bool Cost::NonNegative() const {
+  for (const auto& t : terms_) {
+    if (!(t.weight >= 0) || !(t.smoothing >= 0) || std::sqrt(t.smoothing * t.smoothing) < t.smoothing) {
+      return false;
+    }
+  }
+  return true;
+}
+
 double Cost::total_weight() const {
   double w = 0;
   for (const auto& t : terms_) w += t.weight;

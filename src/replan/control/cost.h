@@ -153,6 +153,10 @@ class Cost {
   std::vector<CostTerm>& mutable_terms() { return terms_; }
   int primary_index() const { return primary_index_; }
   double total_weight() const;
+  // True when no state can make the cost negative: every weight is >= 0 and every term's
+  // smooth norm is >= 0 even at a zero residual (sqrt(q^2) - q, as rounded). The planner relies
+  // on it to abandon rollouts early.
+  bool NonNegative() const;
   // Finds the first program term that brings a movable object to a point, or away from one,
   // while the palm is sent to that object or a part of it; for one brought to a point, adds a
   // clearance term: the object stays `settings.clearance_m` above the target until within

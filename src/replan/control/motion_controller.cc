@@ -287,6 +287,8 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
     result.realtime_stats = driver.stats();
   }
   result.rollout_steps = planner.stats().rollout_steps;
+  result.rollouts = planner.stats().iterations * planner.settings().num_rollouts;
+  result.pruned_rollouts = planner.stats().pruned_rollouts;
   result.max_speed_ratio = std::max(result.max_speed_ratio, world.max_speed_ratio());
   result.total_sim_time_s = d->time - sim_start;
   result.wall_time_s = Seconds(wall_start);

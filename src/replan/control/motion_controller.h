@@ -86,6 +86,8 @@ struct MotionResult {
   std::vector<std::string> touched;  // catalogue objects the robot touched
   double max_speed_ratio = 0;    // peak |joint speed| / limit over the run
   long rollout_steps = 0;        // physics steps inside the planner
+  long rollouts = 0;             // rollouts the planner started ...
+  long pruned_rollouts = 0;      // ... and abandoned as dearer than a finished one
   std::vector<CostSample> cost_curve;  // every attempt's control steps, thinned to a few hundred
   bool realtime = false;         // run with MotionSettings::realtime
   RealtimeStats realtime_stats;  // ... and how far its planning lagged (retract included)

@@ -31,6 +31,8 @@ nlohmann::json ToJson(const MotionResult& r) {
           {"touched", r.touched},
           {"max_speed_ratio", r.max_speed_ratio},
           {"rollout_steps", r.rollout_steps},
+          {"rollouts", r.rollouts},
+          {"pruned_rollouts", r.pruned_rollouts},
           {"cost_curve", curve}};
   if (r.realtime) {
     const RealtimeStats& rt = r.realtime_stats;

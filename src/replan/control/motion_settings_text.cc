@@ -52,6 +52,8 @@ const std::vector<Field>& Fields() {
             0, 1000, [](MotionSettings& s) -> int& { return s.sampling.rollout_solver_iterations; }),
       Real("solver_tolerance", "constraint-solver tolerance inside rollouts (0: the scene's; 0-1)", 0, 1,
            [](MotionSettings& s) -> double& { return s.sampling.rollout_solver_tolerance; }),
+      Flag("prune_rollouts", "abandon a rollout once it costs more than a finished one; the same "
+           "policy is chosen (0 or 1)", [](MotionSettings& s) -> bool& { return s.sampling.prune_rollouts; }),
       Whole("threads", "rollout threads, the caller included (1-64)", 1, 64,
             [](MotionSettings& s) -> int& { return s.sampling.num_threads; }),
       Whole("physics_steps_per_control", "World physics steps per control step (1-100)", 1, 100,

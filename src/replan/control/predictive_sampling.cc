@@ -39,6 +39,12 @@ bool RolloutDiverged(const mjModel* m, const mjData* d) {
 
 }  // namespace
 
+// Rollout 0 is the nominal policy; the others cycle through 1, 1/3 and 1/10 of the noise.
+double PredictiveSampling::NoiseLevel(int index) {
+  static constexpr double kNoiseLevels[3] = {1.0, 1.0 / 3.0, 0.1};
+  return index == 0 ? 0 : kNoiseLevels[(index - 1) % 3];
+}
+
 PredictiveSampling::PredictiveSampling(const mjModel* model, const Servo& servo,
                                        SamplingSettings settings)
     : settings_(settings), model_(mj_copyModel(nullptr, model)), servo_(servo.Clone()) {
@@ -62,6 +68,11 @@ PredictiveSampling::PredictiveSampling(const mjModel* model, const Servo& servo,
   const Action& hi = servo_->upper();
   for (int i = 0; i < kActionDim; ++i) noise_std_[i] = settings_.noise_scale * (hi[i] - lo[i]);
   pool_ = std::make_unique<ThreadPool>(settings_.num_threads);
+  // Rollouts start in order of their noise, least first: those near the nominal policy tend to
+  // be the cheapest, and once one of them has finished it bounds the rest (see Optimize).
+  for (int i = 0; i < settings_.num_rollouts; ++i) order_.push_back(i);
+  std::stable_sort(order_.begin(), order_.end(),
+                   [](int a, int b) { return NoiseLevel(a) < NoiseLevel(b); });
 }
 
 PredictiveSampling::~PredictiveSampling() {
@@ -78,8 +89,7 @@ void PredictiveSampling::Perturb(int index, SplinePolicy& policy) const {
   rng.Next();
   const Action& lo = servo_->lower();
   const Action& hi = servo_->upper();
-  static constexpr double kNoiseLevels[3] = {1.0, 1.0 / 3.0, 0.1};
-  const double level = kNoiseLevels[(index - 1) % 3];
+  const double level = NoiseLevel(index);
   for (int k = 0; k < policy.num_knots(); ++k) {
     double* knot = policy.knot(k);
     for (int i = 0; i < kActionDim; ++i) {
@@ -107,23 +117,31 @@ double PredictiveSampling::Roughness(const SplinePolicy& policy) const {
   return sum;
 }
 
-double PredictiveSampling::Rollout(int index, int worker, const mjData* state) {
+double PredictiveSampling::Rollout(int index, int worker, const mjData* state, long* steps) {
   mjData* d = worker_data_[worker];
   CopyDynamicState(model_, state, d);
   for (auto& w : d->warning) w.number = 0;
   const SplinePolicy& policy = candidates_[index];
   const double dt = model_->opt.timestep;
+  const double roughness = settings_.smoothness_weight * Roughness(policy);
   double total = 0;
   for (int s = 0; s < steps_per_rollout_; ++s) {
     mj_step1(model_, d);
     total += cost_->Evaluate(d) * dt;
+    ++*steps;
+    // Every step's cost is >= 0, so the finished total can only be larger: once it is over the
+    // cheapest finished rollout's, this one cannot be chosen (see Optimize).
+    if (prune_ && total + roughness > best_finished_.load(std::memory_order_relaxed)) {
+      return kPruned;
+    }
     servo_->Apply(model_, d, policy.Evaluate(d->time), worker);
     mj_step2(model_, d);
     if (RolloutDiverged(model_, d)) return std::numeric_limits<double>::infinity();
   }
   mj_step1(model_, d);  // terminal state's kinematics
+  ++*steps;
   total += cost_->Evaluate(d) * dt;
-  total += settings_.smoothness_weight * Roughness(policy);
+  total += roughness;
   return std::isfinite(total) ? total : std::numeric_limits<double>::infinity();
 }
 
@@ -135,14 +153,32 @@ double PredictiveSampling::Optimize(const mjData* state) {
     candidates_[i].CopyKnotsFrom(nominal_);
     if (i > 0) Perturb(i, candidates_[i]);
   }
+  // A rollout is abandoned as soon as its running cost exceeds the cheapest finished one's: the
+  // costs are sums of non-negative terms, so it could only end dearer, and the choice (the
+  // cheapest, the lowest index among equals) is the same as with every rollout finished. Only
+  // which rollouts are cut short depends on the threads' timing, never the chosen policy.
+  prune_ = settings_.prune_rollouts && cost_->NonNegative();
+  best_finished_.store(std::numeric_limits<double>::infinity(), std::memory_order_relaxed);
+  std::vector<long> steps(pool_->num_threads(), 0);
   auto start = std::chrono::steady_clock::now();
-  pool_->ParallelFor(settings_.num_rollouts,
-                     [&](int i, int worker) { costs_[i] = Rollout(i, worker, state); });
+  pool_->ParallelFor(settings_.num_rollouts, [&](int job, int worker) {
+    const int i = order_[job];
+    costs_[i] = Rollout(i, worker, state, &steps[worker]);
+    if (!prune_ || !std::isfinite(costs_[i])) return;
+    double seen = best_finished_.load(std::memory_order_relaxed);
+    while (costs_[i] < seen &&
+           !best_finished_.compare_exchange_weak(seen, costs_[i], std::memory_order_relaxed)) {
+    }
+  });
   stats_.rollout_seconds +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  stats_.rollout_steps += static_cast<long>(settings_.num_rollouts) * (steps_per_rollout_ + 1);
+  for (long n : steps) stats_.rollout_steps += n;
   int best = 0;
   for (int i = 0; i < settings_.num_rollouts; ++i) {
+    if (costs_[i] == kPruned) {
+      ++stats_.pruned_rollouts;
+      continue;
+    }
     if (!std::isfinite(costs_[i])) ++stats_.diverged_rollouts;
     if (costs_[i] < costs_[best]) best = i;
   }

@@ -5,7 +5,9 @@
 
 #include <mujoco/mujoco.h>
 
+#include <atomic>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -34,6 +36,8 @@ struct SamplingSettings {
                                         // scene's own setting)
   int num_threads = 2;                // rollout threads, including the caller
   uint64_t seed = 0;                  // noise seed; same seed + thread count -> same result
+  bool prune_rollouts = true;         // abandon a rollout once its running cost exceeds the
+                                      // cheapest finished one's (the same policy is chosen)
 };
 
 struct SamplingStats {
@@ -41,6 +45,7 @@ struct SamplingStats {
   long rollout_steps = 0;    // physics steps taken inside rollouts
   double rollout_seconds = 0;  // wall time spent in rollouts
   int diverged_rollouts = 0;
+  long pruned_rollouts = 0;  // rollouts abandoned as dearer than a finished one
 };
 
 class PredictiveSampling {
@@ -68,7 +73,10 @@ class PredictiveSampling {
   const mjModel* model() const { return model_; }
 
  private:
-  double Rollout(int index, int worker, const mjData* state);
+  // The rollout's cost, or kPruned when it was abandoned; counts its physics steps in `steps`.
+  double Rollout(int index, int worker, const mjData* state, long* steps);
+  static constexpr double kPruned = std::numeric_limits<double>::max();
+  static double NoiseLevel(int index);
   void Perturb(int index, SplinePolicy& policy) const;
   double Roughness(const SplinePolicy& policy) const;
 
@@ -84,6 +92,9 @@ class PredictiveSampling {
   int steps_per_rollout_ = 0;
   std::unique_ptr<ThreadPool> pool_;
   SamplingStats stats_;
+  std::vector<int> order_;                 // rollout indices in the order they start
+  bool prune_ = false;                     // this iteration abandons dear rollouts
+  std::atomic<double> best_finished_{0};   // the cheapest finished rollout's cost so far
 };
 
 }  // namespace replan
