@@ -122,6 +122,18 @@ TEST(MotionSuite, ARecordWithAFieldMissingOrOfAnotherTypeIsRefusedByName) {
             "field 'wall_time_s' is not a number");
   EXPECT_EQ(refused([](auto& j) { j["steps"][0]["sim_time_s"] = true; }),
             "field 'sim_time_s' is not a number");
+  // Per-step costs, when a record has them, are lists of numbers.
+  nlohmann::json costs = good;
+  costs["steps"][0]["attempt_steps"] = {3};
+  costs["steps"][0]["primary_costs"] = {0.5, 0.25, 0.01};
+  costs["steps"][0]["total_costs"] = {0.75, 0.5, 0.02};
+  ASSERT_TRUE(ParseSuiteRecord(costs));
+  EXPECT_EQ(ParseSuiteRecord(costs)->steps[0].primary_costs, (std::vector<double>{0.5, 0.25, 0.01}));
+  EXPECT_EQ(ToJson(*ParseSuiteRecord(costs)), costs);
+  EXPECT_EQ(refused([&](auto& j) { j = costs; j["steps"][0]["primary_costs"][1] = "x"; }),
+            "field 'primary_costs' is not a list of numbers");
+  EXPECT_EQ(refused([&](auto& j) { j = costs; j["steps"][0]["attempt_steps"] = {-1}; }),
+            "field 'attempt_steps' is not a list of whole numbers >= 0");
   // An older record without the simulated time still reads, with 0.
   nlohmann::json old = good;
   old["steps"][0].erase("sim_time_s");

@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <limits>
 #include <map>
 #include <memory>
+#include <type_traits>
 
 #include "replan/bench/task_instance.h"
 #include "replan/common/error.h"
@@ -33,6 +35,11 @@ nlohmann::json ToJson(const SuiteRecord& record) {
                      {"control_steps", s.control_steps},
                      {"wall_time_s", s.wall_time_s},
                      {"sim_time_s", s.sim_time_s}});
+    if (!s.attempt_steps.empty()) {
+      steps.back()["attempt_steps"] = s.attempt_steps;
+      steps.back()["primary_costs"] = s.primary_costs;
+      steps.back()["total_costs"] = s.total_costs;
+    }
   }
   return {{"task", record.task},
           {"seed", record.seed},
@@ -72,6 +79,12 @@ class FieldReader {
   void Read(const nlohmann::json& j, const char* key, uint64_t* out) {
     if (auto* v = Get(j, key, JsonIsCount, "a whole number >= 0")) *out = v->get<uint64_t>();
   }
+  void Read(const nlohmann::json& j, const char* key, std::vector<double>* out) {
+    ReadList(j, key, out, JsonIsNumber, "numbers");
+  }
+  void Read(const nlohmann::json& j, const char* key, std::vector<int>* out) {
+    ReadList(j, key, out, JsonIsCount, "whole numbers >= 0");
+  }
   void Read(const nlohmann::json& j, const char* key, int* out) {
     const nlohmann::json* v = Get(j, key, JsonIsCount, "a whole number >= 0");
     if (v && v->get<uint64_t>() > static_cast<uint64_t>(std::numeric_limits<int>::max())) {
@@ -81,6 +94,20 @@ class FieldReader {
   }
 
  private:
+  template <typename T>
+  void ReadList(const nlohmann::json& j, const char* key, std::vector<T>* out,
+                bool (*is_type)(const nlohmann::json&), const char* type) {
+    const nlohmann::json* v = Get(j, key, JsonIsArray, "a list");
+    if (!v) return;
+    out->clear();
+    for (const auto& item : *v) {
+      if (!is_type(item) || (std::is_same_v<T, int> && item.get<uint64_t>() > static_cast<uint64_t>(std::numeric_limits<int>::max()))) {
+        Fail(fmt::format("field '{}' is not a list of {}", key, type));
+        return;
+      }
+      out->push_back(item.get<T>());
+    }
+  }
   const nlohmann::json* Fail(std::string message) {
     ok_ = false;
     if (error_) *error_ = std::move(message);
@@ -89,6 +116,15 @@ class FieldReader {
   std::string* error_;
   bool ok_ = true;
 };
+
+// `x` to `digits` significant digits: enough to judge progress, a third of the text. A cost that
+// is not finite (a diverged World) is written as -1, which no cost can be.
+double RoundSignificant(double x, int digits) {
+  if (!std::isfinite(x)) return -1;
+  if (x == 0) return x;
+  const double scale = std::pow(10.0, digits - 1 - static_cast<int>(std::floor(std::log10(std::abs(x)))));
+  return std::round(x * scale) / scale;
+}
 
 }  // namespace
 
@@ -110,6 +146,11 @@ std::optional<SuiteRecord> ParseSuiteRecord(const nlohmann::json& json, std::str
     f.Read(s, "control_steps", &step.control_steps);
     f.Read(s, "wall_time_s", &step.wall_time_s);
     if (s.is_object() && s.contains("sim_time_s")) f.Read(s, "sim_time_s", &step.sim_time_s);
+    if (s.is_object() && s.contains("attempt_steps")) {
+      f.Read(s, "attempt_steps", &step.attempt_steps);
+      f.Read(s, "primary_costs", &step.primary_costs);
+      f.Read(s, "total_costs", &step.total_costs);
+    }
     if (!f.ok()) return std::nullopt;
     r.steps.push_back(std::move(step));
   }
@@ -281,6 +322,11 @@ SuiteRecord RunSuiteSeed(const Task& task, const Solution& solution, uint64_t se
       s.control_steps = result.control_steps;
       s.wall_time_s = result.wall_time_s;
       s.sim_time_s = result.total_sim_time_s;
+      s.attempt_steps = result.attempt_steps;
+      for (const CostSample& c : result.step_costs) {
+        s.primary_costs.push_back(RoundSignificant(c.primary, 4));
+        s.total_costs.push_back(RoundSignificant(c.total, 4));
+      }
       failed = !result.success;
     }
     record.steps.push_back(std::move(s));

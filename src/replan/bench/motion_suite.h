@@ -27,6 +27,13 @@ struct SuiteStepRecord {
   int control_steps = 0;     // control steps of the program (without the retract)
   double wall_time_s = 0;    // s, retract included
   double sim_time_s = 0;     // s simulated, retract included (0 in records older than it)
+  // Per control step of the program, every attempt's in order (empty in older records): the
+  // primary term's unweighted cost and the total weighted cost, to 4 significant digits, and
+  // how many steps each attempt took (-1: not finite). What a stop rule would have done can be
+  // replayed on them.
+  std::vector<double> primary_costs;
+  std::vector<double> total_costs;
+  std::vector<int> attempt_steps;
 };
 
 // One (task, seed): the chain of steps and the task's success predicate after the last.

@@ -223,6 +223,7 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
     const auto attempt_wall = Clock::now();
     const double attempt_sim = d->time;
     stalled = false;
+    result.attempt_steps.push_back(0);
     for (int step = 0; step < max_steps; ++step) {
       HandMode next = hand;
       next.gripper = stager.Update(world);
@@ -236,6 +237,7 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
       }
       driver.Step(s.physics_steps_per_control);
       ++result.control_steps;
+      ++result.attempt_steps.back();
       if (world.diverged()) {
         result.reason = MotionReason::kDiverged;
         result.detail = world.divergence();
@@ -274,6 +276,7 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
   }
   result.sim_time_s = d->time - sim_start;
   result.cost_curve = ThinCurve(curve, kCostCurvePoints);
+  result.step_costs = std::move(curve);
   mj_kinematics(m, d);
   for (int i = 0; i < static_cast<int>(cost.terms().size()); ++i) {
     result.terms[i].end_cost = cost.UnweightedTermCost(d, i);
@@ -287,7 +290,7 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
     result.realtime_stats = driver.stats();
   }
   result.rollout_steps = planner.stats().rollout_steps;
-  result.rollouts = planner.stats().iterations * planner.settings().num_rollouts;
+  result.rollouts = planner.stats().rollouts;
   result.pruned_rollouts = planner.stats().pruned_rollouts;
   result.max_speed_ratio = std::max(result.max_speed_ratio, world.max_speed_ratio());
   result.total_sim_time_s = d->time - sim_start;
@@ -318,6 +321,7 @@ void MotionController::Retract(World& world, PlanDriver& driver, const Cost& pro
   const int pose_term = retract.AddTerm(pose);
 
   driver.SetCost(&retract);
+  if (s.retract_rollouts > 0) driver.SetRolloutCount(s.retract_rollouts);
   // The hand opens and backs off as the program held it, and only then turns to point down:
   // turned at once, a hand with a bar handle between its fingers can hook itself into the loop
   // of bar and standoffs, fingers down, and stay there.

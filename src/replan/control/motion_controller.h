@@ -37,6 +37,8 @@ struct MotionSettings {
   // off: lock-step, the same result per seed on any machine (benchmarks).
   bool realtime = false;
   bool retract = true;                 // retract to a camera-clear pose afterwards
+  int retract_rollouts = 0;            // rollouts per planning iteration while retracting (0: as
+                                       // the program's; at most as many)
   int retract_steps = 120;             // control steps of the retract motion's last leg
   int retract_waypoint_steps = 50;     // control steps at most for each earlier leg
   int retract_joint_steps = 150;       // control steps at most for the joint-space leg after it
@@ -89,6 +91,8 @@ struct MotionResult {
   long rollouts = 0;             // rollouts the planner started ...
   long pruned_rollouts = 0;      // ... and abandoned as dearer than a finished one
   std::vector<CostSample> cost_curve;  // every attempt's control steps, thinned to a few hundred
+  std::vector<CostSample> step_costs;  // every control step of every attempt, not thinned
+  std::vector<int> attempt_steps;      // control steps of each attempt, in order
   bool realtime = false;         // run with MotionSettings::realtime
   RealtimeStats realtime_stats;  // ... and how far its planning lagged (retract included)
 };

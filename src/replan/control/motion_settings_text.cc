@@ -74,6 +74,8 @@ const std::vector<Field>& Fields() {
             [](MotionSettings& s) -> int& { return s.max_attempts; }),
       Flag("retract", "retract to a camera-clear pose afterwards (0 or 1)",
            [](MotionSettings& s) -> bool& { return s.retract; }),
+      Whole("retract_rollouts", "rollouts per planning iteration while retracting (0: as the "
+            "program's; 0-1000)", 0, 1000, [](MotionSettings& s) -> int& { return s.retract_rollouts; }),
       Flag("realtime", "plan on a thread of its own while the World keeps the wall clock's rate "
            "(0 or 1)", [](MotionSettings& s) -> bool& { return s.realtime; }),
       Flag("carry_shaping", "stage programs that carry an object: reach, grasp, carry (0 or 1)",

@@ -77,6 +77,12 @@ void PlanDriver::ResetPolicy(const Action& action, double time) {
   Resume();
 }
 
+void PlanDriver::SetRolloutCount(int count) {
+  Pause();
+  planner_.SetRolloutCount(count);
+  Resume();
+}
+
 void PlanDriver::PlanLoop() {
   std::unique_lock<std::mutex> lock(mutex_);
   while (true) {

@@ -52,6 +52,8 @@ class PlanDriver {
   void SetCost(const Cost* cost);
   // The World's servo and the planner's copy take the same hand mode.
   void SetGrasp(const HandMode& hand);
+  // Rollouts per planning iteration from the next iteration on (PredictiveSampling::SetRolloutCount).
+  void SetRolloutCount(int count);
   // Nominal policy = hold `action` from `time` (used at once, also in real time).
   void ResetPolicy(const Action& action, double time);
 

@@ -70,7 +70,13 @@ PredictiveSampling::PredictiveSampling(const mjModel* model, const Servo& servo,
   pool_ = std::make_unique<ThreadPool>(settings_.num_threads);
   // Rollouts start in order of their noise, least first: those near the nominal policy tend to
   // be the cheapest, and once one of them has finished it bounds the rest (see Optimize).
-  for (int i = 0; i < settings_.num_rollouts; ++i) order_.push_back(i);
+  SetRolloutCount(settings_.num_rollouts);
+}
+
+void PredictiveSampling::SetRolloutCount(int count) {
+  rollouts_ = std::clamp(count, 1, settings_.num_rollouts);
+  order_.clear();
+  for (int i = 0; i < rollouts_; ++i) order_.push_back(i);
   std::stable_sort(order_.begin(), order_.end(),
                    [](int a, int b) { return NoiseLevel(a) < NoiseLevel(b); });
 }
@@ -149,7 +155,7 @@ double PredictiveSampling::Optimize(const mjData* state) {
   // Warm start: the previous best, re-sampled from now.
   previous_.CopyKnotsFrom(nominal_);
   nominal_.ResampleFrom(previous_, state->time);
-  for (int i = 0; i < settings_.num_rollouts; ++i) {
+  for (int i = 0; i < rollouts_; ++i) {
     candidates_[i].CopyKnotsFrom(nominal_);
     if (i > 0) Perturb(i, candidates_[i]);
   }
@@ -161,7 +167,7 @@ double PredictiveSampling::Optimize(const mjData* state) {
   best_finished_.store(std::numeric_limits<double>::infinity(), std::memory_order_relaxed);
   std::vector<long> steps(pool_->num_threads(), 0);
   auto start = std::chrono::steady_clock::now();
-  pool_->ParallelFor(settings_.num_rollouts, [&](int job, int worker) {
+  pool_->ParallelFor(rollouts_, [&](int job, int worker) {
     const int i = order_[job];
     costs_[i] = Rollout(i, worker, state, &steps[worker]);
     if (!prune_ || !std::isfinite(costs_[i])) return;
@@ -174,7 +180,8 @@ double PredictiveSampling::Optimize(const mjData* state) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (long n : steps) stats_.rollout_steps += n;
   int best = 0;
-  for (int i = 0; i < settings_.num_rollouts; ++i) {
+  stats_.rollouts += rollouts_;
+  for (int i = 0; i < rollouts_; ++i) {
     if (costs_[i] == kPruned) {
       ++stats_.pruned_rollouts;
       continue;

@@ -45,6 +45,7 @@ struct SamplingStats {
   long rollout_steps = 0;    // physics steps taken inside rollouts
   double rollout_seconds = 0;  // wall time spent in rollouts
   int diverged_rollouts = 0;
+  long rollouts = 0;         // rollouts started
   long pruned_rollouts = 0;  // rollouts abandoned as dearer than a finished one
 };
 
@@ -59,6 +60,11 @@ class PredictiveSampling {
   void SetCost(const Cost* cost) { cost_ = cost; }
   // The planner's copy of the servo (to configure it like the World's, e.g. the grasp frame).
   Servo& servo() { return *servo_; }
+  // Rolls out `count` policies per iteration from now on (1 up to settings().num_rollouts, the
+  // number allocated): the nominal and the first count - 1 noisy ones, whose noise is the same as
+  // with all of them.
+  void SetRolloutCount(int count);
+  int rollout_count() const { return rollouts_; }
   // Nominal policy = hold `action` from `time`.
   void ResetPolicy(const Action& action, double time);
   // One planning iteration from the state in `state`; returns the best rollout cost.
@@ -92,6 +98,7 @@ class PredictiveSampling {
   int steps_per_rollout_ = 0;
   std::unique_ptr<ThreadPool> pool_;
   SamplingStats stats_;
+  int rollouts_ = 0;                       // rollouts per iteration now
   std::vector<int> order_;                 // rollout indices in the order they start
   bool prune_ = false;                     // this iteration abandons dear rollouts
   std::atomic<double> best_finished_{0};   // the cheapest finished rollout's cost so far
