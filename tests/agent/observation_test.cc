@@ -174,7 +174,7 @@ TEST(WorldExecutorMotionEnd, ShowsTheStateBeforeTheRetractOnceAMotionRan) {
   WorldExecutorSettings settings = SmallImages();
   settings.motion.max_attempts = 1;
   settings.motion.warmup_steps = 5;
-  settings.motion.min_steps = 30;
+  settings.motion.stop.min_steps = 30;
   settings.motion.max_steps_per_attempt = 30;
   settings.motion.retract_waypoint_steps = 20;
   settings.motion.retract_joint_steps = 20;

@@ -30,7 +30,7 @@ TEST(MotionSettingsText, SetsTheFieldsTheKeysName) {
   EXPECT_DOUBLE_EQ(s.sampling.horizon_s, 0.35);
   EXPECT_EQ(s.sampling.rollout_solver_iterations, 8);
   EXPECT_FALSE(s.retract);
-  EXPECT_EQ(s.min_steps, 200);
+  EXPECT_EQ(s.stop.min_steps, 200);
   EXPECT_EQ(DescribeMotionSettingChanges(s),
             "rollouts=20 horizon_s=0.35 solver_iterations=8 min_steps=200 retract=0");
   EXPECT_EQ(DescribeMotionSettingChanges(MotionSettings{}), "defaults");

@@ -119,8 +119,8 @@ TEST_F(CabinetMotion, ALockedDoorStallsAfterTheImprovementWindow) {
     w.data()->qvel[w.model()->jnt_dofadr[door->joint_id]] = 0;
   });
   MotionSettings settings;
-  settings.min_steps = 60;
-  settings.improvement_window = 30;
+  settings.stop.min_steps = 60;
+  settings.stop.window = 30;
   settings.max_attempts = 2;
   settings.retract = false;
   settings.sampling.num_rollouts = 20;

@@ -218,8 +218,7 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
   for (int attempt = 1; attempt <= s.max_attempts && !done; ++attempt) {
     result.attempts = attempt;
     driver.ResetPolicy(world.controller().CurrentAction(d), d->time);
-    std::vector<double> best_so_far;
-    double best = std::numeric_limits<double>::infinity();
+    ProgressMonitor monitor(s.stop);
     const auto attempt_wall = Clock::now();
     const double attempt_sim = d->time;
     stalled = false;
@@ -250,8 +249,6 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
                                  ? cost.UnweightedTermCost(d, cost.primary_index())
                                  : cost.Evaluate(d);
       const double total = cost.Evaluate(d);
-      best = std::min(best, primary);
-      best_so_far.push_back(best);
       curve.push_back({d->time - sim_start, primary, total});
       if (frame) frame(world);
       if (progress) {
@@ -264,8 +261,7 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
         done = true;
         break;
       }
-      if (step + 1 >= s.min_steps && step >= s.improvement_window &&
-          best_so_far[step - s.improvement_window] - best < s.min_improvement) {
+      if (monitor.Add(primary, total)) {
         stalled = true;  // this attempt stopped improving
         break;
       }

@@ -11,6 +11,7 @@
 #include "replan/control/plan_driver.h"
 #include "replan/control/predictive_sampling.h"
 #include "replan/control/reward_program.h"
+#include "replan/control/stop_rule.h"
 #include "replan/sim/world.h"
 
 namespace replan {
@@ -20,9 +21,7 @@ struct MotionSettings {
   int physics_steps_per_control = 5;   // World physics steps per control step (3 ms each)
   int warmup_steps = 20;               // control steps before success may be declared
   double success_cost = 0.02;          // primary term's cost at or under this is success
-  int min_steps = 500;                 // an attempt may time out only after this many steps
-  int improvement_window = 200;        // ... and when the last this-many steps improved
-  double min_improvement = 0.01;       // ... the best primary cost by less than this
+  StopRule stop;                       // when an attempt stops for lack of progress
   int max_steps_per_attempt = 1500;    // hard cap on control steps per attempt
   int max_attempts = 2;                // attempts, each from the state the previous left
   bool carry_shaping = true;           // stage programs that carry an object (reach, grasp, carry)
@@ -54,7 +53,7 @@ struct MotionSettings {
 };
 
 // kTimeout: the last attempt used all its control steps; kStalled: it stopped early because the
-// primary term had stopped improving (min_steps, improvement_window, min_improvement).
+// primary term had stopped improving (MotionSettings::stop).
 enum class MotionReason { kConverged, kTimeout, kStalled, kDiverged, kInvalidProgram };
 const char* MotionReasonName(MotionReason reason);
 
