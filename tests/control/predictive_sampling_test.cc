@@ -189,6 +189,24 @@ TEST_F(PointMassTest, AbandoningDearRolloutsChoosesTheSamePolicies) {
   EXPECT_LT(pruned_stats.rollout_steps, full_stats.rollout_steps);
 }
 
+TEST_F(PointMassTest, FewerRolloutsPerIterationCanBeAskedForWithinWhatWasAllocated) {
+  SamplingSettings settings;
+  settings.num_rollouts = 12;
+  settings.rollout_timestep_s = 0.01;
+  PredictiveSampling planner(model_, servo_, settings);
+  planner.SetCost(&cost_);
+  planner.ResetPolicy(servo_.CurrentAction(data_), data_->time);
+  planner.Optimize(data_);
+  EXPECT_EQ(planner.stats().rollouts, 12);
+  planner.SetRolloutCount(4);
+  planner.Optimize(data_);
+  EXPECT_EQ(planner.stats().rollouts, 16);
+  planner.SetRolloutCount(100);  // more than allocated: all of them
+  EXPECT_EQ(planner.rollout_count(), 12);
+  planner.SetRolloutCount(0);  // at least the nominal
+  EXPECT_EQ(planner.rollout_count(), 1);
+}
+
 TEST_F(PointMassTest, ACostThatCanBeNegativeIsNeverPruned) {
   // A negative weight makes a rollout's running cost able to fall: abandoning one early could
   // then drop the cheapest, so the planner rolls every one out.
