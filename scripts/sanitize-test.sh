@@ -28,8 +28,11 @@ done
 nice -n "${NICE:-10}" cmake --build build-asan -j"$jobs" --target "${targets[@]}"
 built=$(date +%s)
 status=0
+# The real-time motion tests are left out too: they ask the planner to keep up with the wall
+# clock, and a sanitizer build plans several times slower than the release build they are for.
+realtime='^RealtimeMotion\.(KeepsTheWorldAtTheWallClocksRate|TheRetractChangesWhatThePlannerWorksOn)'
 nice -n "${NICE:-10}" ctest --test-dir build-asan --output-on-failure -j"$jobs" \
-  -LE "^($slow|pages|slurm)\$" -E "^($slow)_tests_NOT_BUILT\$" "$@" || status=$?
+  -LE "^($slow|pages|slurm)\$" -E "^($slow)_tests_NOT_BUILT\$|$realtime" "$@" || status=$?
 end=$(date +%s)
 echo "sanitizer build: $((built - start)) s, tests: $((end - built)) s"
 exit $status
