@@ -5,7 +5,8 @@
 // ProgressMonitor, fed the same costs in the same order.
 //
 //   ./build/stop_rules --records docs/results/motion-suite.jsonl \
-//       --rule min_steps=200,window=150 --rule min_steps=150,window=100,min_total_improvement=0.01
+//       --rule min_steps=200,improvement_window=150 \
+//       --rule min_steps=150,improvement_window=100,min_total_improvement=0.01
 //
 // For each rule: the successes it keeps (replayed exactly: the first attempt, or a later one after
 // attempts the rule ends at the same step), the successes it would cut short, the successes whose
