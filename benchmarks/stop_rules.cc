@@ -4,8 +4,8 @@
 // records, or motion_settings records, written since they do); the rule is the controller's own
 // ProgressMonitor, fed the same costs in the same order.
 //
-//   ./build/stop_rules --records docs/results/motion-suite.jsonl \
-//       --rule min_steps=200,improvement_window=150 \
+//   ./build/stop_rules --records docs/results/motion-suite.jsonl
+//       --rule min_steps=200,improvement_window=150
 //       --rule min_steps=150,improvement_window=100,min_total_improvement=0.01
 //
 // For each rule: the successes it keeps (replayed exactly: the first attempt, or a later one after
@@ -125,8 +125,13 @@ Replay ReplayMotion(const replan::SuiteStepRecord& s, const replan::StopRule& ru
 
 replan::StopRule ParseRule(const std::string& text) {
   replan::MotionSettings settings;
-  static const std::vector<std::string> kKeys = {"min_steps", "improvement_window",
-                                                 "min_improvement", "min_total_improvement"};
+  static const std::vector<std::string> kKeys = [] {
+    std::vector<std::string> keys;
+    for (const auto& key : replan::MotionSettingKeys()) {
+      if (key.stop_rule) keys.push_back(key.name);
+    }
+    return keys;
+  }();
   for (const std::string& part : replan::SplitCommaList(text)) {
     const std::string key = part.substr(0, part.find('='));
     if (std::find(kKeys.begin(), kKeys.end(), key) == kKeys.end()) {

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "replan/common/error.h"
 #include "replan/control/motion_settings_text.h"
@@ -39,6 +40,28 @@ TEST(MotionSettingsText, SetsTheFieldsTheKeysName) {
   for (const auto& key : MotionSettingKeys()) {
     EXPECT_NE(all.find(key.name + "="), std::string::npos) << key.name;
   }
+}
+
+TEST(MotionSettingsText, TheStopRulesKeysAreMarkedAndSetOnlyTheStopRule) {
+  std::vector<std::string> stop_keys;
+  for (const auto& key : MotionSettingKeys()) {
+    MotionSettings s;
+    const StopRule before = s.stop;
+    for (const char* value : {"=1", "=0.01"}) {  // the first in the key's range
+      try {
+        ApplyMotionSetting(s, key.name + value);
+        break;
+      } catch (const InputError&) {
+      }
+    }
+    const bool changed = s.stop.min_steps != before.min_steps || s.stop.window != before.window ||
+                         s.stop.min_improvement != before.min_improvement ||
+                         s.stop.min_total_improvement != before.min_total_improvement;
+    EXPECT_EQ(changed, key.stop_rule) << key.name;
+    if (key.stop_rule) stop_keys.push_back(key.name);
+  }
+  EXPECT_EQ(stop_keys, (std::vector<std::string>{"min_steps", "improvement_window",
+                                                 "min_improvement", "min_total_improvement"}));
 }
 
 TEST(MotionSettingsText, SetsTheCarrysShapingSettings) {

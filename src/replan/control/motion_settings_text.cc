@@ -158,7 +158,16 @@ std::string KeyList() {
 const std::vector<MotionSettingKey>& MotionSettingKeys() {
   static const std::vector<MotionSettingKey> keys = [] {
     std::vector<MotionSettingKey> out;
-    for (const Field& f : Fields()) out.push_back(f.key);
+    MotionSettings s;
+    const char* stop_begin = reinterpret_cast<const char*>(&s.stop);
+    const char* stop_end = stop_begin + sizeof(s.stop);
+    for (const Field& f : Fields()) {
+      out.push_back(f.key);
+      const char* at = f.real    ? reinterpret_cast<const char*>(&f.real(s))
+                       : f.whole ? reinterpret_cast<const char*>(&f.whole(s))
+                                 : reinterpret_cast<const char*>(&f.flag(s));
+      out.back().stop_rule = at >= stop_begin && at < stop_end;
+    }
     return out;
   }();
   return keys;

@@ -12,6 +12,7 @@ namespace replan {
 struct MotionSettingKey {
   std::string name;
   std::string help;  // what it does, its unit and range
+  bool stop_rule = false;  // sets a field of MotionSettings::stop (when an attempt stops)
 };
 
 // Every key ApplyMotionSetting accepts, in a stable order.

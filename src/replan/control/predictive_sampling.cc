@@ -68,6 +68,7 @@ PredictiveSampling::PredictiveSampling(const mjModel* model, const Servo& servo,
   const Action& hi = servo_->upper();
   for (int i = 0; i < kActionDim; ++i) noise_std_[i] = settings_.noise_scale * (hi[i] - lo[i]);
   pool_ = std::make_unique<ThreadPool>(settings_.num_threads);
+  worker_steps_.assign(pool_->num_threads(), 0);
   // Rollouts start in order of their noise, least first: those near the nominal policy tend to
   // be the cheapest, and once one of them has finished it bounds the rest (see Optimize).
   SetRolloutCount(settings_.num_rollouts);
@@ -165,11 +166,11 @@ double PredictiveSampling::Optimize(const mjData* state) {
   // which rollouts are cut short depends on the threads' timing, never the chosen policy.
   prune_ = settings_.prune_rollouts && cost_->NonNegative();
   best_finished_.store(std::numeric_limits<double>::infinity(), std::memory_order_relaxed);
-  std::vector<long> steps(pool_->num_threads(), 0);
+  std::fill(worker_steps_.begin(), worker_steps_.end(), 0);
   auto start = std::chrono::steady_clock::now();
   pool_->ParallelFor(rollouts_, [&](int job, int worker) {
     const int i = order_[job];
-    costs_[i] = Rollout(i, worker, state, &steps[worker]);
+    costs_[i] = Rollout(i, worker, state, &worker_steps_[worker]);
     if (!prune_ || !std::isfinite(costs_[i])) return;
     double seen = best_finished_.load(std::memory_order_relaxed);
     while (costs_[i] < seen &&
@@ -178,7 +179,7 @@ double PredictiveSampling::Optimize(const mjData* state) {
   });
   stats_.rollout_seconds +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  for (long n : steps) stats_.rollout_steps += n;
+  for (long n : worker_steps_) stats_.rollout_steps += n;
   int best = 0;
   stats_.rollouts += rollouts_;
   for (int i = 0; i < rollouts_; ++i) {

@@ -100,6 +100,7 @@ class PredictiveSampling {
   SamplingStats stats_;
   int rollouts_ = 0;                       // rollouts per iteration now
   std::vector<int> order_;                 // rollout indices in the order they start
+  std::vector<long> worker_steps_;         // physics steps each worker took this iteration
   bool prune_ = false;                     // this iteration abandons dear rollouts
   std::atomic<double> best_finished_{0};   // the cheapest finished rollout's cost so far
 };

@@ -5,16 +5,24 @@
 
 namespace replan {
 
+ProgressMonitor::ProgressMonitor(const StopRule& rule) : rule_(rule) {
+  rule_.window = std::max(rule_.window, 0);
+  best_primary_.assign(rule_.window + 1, std::numeric_limits<double>::infinity());
+  best_total_ = best_primary_;
+}
+
 bool ProgressMonitor::Add(double primary, double total) {
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  best_primary_.push_back(std::min(best_primary_.empty() ? kInf : best_primary_.back(), primary));
-  best_total_.push_back(std::min(best_total_.empty() ? kInf : best_total_.back(), total));
-  const int step = steps() - 1;
+  const int slots = rule_.window + 1;
+  const int step = steps_++;
+  const int now = step % slots;
+  const int before = (step + slots - 1) % slots;  // infinity before the first step
+  best_primary_[now] = std::min(best_primary_[before], primary);
+  best_total_[now] = std::min(best_total_[before], total);
   if (step + 1 < rule_.min_steps || step < rule_.window) return false;
-  const int then = step - rule_.window;
-  if (best_primary_[then] - best_primary_[step] >= rule_.min_improvement) return false;
+  const int then = (step + 1) % slots;  // step - window
+  if (best_primary_[then] - best_primary_[now] >= rule_.min_improvement) return false;
   if (rule_.min_total_improvement > 0 &&
-      best_total_[then] - best_total_[step] >= rule_.min_total_improvement) {
+      best_total_[then] - best_total_[now] >= rule_.min_total_improvement) {
     return false;
   }
   return true;

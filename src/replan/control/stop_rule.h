@@ -17,15 +17,18 @@ struct StopRule {
 
 class ProgressMonitor {
  public:
-  explicit ProgressMonitor(const StopRule& rule) : rule_(rule) {}
+  explicit ProgressMonitor(const StopRule& rule);
 
   // Adds one control step's primary and total cost; true when the attempt should stop.
   bool Add(double primary, double total);
-  int steps() const { return static_cast<int>(best_primary_.size()); }
+  int steps() const { return steps_; }
 
  private:
   StopRule rule_;
-  std::vector<double> best_primary_, best_total_;  // the best so far, per step
+  int steps_ = 0;
+  // The best primary and total so far as they stood at each of the last window + 1 steps, at
+  // index step % (window + 1): all the rule compares is now against a window ago.
+  std::vector<double> best_primary_, best_total_;
 };
 
 }  // namespace replan
