@@ -13,7 +13,14 @@ namespace {
 namespace fs = std::filesystem;
 
 SuiteStepRecord Step(const std::string& name, bool success, int steps, double wall_s) {
-  return SuiteStepRecord{name, true, success, success ? "converged" : "timeout", steps, wall_s};
+  SuiteStepRecord s;
+  s.name = name;
+  s.run = true;
+  s.success = success;
+  s.reason = success ? "converged" : "timeout";
+  s.control_steps = steps;
+  s.wall_time_s = wall_s;
+  return s;
 }
 
 SuiteRecord Record(const std::string& task, uint64_t seed, std::vector<SuiteStepRecord> steps,
@@ -28,7 +35,8 @@ SuiteRecord Record(const std::string& task, uint64_t seed, std::vector<SuiteStep
 }
 
 std::vector<SuiteRecord> Synthetic() {
-  SuiteStepRecord skipped{"open", false, false, "", 0, 0};
+  SuiteStepRecord skipped;
+  skipped.name = "open";
   return {
       Record("t3", 0, {Step("remove", true, 100, 10), Step("open", true, 300, 30)}, true),
       Record("t3", 1, {Step("remove", true, 200, 20), Step("open", false, 1500, 90)}, false),
@@ -134,6 +142,15 @@ TEST(MotionSuite, ARecordWithAFieldMissingOrOfAnotherTypeIsRefusedByName) {
             "field 'primary_costs' is not a list of numbers");
   EXPECT_EQ(refused([&](auto& j) { j = costs; j["steps"][0]["attempt_steps"] = {-1}; }),
             "field 'attempt_steps' is not a list of whole numbers >= 0");
+  // So is the primary's cost after the retract; a record without it reads as not recorded.
+  nlohmann::json after = good;
+  after["steps"][0]["primary_after_retract"] = 0.35;
+  ASSERT_TRUE(ParseSuiteRecord(after));
+  EXPECT_EQ(ParseSuiteRecord(after)->steps[0].primary_after_retract, 0.35);
+  EXPECT_EQ(ToJson(*ParseSuiteRecord(after)), after);
+  EXPECT_EQ(ParseSuiteRecord(good)->steps[0].primary_after_retract, -1);
+  EXPECT_EQ(refused([&](auto& j) { j = after; j["steps"][0]["primary_after_retract"] = "x"; }),
+            "field 'primary_after_retract' is not a number");
   // An older record without the simulated time still reads, with 0.
   nlohmann::json old = good;
   old["steps"][0].erase("sim_time_s");

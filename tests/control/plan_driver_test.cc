@@ -83,6 +83,30 @@ TEST_F(RealtimeMotion, LockStepIsTheDefaultAndReportsNoRealtimeStatistics) {
   EXPECT_EQ(r.realtime_stats.control_steps, 0);
 }
 
+TEST_F(RealtimeMotion, TheResultSaysWhatTheRetractLeftOfThePrimaryTerm) {
+  MotionSettings s;
+  s.success_cost = 0.05;
+  s.sampling.num_threads = 1;
+  World world(*scene_);
+  const MotionResult r = MotionController(s).Run(world, kReachCube);
+  ASSERT_TRUE(r.success) << Summary(r);
+  EXPECT_TRUE(r.retracted);
+  ASSERT_EQ(r.terms.size(), 1u);
+  // The palm left the cube for the retract pose: the reach's cost grew, as it must ...
+  EXPECT_LE(r.terms[0].end_cost, s.success_cost);
+  EXPECT_GT(r.terms[0].after_retract_cost, 0.2) << Summary(r);
+  // ... and a term about where the hand is counts as held all the same.
+  EXPECT_TRUE(r.held_after_retract);
+  EXPECT_NE(Summary(r).find("after the retract"), std::string::npos) << Summary(r);
+  // Without the retract, the cost after it is the cost at the end.
+  World still(*scene_);
+  s.retract = false;
+  const MotionResult kept = MotionController(s).Run(still, kReachCube);
+  EXPECT_FALSE(kept.retracted);
+  EXPECT_EQ(kept.terms[0].after_retract_cost, kept.terms[0].end_cost);
+  EXPECT_TRUE(kept.held_after_retract);
+}
+
 TEST_F(RealtimeMotion, AbandoningDearRolloutsLeavesTheLockStepMotionUnchanged) {
   // The planner cuts a rollout short once it costs more than a finished one; in lock-step the
   // World then goes through exactly the same states, for fewer planning physics steps.

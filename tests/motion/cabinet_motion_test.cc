@@ -2,6 +2,7 @@
 // moves the arm's start joints by up to 0.05 rad and the cube by up to 2 cm, and seeds the MPC.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -75,6 +76,16 @@ TEST_F(CabinetMotion, OpensTheRightDoorAndLetsGoOfItForAtLeastNineOfTenSeeds) {
     // The door moved by contact with the robot, not by itself, and it stays open after retract.
     if (open) {
       EXPECT_NE(std::find(r.touched.begin(), r.touched.end(), "wooden_cabinet"), r.touched.end());
+    }
+    // The result says whether the door was still open once the arm withdrew.
+    if (r.success) {
+      EXPECT_TRUE(r.retracted);
+      auto primary = std::find_if(r.terms.begin(), r.terms.end(),
+                                  [](const TermReport& t) { return t.primary; });
+      ASSERT_NE(primary, r.terms.end());
+      EXPECT_EQ(r.held_after_retract, primary->after_retract_cost <= MotionSettings{}.success_cost)
+          << "seed " << seed;
+      if (r.held_after_retract) EXPECT_GE(angle, 1.4) << "seed " << seed;
     }
     EXPECT_LE(r.max_speed_ratio, 1.0) << "seed " << seed;
     std::printf(

@@ -55,8 +55,11 @@ std::string SummarizeMotion(const MotionResult& result) {
                                 result.attempts, result.attempts == 1 ? "" : "s",
                                 result.control_steps);
   for (const auto& t : result.terms) {
-    if (t.primary) out += fmt::format("; primary {} cost {:.3f} -> {:.3f}", t.label, t.start_cost,
-                                      t.end_cost);
+    if (!t.primary) continue;
+    out += fmt::format("; primary {} cost {:.3f} -> {:.3f}", t.label, t.start_cost, t.end_cost);
+    if (result.success && result.retracted && !result.held_after_retract) {
+      out += fmt::format(", {:.3f} once the arm withdrew", t.after_retract_cost);
+    }
   }
   if (!result.touched.empty()) out += fmt::format("; touched {}", fmt::join(result.touched, ", "));
   if (!result.detail.empty()) out += "; " + result.detail;

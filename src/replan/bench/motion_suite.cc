@@ -40,6 +40,9 @@ nlohmann::json ToJson(const SuiteRecord& record) {
       steps.back()["primary_costs"] = s.primary_costs;
       steps.back()["total_costs"] = s.total_costs;
     }
+    if (s.primary_after_retract >= 0) {
+      steps.back()["primary_after_retract"] = s.primary_after_retract;
+    }
   }
   return {{"task", record.task},
           {"seed", record.seed},
@@ -150,6 +153,9 @@ std::optional<SuiteRecord> ParseSuiteRecord(const nlohmann::json& json, std::str
       f.Read(s, "attempt_steps", &step.attempt_steps);
       f.Read(s, "primary_costs", &step.primary_costs);
       f.Read(s, "total_costs", &step.total_costs);
+    }
+    if (s.is_object() && s.contains("primary_after_retract")) {
+      f.Read(s, "primary_after_retract", &step.primary_after_retract);
     }
     if (!f.ok()) return std::nullopt;
     r.steps.push_back(std::move(step));
@@ -323,6 +329,11 @@ SuiteRecord RunSuiteSeed(const Task& task, const Solution& solution, uint64_t se
       s.wall_time_s = result.wall_time_s;
       s.sim_time_s = result.total_sim_time_s;
       s.attempt_steps = result.attempt_steps;
+      for (const TermReport& t : result.terms) {
+        if (t.primary && result.retracted) {
+          s.primary_after_retract = RoundSignificant(t.after_retract_cost, 4);
+        }
+      }
       for (const CostSample& c : result.step_costs) {
         s.primary_costs.push_back(RoundSignificant(c.primary, 4));
         s.total_costs.push_back(RoundSignificant(c.total, 4));

@@ -34,6 +34,9 @@ struct SuiteStepRecord {
   std::vector<double> primary_costs;
   std::vector<double> total_costs;
   std::vector<int> attempt_steps;
+  // The primary term's unweighted cost once the retract was over (4 significant digits; -1:
+  // not recorded): a success the retract undid has it above the success threshold.
+  double primary_after_retract = -1;
 };
 
 // One (task, seed): the chain of steps and the task's success predicate after the last.

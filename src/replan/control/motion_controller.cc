@@ -153,6 +153,15 @@ std::vector<CostSample> ThinCurve(const std::vector<CostSample>& curve, size_t m
   return out;
 }
 
+// A term about the scene alone (an articulation's joint, where an object is), not about the
+// robot's own hand: the retract leaves the hand's targets behind by design, but must leave these
+// as the program left them.
+static bool AboutTheSceneAlone(const CostTerm& t) {
+  if (t.kind == TermKind::kGripper) return false;
+  auto on_robot = [](const PointRef& p) { return p.id >= 0 && p.object < 0; };
+  return !on_robot(t.a) && (t.b_fixed || !on_robot(t.b));
+}
+
 const char* MotionReasonName(MotionReason reason) {
   switch (reason) {
     case MotionReason::kConverged: return "converged";
@@ -279,8 +288,21 @@ MotionResult MotionController::Run(World& world, const RewardProgram& program,
   }
   result.touched = world.TouchedObjects();
   result.max_speed_ratio = world.max_speed_ratio();
-  if (s.retract && !world.diverged()) Retract(world, driver, cost, hand, progress, frame);
+  if (s.retract && !world.diverged()) {
+    Retract(world, driver, cost, hand, progress, frame);
+    result.retracted = true;
+    mj_kinematics(m, d);
+  }
   driver.Stop();
+  for (int i = 0; i < static_cast<int>(cost.terms().size()); ++i) {
+    result.terms[i].after_retract_cost =
+        result.retracted ? cost.UnweightedTermCost(d, i) : result.terms[i].end_cost;
+  }
+  const int primary = cost.primary_index();
+  result.held_after_retract =
+      result.success && (!result.retracted || primary < 0 ||
+                         !AboutTheSceneAlone(cost.terms()[primary]) ||
+                         result.terms[primary].after_retract_cost <= s.success_cost);
   if (driver.realtime()) {
     result.realtime = true;
     result.realtime_stats = driver.stats();

@@ -61,7 +61,8 @@ struct TermReport {
   std::string label;
   bool primary = false;
   double start_cost = 0;
-  double end_cost = 0;
+  double end_cost = 0;             // when the program ended (before the retract)
+  double after_retract_cost = 0;   // once the retract is over (end_cost when none ran)
 };
 
 // One point of a motion's cost curve: simulated time since the motion began, the primary term's
@@ -79,6 +80,11 @@ struct MotionResult {
   MotionReason reason = MotionReason::kTimeout;
   std::string detail;            // e.g. the divergence message or the program's errors
   int attempts = 0;
+  bool retracted = false;        // the retract ran after the program
+  // A success whose primary term was still within success_cost once the retract was over; false
+  // when the retract undid it (swept an opened door back, knocked a placed object off). A
+  // primary about where the robot's hand is (a reach) counts as held: the retract leaves it.
+  bool held_after_retract = false;
   int control_steps = 0;         // control steps of the program (without the retract)
   double sim_time_s = 0;         // simulated time of the program (without the retract)
   double total_sim_time_s = 0;   // simulated time of everything, retract included

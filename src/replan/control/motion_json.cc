@@ -13,7 +13,7 @@ nlohmann::json ToJson(const MotionResult& r) {
   nlohmann::json terms = nlohmann::json::array();
   for (const auto& t : r.terms) {
     terms.push_back({{"label", t.label}, {"primary", t.primary}, {"start_cost", t.start_cost},
-                     {"end_cost", t.end_cost}});
+                     {"end_cost", t.end_cost}, {"after_retract_cost", t.after_retract_cost}});
   }
   // [t, primary, total] triples, rounded: a plot needs no more digits.
   nlohmann::json curve = nlohmann::json::array();
@@ -23,6 +23,8 @@ nlohmann::json ToJson(const MotionResult& r) {
           {"reason", MotionReasonName(r.reason)},
           {"detail", r.detail},
           {"attempts", r.attempts},
+          {"retracted", r.retracted},
+          {"held_after_retract", r.held_after_retract},
           {"control_steps", r.control_steps},
           {"sim_time_s", r.sim_time_s},
           {"total_sim_time_s", r.total_sim_time_s},
@@ -54,8 +56,12 @@ std::string Summary(const MotionResult& r) {
       r.wall_time_s, r.attempts, r.wall_time_s > 0 ? r.total_sim_time_s / r.wall_time_s : 0.0);
   if (!r.detail.empty()) out += r.detail + (r.detail.back() == '\n' ? "" : "\n");
   for (const auto& t : r.terms) {
-    out += fmt::format("  {:<60} {:>8.4f} -> {:>8.4f}{}\n", t.label, t.start_cost, t.end_cost,
-                       t.primary ? "  (primary)" : "");
+    out += fmt::format("  {:<60} {:>8.4f} -> {:>8.4f}", t.label, t.start_cost, t.end_cost);
+    if (r.retracted) out += fmt::format(" -> {:>8.4f} after the retract", t.after_retract_cost);
+    out += t.primary ? "  (primary)\n" : "\n";
+  }
+  if (r.success && r.retracted && !r.held_after_retract) {
+    out += "  the retract undid the success: the primary term is no longer within its threshold\n";
   }
   out += fmt::format("  touched: {}\n", r.touched.empty() ? "nothing" : fmt::format("{}", fmt::join(r.touched, ", ")));
   out += fmt::format("  peak joint speed: {:.0f} % of the limit\n", 100 * r.max_speed_ratio);
