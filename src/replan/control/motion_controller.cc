@@ -324,10 +324,13 @@ void MotionController::Retract(World& world, PlanDriver& driver, const Cost& pro
   const mjModel* m = world.model();
   // The last primary term keeps its weight (a door held open stays open).
   Cost retract;
+  int hold_term = -1;  // the held primary, when it is about the scene alone
   if (program_cost.primary_index() >= 0) {
     CostTerm hold = program_cost.terms()[program_cost.primary_index()];
     hold.weight = s.retract_hold_weight;
-    retract.AddTerm(hold);
+    const bool guarded = AboutTheSceneAlone(hold);
+    const int index = retract.AddTerm(hold);
+    if (guarded) hold_term = index;
   }
   CostTerm pose;
   pose.kind = TermKind::kMinimizeDistance;
@@ -345,10 +348,11 @@ void MotionController::Retract(World& world, PlanDriver& driver, const Cost& pro
   // of bar and standoffs, fingers down, and stay there.
   HandMode withdraw = program_hand;
   withdraw.gripper = 1;
-  // Pointing down, the hand keeps the yaw it has then rather than wander: left free (the pose
-  // term does not see it), the planner's sampled yaws swing the palm, and with the wrist's pitch
-  // joint at its limit the arm rolls its base and shoulder onto theirs on the way to the pose.
-  // Turned to the home yaw at once, the turning hand can sweep what it just opened back: the
+  // Pointing down, the hand keeps the yaw nearest to how it is held then rather than wander: left
+  // free (the pose term does not see it), the planner's sampled yaws swing the palm, and with
+  // the wrist's pitch joint at its limit the arm rolls its base and shoulder onto theirs on the
+  // way to the pose. Turned to the home yaw at once, or to the action's yaw (which a hand held
+  // by a grasp frame never followed), the turning hand can sweep what it just opened back: the
   // joint leg at the end turns it home.
   HandMode open_hand;
   open_hand.gripper = 1;
@@ -403,10 +407,21 @@ void MotionController::Retract(World& world, PlanDriver& driver, const Cost& pro
     }
     return true;
   };
+  // A tracked leg sees nothing in its way: once it has undone more than retract_hold_tolerance of
+  // the held term (the arm's links sweeping an opened door's leaf shut on the way down), the rest
+  // of the leg is planned, where the held term's weight keeps the arm off what it holds.
+  auto held = [&] { return hold_term >= 0 ? retract.UnweightedTermCost(d, hold_term) : 0.0; };
   auto leg = [&](const std::array<double, 3>& to, int budget, const Action* straight,
                  bool until_open) {
     retract.mutable_terms()[pose_term].fixed_b = to;
+    const double held_at_start = held();
     for (int i = 0; i < budget; ++i, ++step) {
+      if (straight && hold_term >= 0 && held() > held_at_start + s.retract_hold_tolerance) {
+        // The joint leg moves the joints whatever the plan: it stops where it is.
+        if (!world.controller().grasp().joint_target.empty()) break;
+        straight = nullptr;
+        driver.ResetPolicy(world.controller().CurrentAction(d), d->time);
+      }
       if (!driver.Step(s.physics_steps_per_control, straight)) return false;
       mj_kinematics(m, d);
       if (frame) frame(world);
@@ -421,7 +436,7 @@ void MotionController::Retract(World& world, PlanDriver& driver, const Cost& pro
   };
   auto start_leg = [&](size_t w) {
     if (w == legs_as_held && !(withdraw == open_hand)) {  // backed off: point down from here
-      open_hand.fixed_yaw_rad = world.controller().CurrentAction(d)[3];
+      open_hand.fixed_yaw_rad = NearestTopDownYaw(d->site_xmat + 9 * palm_site);
       driver.SetGrasp(open_hand);
       driver.ResetPolicy(world.controller().CurrentAction(d), d->time);
     }

@@ -50,6 +50,9 @@ struct MotionSettings {
   double retract_weight = 1.0;         // weight of the retract pose term
   double retract_hold_weight = 5.0;    // weight of the last primary term while retracting, so
                                        // what was achieved is kept
+  // How much of a held primary about the scene (its unweighted cost: rad, m) a leg the servo
+  // tracks may undo before the rest of the leg is planned (the joint leg: before it ends).
+  double retract_hold_tolerance = 0.02;
 };
 
 // kTimeout: the last attempt used all its control steps; kStalled: it stopped early because the

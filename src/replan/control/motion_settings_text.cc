@@ -76,6 +76,9 @@ const std::vector<Field>& Fields() {
             [](MotionSettings& s) -> int& { return s.max_attempts; }),
       Flag("retract", "retract to a camera-clear pose afterwards (0 or 1)",
            [](MotionSettings& s) -> bool& { return s.retract; }),
+      Real("retract_hold_tolerance", "how much of a held primary about the scene (rad, m) a "
+           "tracked retract leg may undo before it is planned instead (0-10)", 0, 10,
+           [](MotionSettings& s) -> double& { return s.retract_hold_tolerance; }),
       Whole("retract_rollouts", "rollouts per planning iteration while retracting (0: as the "
             "program's; 0-1000)", 0, 1000, [](MotionSettings& s) -> int& { return s.retract_rollouts; }),
       Flag("realtime", "plan on a thread of its own while the World keeps the wall clock's rate "
