@@ -4,7 +4,9 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -149,6 +151,29 @@ TEST(BenchRunner, ResumingWithAnotherConfigurationIsRefused) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("threads"), std::string::npos) << e.what();
   }
+}
+
+TEST(BenchRunner, ASecondBenchOnTheSameRecordsIsRefusedWhileTheFirstHoldsThem) {
+  const fs::path dir = FreshDir("lock");
+  BenchSettings s = Quick(dir);
+  s.seeds = 1;
+  s.methods = {"l2r"};
+  // A running bench holds the records' lock; this one stands in for it.
+  fs::create_directories(dir);
+  const int fd = open((dir / "records.jsonl.lock").c_str(), O_RDWR | O_CREAT, 0644);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(flock(fd, LOCK_EX | LOCK_NB), 0);
+  try {
+    BenchRunner(s).Run([](const BenchProgress&) {});
+    ADD_FAILURE() << "expected a refusal";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("another `replan bench`"));
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("records.jsonl"));
+  }
+  EXPECT_TRUE(ReadBenchRecords(dir).empty());
+  close(fd);
+  // Once it is gone, the bench runs.
+  EXPECT_EQ(BenchRunner(s).Run([](const BenchProgress&) {}), 1);
 }
 
 TEST(BenchRunner, AHungCellBecomesARecordedTimeout) {

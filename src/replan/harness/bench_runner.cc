@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/file.h>
 #include <sys/prctl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -30,6 +31,36 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
+
+// An exclusive lock on `<records>.lock` for as long as it lives: two benches writing one records
+// file would both run the cells neither has recorded yet and record them twice. The kernel drops
+// the lock with the process, however it ends (kill -9 included), and the cells' processes do not
+// inherit it.
+class RecordsLock {
+ public:
+  explicit RecordsLock(const fs::path& records) {
+    const std::string path = records.string() + ".lock";
+    fd_ = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) {
+      throw std::runtime_error(fmt::format("cannot open '{}': {}", path, std::strerror(errno)));
+    }
+    if (flock(fd_, LOCK_EX | LOCK_NB) == 0) return;
+    const int error = errno;
+    close(fd_);
+    if (error == EWOULDBLOCK) {
+      throw InputError(fmt::format("another `replan bench` is writing '{}' (it holds '{}'); wait "
+                                   "for it to finish or stop it, then run this again to resume",
+                                   records.string(), path));
+    }
+    throw std::runtime_error(fmt::format("cannot lock '{}': {}", path, std::strerror(error)));
+  }
+  ~RecordsLock() { close(fd_); }
+  RecordsLock(const RecordsLock&) = delete;
+  RecordsLock& operator=(const RecordsLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
 
 std::string Key(const std::string& task, const std::string& method, uint64_t seed) {
   return fmt::format("{}|{}|{}", task, method, seed);
@@ -290,6 +321,7 @@ int BenchRunner::Run(const std::function<void(const BenchProgress&)>& progress,
   const auto& s = settings_;
   fs::create_directories(s.out / "runs");
   WriteBenchConfig(s);
+  const RecordsLock lock(RecordsFile(s));
   std::set<std::string> recorded;
   for (const auto& r : ReadBenchRecords(s.out)) {
     recorded.insert(Key(r.value("task", ""), r.value("method", ""), r.value("seed", uint64_t{0})));
