@@ -44,8 +44,18 @@ class RecordsLock {
     if (fd_ < 0) {
       throw std::runtime_error(fmt::format("cannot open '{}': {}", path, std::strerror(errno)));
     }
-    if (flock(fd_, LOCK_EX | LOCK_NB) == 0) return;
-    const int error = errno;
+    // A bench killed a moment ago can leave the lock held a little longer by a cell process it
+    // was starting (between fork and exec, until the kill reaches it): only a lock still held
+    // after a few seconds is another bench's.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(3);
+    int error = 0;
+    while (flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      error = errno;
+      if (error != EWOULDBLOCK || std::chrono::steady_clock::now() > deadline) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      error = 0;
+    }
+    if (error == 0) return;
     close(fd_);
     if (error == EWOULDBLOCK) {
       throw InputError(fmt::format("another `replan bench` is writing '{}' (it holds '{}'); wait "
