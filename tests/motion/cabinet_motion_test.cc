@@ -85,7 +85,9 @@ TEST_F(CabinetMotion, OpensTheRightDoorAndLetsGoOfItForAtLeastNineOfTenSeeds) {
       ASSERT_NE(primary, r.terms.end());
       EXPECT_EQ(r.held_after_retract, primary->after_retract_cost <= MotionSettings{}.success_cost)
           << "seed " << seed;
-      if (r.held_after_retract) EXPECT_GE(angle, 1.4) << "seed " << seed;
+      if (r.held_after_retract) {
+        EXPECT_GE(angle, 1.4) << "seed " << seed;
+      }
     }
     EXPECT_LE(r.max_speed_ratio, 1.0) << "seed " << seed;
     std::printf(

@@ -57,7 +57,7 @@ std::string SummarizeMotion(const MotionResult& result) {
   for (const auto& t : result.terms) {
     if (!t.primary) continue;
     out += fmt::format("; primary {} cost {:.3f} -> {:.3f}", t.label, t.start_cost, t.end_cost);
-    if (result.success && result.retracted && !result.held_after_retract) {
+    if (result.undone_by_retract()) {
       out += fmt::format(", {:.3f} once the arm withdrew", t.after_retract_cost);
     }
   }

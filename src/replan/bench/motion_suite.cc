@@ -329,10 +329,8 @@ SuiteRecord RunSuiteSeed(const Task& task, const Solution& solution, uint64_t se
       s.wall_time_s = result.wall_time_s;
       s.sim_time_s = result.total_sim_time_s;
       s.attempt_steps = result.attempt_steps;
-      for (const TermReport& t : result.terms) {
-        if (t.primary && result.retracted) {
-          s.primary_after_retract = RoundSignificant(t.after_retract_cost, 4);
-        }
+      if (const TermReport* primary = result.primary_term(); primary && result.retracted) {
+        s.primary_after_retract = RoundSignificant(primary->after_retract_cost, 4);
       }
       for (const CostSample& c : result.step_costs) {
         s.primary_costs.push_back(RoundSignificant(c.primary, 4));

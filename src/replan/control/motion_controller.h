@@ -103,6 +103,16 @@ struct MotionResult {
   std::vector<int> attempt_steps;      // control steps of each attempt, in order
   bool realtime = false;         // run with MotionSettings::realtime
   RealtimeStats realtime_stats;  // ... and how far its planning lagged (retract included)
+
+  // The program's primary term's report, or null (an invalid program has no terms).
+  const TermReport* primary_term() const {
+    for (const TermReport& t : terms) {
+      if (t.primary) return &t;
+    }
+    return nullptr;
+  }
+  // A success the retract undid (held_after_retract is true for every success it left alone).
+  bool undone_by_retract() const { return success && !held_after_retract; }
 };
 
 // Per-control-step progress: step, primary cost, total cost, sim-time factor (sim s / wall s).

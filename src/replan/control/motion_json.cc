@@ -60,7 +60,7 @@ std::string Summary(const MotionResult& r) {
     if (r.retracted) out += fmt::format(" -> {:>8.4f} after the retract", t.after_retract_cost);
     out += t.primary ? "  (primary)\n" : "\n";
   }
-  if (r.success && r.retracted && !r.held_after_retract) {
+  if (r.undone_by_retract()) {
     out += "  the retract undid the success: the primary term is no longer within its threshold\n";
   }
   out += fmt::format("  touched: {}\n", r.touched.empty() ? "nothing" : fmt::format("{}", fmt::join(r.touched, ", ")));

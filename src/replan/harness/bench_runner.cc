@@ -48,15 +48,22 @@ class RecordsLock {
     // was starting (between fork and exec, until the kill reaches it): only a lock still held
     // after a few seconds is another bench's.
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(3);
-    int error = 0;
     while (flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-      error = errno;
-      if (error != EWOULDBLOCK || std::chrono::steady_clock::now() > deadline) break;
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-      error = 0;
+      const int error = errno;
+      if (error == EWOULDBLOCK && std::chrono::steady_clock::now() < deadline) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        continue;
+      }
+      close(fd_);
+      Refuse(records, path, error);
     }
-    if (error == 0) return;
-    close(fd_);
+  }
+  ~RecordsLock() { close(fd_); }
+  RecordsLock(const RecordsLock&) = delete;
+  RecordsLock& operator=(const RecordsLock&) = delete;
+
+ private:
+  [[noreturn]] static void Refuse(const fs::path& records, const std::string& path, int error) {
     if (error == EWOULDBLOCK) {
       throw InputError(fmt::format("another `replan bench` is writing '{}' (it holds '{}'); wait "
                                    "for it to finish or stop it, then run this again to resume",
@@ -64,11 +71,7 @@ class RecordsLock {
     }
     throw std::runtime_error(fmt::format("cannot lock '{}': {}", path, std::strerror(error)));
   }
-  ~RecordsLock() { close(fd_); }
-  RecordsLock(const RecordsLock&) = delete;
-  RecordsLock& operator=(const RecordsLock&) = delete;
 
- private:
   int fd_ = -1;
 };
 
