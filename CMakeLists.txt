@@ -44,10 +44,11 @@ if(REPLAN_SANITIZE)
   add_link_options(-fsanitize=${REPLAN_SANITIZE})
 endif()
 
-# One static library per layer (a folder under src/replan/), linked bottom up:
+# One static library per layer (a folder under src/replan/ and its subfolders), linked bottom up:
 # common <- sim <- control <- agent/bench/reasoner; common <- llm.
 function(replan_layer name)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/replan/${name}/*.cc)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/replan/${name}/*.cc
+       ${CMAKE_SOURCE_DIR}/src/replan/${name}/*/*.cc)
   if(NOT sources)
     return()
   endif()

@@ -13,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include "replan/control/carry/carry.h"
 #include "replan/control/cost.h"
 #include "replan/control/predictive_sampling.h"
 #include "replan/sim/scene.h"
@@ -51,11 +52,12 @@ double RawStepRate(const mjModel* m, const mjData* start, int steps_per_rollout,
 
 // Physics steps per second inside PredictiveSampling::Optimize with `threads` threads.
 double PlannerStepRate(const replan::Scene& scene, const replan::World& world,
-                       const replan::Cost& cost, int threads, double seconds) {
+                       const replan::Cost& cost, const replan::HandMode& hand, int threads,
+                       double seconds) {
   replan::SamplingSettings settings;
   settings.num_threads = threads;
   replan::PredictiveSampling planner(scene.model(), world.controller(), settings);
-  planner.servo().SetGrasp(cost.grasp());
+  planner.servo().SetGrasp(hand);
   planner.SetCost(&cost);
   planner.ResetPolicy(world.controller().CurrentAction(world.data()), world.data()->time);
   planner.Optimize(world.data());  // warm up
@@ -96,6 +98,9 @@ int main(int argc, char** argv) {
   program.terms.push_back(term);
   program.primary_index = 0;
   replan::Cost cost = replan::Cost::Compile(program, *scene, world.data());
+  // The hand as the program holds it, without the carry's stages.
+  const replan::HandMode hand =
+      replan::CarryPlan(cost, *scene, world.data(), {}, /*shape=*/false).grasp();
 
   replan::SamplingSettings defaults;
   mjModel* planning_model = mj_copyModel(nullptr, scene->model());
@@ -105,9 +110,9 @@ int main(int argc, char** argv) {
   std::printf("scene %s, rollout timestep %.3f s, %d steps per rollout, %d rollouts, %.0f s per cell\n",
               scene_name.c_str(), defaults.rollout_timestep_s, steps, defaults.num_rollouts, seconds);
   double raw1 = RawStepRate(planning_model, world.data(), steps, 1, seconds);
-  double plan1 = PlannerStepRate(*scene, world, cost, 1, seconds);
+  double plan1 = PlannerStepRate(*scene, world, cost, hand, 1, seconds);
   double raw2 = RawStepRate(planning_model, world.data(), steps, 2, seconds);
-  double plan2 = PlannerStepRate(*scene, world, cost, 2, seconds);
+  double plan2 = PlannerStepRate(*scene, world, cost, hand, 2, seconds);
   std::printf("%-28s %14s %14s\n", "", "1 thread", "2 threads");
   std::printf("%-28s %14.0f %14.0f\n", "raw mj_step (steps/s)", raw1, raw2);
   std::printf("%-28s %14.0f %14.0f\n", "planner rollouts (steps/s)", plan1, plan2);

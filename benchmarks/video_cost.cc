@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
   for (int r = 0; r < repeats; ++r) {
     for (const bool with_video : {false, true}) {
       replan::World world(*scene);
-      replan::MotionController controller(settings);
+      replan::MotionController controller(world, settings);
       std::unique_ptr<replan::VideoRecorder> recorder;
       replan::FrameFn frame;
       const auto start = std::chrono::steady_clock::now();
@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
             fps);
         frame = [&recorder](const replan::World& w) { recorder->OnControlStep(w); };
       }
-      const replan::MotionResult result = controller.Run(world, program, {}, frame);
+      const replan::MotionResult result = controller.Run(program, {}, frame);
       if (recorder) recorder->Close();
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       (with_video ? recorded : plain).push_back(wall);

@@ -176,9 +176,9 @@ TEST(WorldExecutorMotionEnd, ShowsTheStateBeforeTheRetractOnceAMotionRan) {
   settings.motion.warmup_steps = 5;
   settings.motion.stop.min_steps = 30;
   settings.motion.max_steps_per_attempt = 30;
-  settings.motion.retract_waypoint_steps = 20;
-  settings.motion.retract_joint_steps = 20;
-  settings.motion.retract_steps = 20;
+  settings.motion.retract.waypoint_steps = 20;
+  settings.motion.retract.joint_steps = 20;
+  settings.motion.retract.steps = 20;
   WorldExecutor executor(LoadTask("t3"), 0, settings);
   ObservationRequest request;
   request.motion_end = true;

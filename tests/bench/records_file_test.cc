@@ -19,7 +19,14 @@ SuiteRecord Record(uint64_t seed) {
   SuiteRecord r;
   r.task = "t3";
   r.seed = seed;
-  r.steps.push_back(SuiteStepRecord{"open", true, true, "converged", 100, 1.5});
+  SuiteStepRecord open;
+  open.name = "open";
+  open.run = true;
+  open.success = true;
+  open.reason = "converged";
+  open.control_steps = 100;
+  open.wall_time_s = 1.5;
+  r.steps.push_back(open);
   r.task_success = true;
   r.wall_time_s = 1.5;
   return r;

@@ -30,7 +30,7 @@ TEST(MotionSettingsText, SetsTheFieldsTheKeysName) {
   EXPECT_EQ(s.sampling.num_rollouts, 20);
   EXPECT_DOUBLE_EQ(s.sampling.horizon_s, 0.35);
   EXPECT_EQ(s.sampling.rollout_solver_iterations, 8);
-  EXPECT_FALSE(s.retract);
+  EXPECT_FALSE(s.retract.enabled);
   EXPECT_EQ(s.stop.min_steps, 200);
   EXPECT_EQ(DescribeMotionSettingChanges(s),
             "rollouts=20 horizon_s=0.35 solver_iterations=8 min_steps=200 retract=0");

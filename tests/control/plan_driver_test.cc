@@ -30,7 +30,7 @@ Scene* RealtimeMotion::scene_ = nullptr;
 MotionSettings RealtimeSettings(bool retract) {
   MotionSettings s;
   s.realtime = true;
-  s.retract = retract;
+  s.retract.enabled = retract;
   s.success_cost = 0.05;  // the palm within about 5 cm of the cube's centre
   s.sampling.num_threads = 1;
   return s;
@@ -38,8 +38,8 @@ MotionSettings RealtimeSettings(bool retract) {
 
 TEST_F(RealtimeMotion, KeepsTheWorldAtTheWallClocksRateAndReportsHowOldThePlansWere) {
   World world(*scene_);
-  MotionController controller(RealtimeSettings(false));
-  const MotionResult r = controller.Run(world, kReachCube);
+  MotionController controller(world, RealtimeSettings(false));
+  const MotionResult r = controller.Run(kReachCube);
   EXPECT_TRUE(r.success) << MotionReasonName(r.reason) << " after " << r.control_steps << " steps";
   ASSERT_TRUE(r.realtime);
   const RealtimeStats& rt = r.realtime_stats;
@@ -57,8 +57,8 @@ TEST_F(RealtimeMotion, KeepsTheWorldAtTheWallClocksRateAndReportsHowOldThePlansW
 
 TEST_F(RealtimeMotion, TheRetractChangesWhatThePlannerWorksOnWhileItRuns) {
   World world(*scene_);
-  MotionController controller(RealtimeSettings(true));
-  const MotionResult r = controller.Run(world, kReachCube);
+  MotionController controller(world, RealtimeSettings(true));
+  const MotionResult r = controller.Run(kReachCube);
   std::printf("%s", Summary(r).c_str());
   EXPECT_TRUE(r.success) << MotionReasonName(r.reason);
   // The retract's steps ran through the same planner thread after the program's.
@@ -67,17 +67,17 @@ TEST_F(RealtimeMotion, TheRetractChangesWhatThePlannerWorksOnWhileItRuns) {
   EXPECT_GE(r.wall_time_s, r.total_sim_time_s - 0.02);
   // The hand left the cube for the retract pose.
   const mjtNum* palm = world.data()->site_xpos + 3 * scene_->robot().palm_site;
-  EXPECT_LT(mju_dist3(palm, MotionSettings{}.retract_position.data()), 0.1);
+  EXPECT_LT(mju_dist3(palm, MotionSettings{}.retract.position.data()), 0.1);
 }
 
 TEST_F(RealtimeMotion, LockStepIsTheDefaultAndReportsNoRealtimeStatistics) {
   World world(*scene_);
   MotionSettings s;
-  s.retract = false;
+  s.retract.enabled = false;
   s.success_cost = 0.05;
   s.sampling.num_threads = 1;
-  MotionController controller(s);
-  const MotionResult r = controller.Run(world, kReachCube);
+  MotionController controller(world, s);
+  const MotionResult r = controller.Run(kReachCube);
   EXPECT_TRUE(r.success);
   EXPECT_FALSE(r.realtime);
   EXPECT_EQ(r.realtime_stats.control_steps, 0);
@@ -88,7 +88,7 @@ TEST_F(RealtimeMotion, TheResultSaysWhatTheRetractLeftOfThePrimaryTerm) {
   s.success_cost = 0.05;
   s.sampling.num_threads = 1;
   World world(*scene_);
-  const MotionResult r = MotionController(s).Run(world, kReachCube);
+  const MotionResult r = MotionController(world, s).Run(kReachCube);
   ASSERT_TRUE(r.success) << Summary(r);
   EXPECT_TRUE(r.retracted);
   ASSERT_EQ(r.terms.size(), 1u);
@@ -100,8 +100,8 @@ TEST_F(RealtimeMotion, TheResultSaysWhatTheRetractLeftOfThePrimaryTerm) {
   EXPECT_NE(Summary(r).find("after the retract"), std::string::npos) << Summary(r);
   // Without the retract, the cost after it is the cost at the end.
   World still(*scene_);
-  s.retract = false;
-  const MotionResult kept = MotionController(s).Run(still, kReachCube);
+  s.retract.enabled = false;
+  const MotionResult kept = MotionController(still, s).Run(kReachCube);
   EXPECT_FALSE(kept.retracted);
   EXPECT_EQ(kept.terms[0].after_retract_cost, kept.terms[0].end_cost);
   EXPECT_TRUE(kept.held_after_retract);
@@ -112,11 +112,11 @@ TEST_F(RealtimeMotion, AbandoningDearRolloutsLeavesTheLockStepMotionUnchanged) {
   // World then goes through exactly the same states, for fewer planning physics steps.
   auto run = [](bool prune, World& world) {
     MotionSettings s;
-    s.retract = true;
+    s.retract.enabled = true;
     s.success_cost = 0.05;
     s.sampling.num_threads = 2;
     s.sampling.prune_rollouts = prune;
-    return MotionController(s).Run(world, kReachCube);
+    return MotionController(world, s).Run(kReachCube);
   };
   World pruned_world(*scene_), full_world(*scene_);
   const MotionResult pruned = run(true, pruned_world);

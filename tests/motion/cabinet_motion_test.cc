@@ -34,8 +34,8 @@ class CabinetMotion : public ::testing::Test {
 
   MotionResult Run(World& world, const std::string& program, int seed, MotionSettings settings = {}) {
     settings.sampling.seed = seed;
-    MotionController controller(settings);
-    return controller.Run(world, program);
+    MotionController controller(world, settings);
+    return controller.Run(program);
   }
 
   static Scene* scene_;
@@ -56,7 +56,7 @@ TEST_F(CabinetMotion, OpensTheRightDoorAndLetsGoOfItForAtLeastNineOfTenSeeds) {
     const double angle = world->data()->qpos[door->qpos_adr];
     // The hand let go of the handle and reached the retract pose.
     const mjtNum* palm = world->data()->site_xpos + 3 * scene_->robot().palm_site;
-    const double from_pose = mju_dist3(palm, MotionSettings{}.retract_position.data());
+    const double from_pose = mju_dist3(palm, MotionSettings{}.retract.position.data());
     const bool open = r.success && angle >= 1.4 && from_pose < 0.05;
     successes += open;
     // ... ready for the next step: the hand at its home yaw (the gripper is symmetric under a
@@ -135,7 +135,7 @@ TEST_F(CabinetMotion, ALockedDoorStallsAfterTheImprovementWindow) {
   settings.stop.min_steps = 60;
   settings.stop.window = 30;
   settings.max_attempts = 2;
-  settings.retract = false;
+  settings.retract.enabled = false;
   settings.sampling.num_rollouts = 20;
   MotionResult r = Run(*world, kOpenRightDoor, 7, settings);
   EXPECT_FALSE(r.success);

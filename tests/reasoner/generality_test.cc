@@ -39,7 +39,7 @@ struct Story {
   std::vector<std::string> Plan(const std::string& what) { return planner.Plan(what, knowledge); }
   // `subtask` failed: the planner's questions, answered by the perceiver in the current scene.
   void Fail(const std::string& subtask) {
-    knowledge.attempts.push_back({subtask, 0, false, "timeout after 2 attempts"});
+    knowledge.attempts.push_back({subtask, 0, false, "timeout after 2 attempts", ""});
     Diagnosis d;
     d.subtask = subtask;
     d.after_attempts = static_cast<int>(knowledge.attempts.size());

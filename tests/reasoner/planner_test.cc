@@ -55,7 +55,7 @@ TEST(SymbolicPlanner, OpensAClosedContainerBeforePuttingSomethingIn) {
 TEST(SymbolicPlanner, ABlockerNamedByADiagnosisIsMovedFirst) {
   PlannerFixture f("t3");
   Knowledge k = Seen({"wooden_cabinet", "yellow_cube", "red_block"}, {"extent(red_block, 0.40)"});
-  k.attempts.push_back({"open wooden_cabinet_right_door", 0, false, "timeout"});
+  k.attempts.push_back({"open wooden_cabinet_right_door", 0, false, "timeout", ""});
   Diagnosis d;
   d.subtask = "open wooden_cabinet_right_door";
   d.after_attempts = 1;
@@ -75,7 +75,7 @@ TEST(SymbolicPlanner, ALockedDoorIsOpenedAfterTheLeverSeen) {
   Knowledge k = Seen({"wooden_cabinet", "red_lever"}, {"range(wooden_cabinet, 0.80)"});
   EXPECT_EQ(f.Plan("Find the blue cube.", k),
             (std::vector<std::string>{"open wooden_cabinet_right_door"}));
-  k.attempts.push_back({"open wooden_cabinet_right_door", 0, false, "timeout"});
+  k.attempts.push_back({"open wooden_cabinet_right_door", 0, false, "timeout", ""});
   Diagnosis d;
   d.subtask = "open wooden_cabinet_right_door";
   d.after_attempts = 1;
@@ -92,7 +92,7 @@ TEST(SymbolicPlanner, ALockedDoorIsOpenedAfterTheLeverSeen) {
 TEST(SymbolicPlanner, AnObjectNotFoundBehindOneDoorIsLookedForBehindTheNext) {
   PlannerFixture f("t5");
   Knowledge k = Seen({"wooden_cabinet", "red_lever"}, {"range(wooden_cabinet, 0.80)"});
-  k.attempts.push_back({"open wooden_cabinet_right_door", 0, true, "converged"});
+  k.attempts.push_back({"open wooden_cabinet_right_door", 0, true, "converged", ""});
   Diagnosis d;
   d.subtask = "Find the blue cube.";
   d.after_attempts = 1;
@@ -109,7 +109,7 @@ TEST(SymbolicPlanner, AHeavyObjectHiddenInACabinetIsFetchedForASensor) {
   Knowledge k = Seen({"slide_cabinet", "hinge_cabinet", "green_sensor_pad", "microwave"},
                      {"range(hinge_cabinet, 0.71)", "range(slide_cabinet, 0.79)",
                       "range(microwave, 0.80)", "pressure_sensor(green_sensor_pad)"});
-  k.attempts.push_back({"open slide_cabinet_door", 0, false, "timeout"});
+  k.attempts.push_back({"open slide_cabinet_door", 0, false, "timeout", ""});
   Diagnosis d;
   d.subtask = "open slide_cabinet_door";
   d.after_attempts = 1;

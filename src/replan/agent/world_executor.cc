@@ -124,18 +124,14 @@ std::vector<std::string> BodyPartNames(const Scene& scene) {
 }
 
 WorldExecutor::WorldExecutor(const Task& task, uint64_t seed, WorldExecutorSettings settings)
-    : task_(task), settings_(std::move(settings)), controller_(settings_.motion) {
-  world_ = std::make_unique<World>(*task_.scene);
-  instance_ = std::make_unique<TaskInstance>(task_, *world_);
-  instance_->Reset(seed);
-}
+    : task_(task), settings_(std::move(settings)), setup_(task_, seed, settings_.motion) {}
 
 WorldExecutor::~WorldExecutor() {
   if (scratch_) mj_deleteData(scratch_);
 }
 
 std::vector<ObjectEntry> WorldExecutor::Objects() const {
-  return CatalogueEntries(*task_.scene, instance_->Objects());
+  return CatalogueEntries(*task_.scene, setup_.instance()->Objects());
 }
 
 ProgramNames WorldExecutor::Names() const { return NamesOf(*task_.scene); }
@@ -143,7 +139,7 @@ ProgramNames WorldExecutor::Names() const { return NamesOf(*task_.scene); }
 MotionResult WorldExecutor::Execute(const RewardProgram& program) {
   // Each control step calls the frame function and then reports its progress; the state of the
   // last step reported as not retracting is where the motion itself ended.
-  const mjModel* m = world_->model();
+  const mjModel* m = setup_.world().model();
   std::vector<double> step_qpos(m->nq);
   motion_end_qpos_.clear();
   FrameFn frame = [&](const World& world) {
@@ -154,12 +150,12 @@ MotionResult WorldExecutor::Execute(const RewardProgram& program) {
     if (!p.retracting) motion_end_qpos_ = step_qpos;
     if (progress_) progress_(p);
   };
-  return controller_.Run(*world_, program, progress, frame);
+  return setup_.controller().Run(program, progress, frame);
 }
 
 Renderer& WorldExecutor::renderer() {
   if (!renderer_) {
-    renderer_ = std::make_unique<Renderer>(world_->model(), settings_.image_width,
+    renderer_ = std::make_unique<Renderer>(setup_.world().model(), settings_.image_width,
                                            settings_.image_height);
   }
   return *renderer_;
@@ -185,8 +181,8 @@ Observation WorldExecutor::Observe(const ObservationRequest& request) {
   // The World's state with every position-level quantity (bodies, cameras, tendons) computed
   // from its current qpos; the World itself is left untouched (its next step is bit for bit
   // the one it would have taken).
-  const mjModel* m = world_->model();
-  scratch_ = mj_copyData(scratch_, m, world_->data());
+  const mjModel* m = setup_.world().model();
+  scratch_ = mj_copyData(scratch_, m, setup_.world().data());
   mj_kinematics(m, scratch_);
   mj_comPos(m, scratch_);
   mj_camlight(m, scratch_);
@@ -247,7 +243,7 @@ bool WorldExecutor::TaskSucceeded() {
   } catch (const std::runtime_error&) {
     // No headless OpenGL: predicates without visible() still work.
   }
-  return instance_->Succeeded(r);
+  return setup_.instance()->Succeeded(r);
 }
 
 }  // namespace replan

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "replan/agent/replan_loop.h"
+#include "replan/bench/motion_world.h"
 #include "replan/bench/task.h"
-#include "replan/bench/task_instance.h"
 #include "replan/control/motion_controller.h"
 #include "replan/sim/renderer.h"
 #include "replan/sim/world.h"
@@ -59,7 +59,7 @@ class WorldExecutor : public Executor {
   void SetProgress(ProgressFn progress) { progress_ = std::move(progress); }
   // Called after every control step of Execute with the World (e.g. a video frame).
   void SetFrame(FrameFn frame) { frame_ = std::move(frame); }
-  World& world() { return *world_; }
+  World& world() { return setup_.world(); }
 
  private:
   Renderer& renderer();
@@ -68,12 +68,10 @@ class WorldExecutor : public Executor {
 
   Task task_;
   WorldExecutorSettings settings_;
-  std::unique_ptr<World> world_;
-  std::unique_ptr<TaskInstance> instance_;
+  MotionWorld setup_;  // the World, the task's instance and the motion controller
   std::unique_ptr<Renderer> renderer_;
   mjData* scratch_ = nullptr;          // the World's state with current kinematics, to render
   std::vector<std::string> part_names_;  // BodyPartNames of the scene
-  MotionController controller_;
   ProgressFn progress_;
   FrameFn frame_;
   std::vector<double> motion_end_qpos_;  // qpos at the last motion's last step before the retract

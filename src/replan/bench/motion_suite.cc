@@ -11,7 +11,7 @@
 #include <memory>
 #include <type_traits>
 
-#include "replan/bench/task_instance.h"
+#include "replan/bench/motion_world.h"
 #include "replan/common/error.h"
 #include "replan/common/jsonl.h"
 #include "replan/sim/renderer.h"
@@ -294,11 +294,11 @@ std::string FormatSuiteTable(const std::vector<SuiteRecord>& records) {
 SuiteRecord RunSuiteSeed(const Task& task, const Solution& solution, uint64_t seed,
                          MotionSettings settings, const SuiteProgressFn& progress) {
   const auto start = std::chrono::steady_clock::now();
-  World world(*task.scene);
-  TaskInstance instance(task, world);
-  instance.Reset(seed);
   settings.sampling.seed = seed;
-  MotionController controller(settings);
+  MotionWorld setup(task, seed, settings);
+  World& world = setup.world();
+  TaskInstance& instance = *setup.instance();
+  MotionController& controller = setup.controller();
   SuiteRecord record;
   record.task = task.id;
   record.seed = seed;
@@ -317,7 +317,7 @@ SuiteRecord RunSuiteSeed(const Task& task, const Solution& solution, uint64_t se
                                  static_cast<int>(solution.steps.size()), &step.name, p});
         };
       }
-      const MotionResult result = controller.Run(world, program, on_step);
+      const MotionResult result = controller.Run(program, on_step);
       if (result.reason == MotionReason::kInvalidProgram) {
         throw InputError(fmt::format("{}:{}: step '{}': {}", solution.file, step.line, step.name,
                                      result.detail));

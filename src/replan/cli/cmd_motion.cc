@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "replan/bench/task_instance.h"
+#include "replan/bench/motion_world.h"
 #include "replan/cli/commands.h"
 #include "replan/common/error.h"
 #include "replan/common/jsonl.h"
@@ -98,12 +98,6 @@ REPLAN_COMMAND(Motion) {
     } else {
       scene = replan::Scene::Load(opts->scene);
     }
-    replan::World world(*scene);
-    std::unique_ptr<replan::TaskInstance> instance;
-    if (task) {
-      instance = std::make_unique<replan::TaskInstance>(*task, world);
-      instance->Reset(opts->seed);
-    }
     replan::MotionSettings settings;
     settings.sampling.seed = opts->seed;
     settings.sampling.num_threads = opts->threads;
@@ -112,7 +106,11 @@ REPLAN_COMMAND(Motion) {
     settings.realtime = opts->realtime;
     if (opts->rollout_timestep_s > 0) settings.sampling.rollout_timestep_s = opts->rollout_timestep_s;
     for (const auto& assignment : opts->assignments) replan::ApplyMotionSetting(settings, assignment);
-    replan::MotionController controller(settings);
+    std::unique_ptr<replan::MotionWorld> setup =
+        task ? std::make_unique<replan::MotionWorld>(*task, opts->seed, settings)
+             : std::make_unique<replan::MotionWorld>(scene, settings);
+    replan::World& world = setup->world();
+    replan::MotionController& controller = setup->controller();
     replan::ProgressFn progress;
     if (!opts->quiet) {
       progress = [](const replan::MotionProgress& p) {
@@ -152,7 +150,7 @@ REPLAN_COMMAND(Motion) {
           trace->Write(replan::MotionTraceLine(w, i, ++step));
         };
       }
-      replan::MotionResult result = controller.Run(world, texts[i], progress, each);
+      replan::MotionResult result = controller.Run(texts[i], progress, each);
       if (!opts->quiet) std::cerr << "\n";
       if (opts->json) {
         results.push_back(replan::ToJson(result));
@@ -169,7 +167,7 @@ REPLAN_COMMAND(Motion) {
     if (opts->json) {
       std::cout << replan::DumpJson(results.size() == 1 ? results[0] : results, 2) << "\n";
     }
-    if (instance) {
+    if (const replan::TaskInstance* instance = setup->instance()) {
       std::unique_ptr<replan::Renderer> renderer;
       if (task->success.needs_renderer()) renderer = std::make_unique<replan::Renderer>(world.model(), 640, 480);
       const bool done = instance->Succeeded(renderer.get());

@@ -4,11 +4,17 @@
 
 #include <array>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "replan/control/carry/carry.h"
+#include "replan/control/carry/carry_stages.h"
+#include "replan/control/carry/retract.h"
 #include "replan/control/cost.h"
+#include "replan/control/motion_progress.h"
 #include "replan/control/plan_driver.h"
+#include "replan/control/planner.h"
 #include "replan/control/predictive_sampling.h"
 #include "replan/control/reward_program.h"
 #include "replan/control/stop_rule.h"
@@ -25,34 +31,13 @@ struct MotionSettings {
   int max_steps_per_attempt = 1500;    // hard cap on control steps per attempt
   int max_attempts = 2;                // attempts, each from the state the previous left
   bool carry_shaping = true;           // stage programs that carry an object (reach, grasp, carry)
-  // m: the gripper closes once the palm is this close
-  double carry_grasp_distance_m = kGraspDistance;
-  double carry_grip_squeeze_m = 0.015;    // m: a box grasped by its body is gripped to its
-                                          // width less this (the fingers' force comes from it)
-  double carry_lift_weight = 5;           // an object taken away rises first (Cost's lift term)
-  CarryShapingSettings shaping;           // the carry's shaping terms and the open hand's descent
-                                          // onto a box (Cost::AddCarryShaping, Cost::grasp)
+  CarryStageSettings carry;            // when the gripper closes, how hard, the lift's weight
+  CarryShapingSettings shaping;        // the carry's shaping terms and the open hand's descent
+                                       // onto a box (CarryPlan, CarryPlan::grasp)
   // Plan on a thread of its own while the World advances at the wall clock's rate (PlanDriver);
   // off: lock-step, the same result per seed on any machine (benchmarks).
   bool realtime = false;
-  bool retract = true;                 // retract to a camera-clear pose afterwards
-  int retract_rollouts = 0;            // rollouts per planning iteration while retracting (0: as
-                                       // the program's; at most as many)
-  int retract_steps = 120;             // control steps of the retract motion's last leg
-  int retract_waypoint_steps = 50;     // control steps at most for each earlier leg
-  int retract_joint_steps = 150;       // control steps at most for the joint-space leg after it
-  double retract_joint_below_m = 0.05;  // m: ... which runs unless the palm ended this far below
-                                        // the pose (still inside what it reached into)
-  double retract_back_off_m = 0.12;    // m: first leg, back along the gripper's approach axis
-  double retract_clear_height_m = 0.9; // m: second leg rises to this height when the space above
-                                       // the hand is free of scene geoms (a ray cast)
-  std::array<double, 3> retract_position = {0.25, 0.0, 0.72};  // m: palm target when retracting
-  double retract_weight = 1.0;         // weight of the retract pose term
-  double retract_hold_weight = 5.0;    // weight of the last primary term while retracting, so
-                                       // what was achieved is kept
-  // How much of a held primary about the scene (its unweighted cost: rad, m) a leg the servo
-  // tracks may undo before the rest of the leg is planned (the joint leg: before it ends).
-  double retract_hold_tolerance = 0.02;
+  RetractSettings retract;             // the retract to a camera-clear pose afterwards
 };
 
 // kTimeout: the last attempt used all its control steps; kStalled: it stopped early because the
@@ -115,40 +100,29 @@ struct MotionResult {
   bool undone_by_retract() const { return success && !held_after_retract; }
 };
 
-// Per-control-step progress: step, primary cost, total cost, sim-time factor (sim s / wall s).
-struct MotionProgress {
-  int attempt = 0;
-  int step = 0;
-  double primary_cost = 0;
-  double total_cost = 0;
-  double realtime_factor = 0;
-  bool retracting = false;
-};
-using ProgressFn = std::function<void(const MotionProgress&)>;
-// Called with the World after every control step (e.g. to record video frames).
-using FrameFn = std::function<void(const World&)>;
 
+// Drives one World: its planner is made once, for the World's scene model and servo, and reset
+// for every program.
 class MotionController {
  public:
-  explicit MotionController(MotionSettings settings = {}) : settings_(std::move(settings)) {}
+  // `world` must outlive the controller.
+  explicit MotionController(World& world, MotionSettings settings = {});
 
   // Runs `program` from the World's current state.
-  MotionResult Run(World& world, const RewardProgram& program, const ProgressFn& progress = {},
+  MotionResult Run(const RewardProgram& program, const ProgressFn& progress = {},
                    const FrameFn& frame = {});
   // Parses and validates `text` against the World's scene first; an invalid program is a result
   // with reason kInvalidProgram and the errors in `detail`.
-  MotionResult Run(World& world, const std::string& text, const ProgressFn& progress = {},
+  MotionResult Run(const std::string& text, const ProgressFn& progress = {},
                    const FrameFn& frame = {});
 
   const MotionSettings& settings() const { return settings_; }
+  World& world() { return world_; }
 
  private:
-  // `program_hand` is how the program held the hand; the retract keeps that orientation until
-  // the hand has backed off.
-  void Retract(World& world, PlanDriver& driver, const Cost& program_cost,
-               const HandMode& program_hand, const ProgressFn& progress, const FrameFn& frame);
-
+  World& world_;
   MotionSettings settings_;
+  std::unique_ptr<Planner> planner_;
 };
 
 }  // namespace replan

@@ -75,24 +75,24 @@ const std::vector<Field>& Fields() {
       Whole("max_attempts", "attempts, each from the state the previous left (1-100)", 1, 100,
             [](MotionSettings& s) -> int& { return s.max_attempts; }),
       Flag("retract", "retract to a camera-clear pose afterwards (0 or 1)",
-           [](MotionSettings& s) -> bool& { return s.retract; }),
+           [](MotionSettings& s) -> bool& { return s.retract.enabled; }),
       Real("retract_hold_tolerance", "how much of a held primary about the scene (rad, m) a "
            "tracked retract leg may undo before it is planned instead (0-10)", 0, 10,
-           [](MotionSettings& s) -> double& { return s.retract_hold_tolerance; }),
+           [](MotionSettings& s) -> double& { return s.retract.hold_tolerance; }),
       Whole("retract_rollouts", "rollouts per planning iteration while retracting (0: as the "
-            "program's; 0-1000)", 0, 1000, [](MotionSettings& s) -> int& { return s.retract_rollouts; }),
+            "program's; 0-1000)", 0, 1000, [](MotionSettings& s) -> int& { return s.retract.rollouts; }),
       Flag("realtime", "plan on a thread of its own while the World keeps the wall clock's rate "
            "(0 or 1)", [](MotionSettings& s) -> bool& { return s.realtime; }),
       Flag("carry_shaping", "stage programs that carry an object: reach, grasp, carry (0 or 1)",
            [](MotionSettings& s) -> bool& { return s.carry_shaping; }),
       Real("carry_grasp_distance_m", "m: the gripper closes once the palm is this close to its "
            "target (0.001-0.05)", 0.001, 0.05,
-           [](MotionSettings& s) -> double& { return s.carry_grasp_distance_m; }),
+           [](MotionSettings& s) -> double& { return s.carry.grasp_distance_m; }),
       Real("carry_grip_squeeze_m", "m: a box grasped by its body is gripped to its width less "
            "this (0-0.05)", 0, 0.05,
-           [](MotionSettings& s) -> double& { return s.carry_grip_squeeze_m; }),
+           [](MotionSettings& s) -> double& { return s.carry.grip_squeeze_m; }),
       Real("carry_lift_weight", "weight of the lift term of an object taken away (0-100)", 0, 100,
-           [](MotionSettings& s) -> double& { return s.carry_lift_weight; }),
+           [](MotionSettings& s) -> double& { return s.carry.lift_weight; }),
       Real("carry_clearance_m", "m: a carried object stays this far above its target until near "
            "it (0-0.5)", 0, 0.5,
            [](MotionSettings& s) -> double& { return s.shaping.clearance_m; }),

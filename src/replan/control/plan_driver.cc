@@ -4,7 +4,7 @@
 
 namespace replan {
 
-PlanDriver::PlanDriver(PredictiveSampling& planner, World& world, bool realtime)
+PlanDriver::PlanDriver(Planner& planner, World& world, bool realtime)
     : planner_(planner), world_(world), realtime_(realtime) {
   if (!realtime_) return;
   snapshot_ = mj_makeData(planner_.model());

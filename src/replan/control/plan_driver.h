@@ -20,7 +20,7 @@
 #include <thread>
 
 #include "replan/control/cost.h"
-#include "replan/control/predictive_sampling.h"
+#include "replan/control/planner.h"
 #include "replan/sim/world.h"
 
 namespace replan {
@@ -41,7 +41,7 @@ class PlanDriver {
  public:
   // `planner` and `world` must outlive the driver. Real time starts the planner's thread at the
   // first Step().
-  PlanDriver(PredictiveSampling& planner, World& world, bool realtime);
+  PlanDriver(Planner& planner, World& world, bool realtime);
   ~PlanDriver();
   PlanDriver(const PlanDriver&) = delete;
   PlanDriver& operator=(const PlanDriver&) = delete;
@@ -52,7 +52,7 @@ class PlanDriver {
   void SetCost(const Cost* cost);
   // The World's servo and the planner's copy take the same hand mode.
   void SetGrasp(const HandMode& hand);
-  // Rollouts per planning iteration from the next iteration on (PredictiveSampling::SetRolloutCount).
+  // Rollouts per planning iteration from the next iteration on (Planner::SetRolloutCount).
   void SetRolloutCount(int count);
   // Nominal policy = hold `action` from `time` (used at once, also in real time).
   void ResetPolicy(const Action& action, double time);
@@ -78,7 +78,7 @@ class PlanDriver {
 
   using Clock = std::chrono::steady_clock;
 
-  PredictiveSampling& planner_;
+  Planner& planner_;
   World& world_;
   const bool realtime_;
 

@@ -88,6 +88,12 @@ PredictiveSampling::~PredictiveSampling() {
   mj_deleteModel(model_);
 }
 
+void PredictiveSampling::Reset(const Action& action, double time) {
+  stats_ = {};
+  SetRolloutCount(settings_.num_rollouts);
+  ResetPolicy(action, time);
+}
+
 void PredictiveSampling::ResetPolicy(const Action& action, double time) { nominal_.Hold(action, time); }
 
 void PredictiveSampling::Perturb(int index, SplinePolicy& policy) const {

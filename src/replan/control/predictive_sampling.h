@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "replan/control/cost.h"
+#include "replan/control/planner.h"
 #include "replan/control/spline.h"
 #include "replan/control/thread_pool.h"
 #include "replan/sim/servo.h"
@@ -40,43 +41,39 @@ struct SamplingSettings {
                                       // cheapest finished one's (the same policy is chosen)
 };
 
-struct SamplingStats {
-  long iterations = 0;
-  long rollout_steps = 0;    // physics steps taken inside rollouts
-  double rollout_seconds = 0;  // wall time spent in rollouts
-  int diverged_rollouts = 0;
-  long rollouts = 0;         // rollouts started
-  long pruned_rollouts = 0;  // rollouts abandoned as dearer than a finished one
-};
-
-class PredictiveSampling {
+class PredictiveSampling : public Planner {
  public:
-  // `model` is copied (with the rollout timestep); hidden mechanisms of the World are not.
-  // `servo` is cloned: the planner owns its copy.
+  // `model` is copied (with the rollout timestep and solver options); hidden mechanisms of the
+  // World are not. `servo` is cloned: the planner owns its copy. Every buffer is allocated here.
   PredictiveSampling(const mjModel* model, const Servo& servo, SamplingSettings settings);
-  ~PredictiveSampling();
+  ~PredictiveSampling() override;
+  PredictiveSampling(const PredictiveSampling&) = delete;
+  PredictiveSampling& operator=(const PredictiveSampling&) = delete;
 
+  // Statistics to zero, all the rollouts allocated, the nominal policy holding `action`: the
+  // noise drawn from here on is what a new planner with the same seed would draw.
+  void Reset(const Action& action, double time) override;
   // Uses `cost` (kept by pointer; it must outlive the planner's use of it).
-  void SetCost(const Cost* cost) { cost_ = cost; }
+  void SetCost(const Cost* cost) override { cost_ = cost; }
   // The planner's copy of the servo (to configure it like the World's, e.g. the grasp frame).
-  Servo& servo() { return *servo_; }
+  Servo& servo() override { return *servo_; }
   // Rolls out `count` policies per iteration from now on (1 up to settings().num_rollouts, the
   // number allocated): the nominal and the first count - 1 noisy ones, whose noise is the same as
   // with all of them.
-  void SetRolloutCount(int count);
+  void SetRolloutCount(int count) override;
   int rollout_count() const { return rollouts_; }
   // Nominal policy = hold `action` from `time`.
-  void ResetPolicy(const Action& action, double time);
+  void ResetPolicy(const Action& action, double time) override;
   // One planning iteration from the state in `state`; returns the best rollout cost.
-  double Optimize(const mjData* state);
+  double Optimize(const mjData* state) override;
   // The nominal policy's action at `time`.
-  Action ActionAt(double time) const { return nominal_.Evaluate(time); }
+  Action ActionAt(double time) const override { return nominal_.Evaluate(time); }
   // The nominal policy.
-  const SplinePolicy& policy() const { return nominal_; }
+  const SplinePolicy& policy() const override { return nominal_; }
 
   const SamplingSettings& settings() const { return settings_; }
-  const SamplingStats& stats() const { return stats_; }
-  const mjModel* model() const { return model_; }
+  const SamplingStats& stats() const override { return stats_; }
+  const mjModel* model() const override { return model_; }
 
  private:
   // The rollout's cost, or kPruned when it was abandoned; counts its physics steps in `steps`.

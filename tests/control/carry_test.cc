@@ -1,0 +1,376 @@
+// The carry's plan: the hand for a program, and the shaping terms of a carry against values
+// worked out by hand from the scenes' states.
+#include "replan/control/carry/carry.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "replan/sim/frames.h"
+#include "replan/sim/world.h"
+
+namespace replan {
+namespace {
+
+class CarryOnCabinet : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { scene_ = Scene::Load("cabinet").release(); }
+  static void TearDownTestSuite() { delete scene_; }
+  void SetUp() override { world_ = std::make_unique<World>(*scene_); }
+
+  Cost Compile(const std::string& text) {
+    ParseResult parsed = ParseRewardProgram(text, NamesOf(*scene_));
+    EXPECT_TRUE(parsed.ok()) << FormatProgramErrors(parsed.errors());
+    return Cost::Compile(parsed.program(), *scene_, world_->data());
+  }
+  // The plan of `cost` without the carry's shaping (how the program alone holds the hand).
+  CarryPlan Unshaped(Cost& cost) { return CarryPlan(cost, *scene_, nullptr, {}, /*shape=*/false); }
+  const mjtNum* Pos(const std::string& name) {
+    return world_->data()->xpos + 3 * scene_->FindObject(name)->body_id;
+  }
+  const mjtNum* SitePos(const std::string& site) {
+    return world_->data()->site_xpos + 3 * mj_name2id(scene_->model(), mjOBJ_SITE, site.c_str());
+  }
+
+  static Scene* scene_;
+  std::unique_ptr<World> world_;
+};
+Scene* CarryOnCabinet::scene_ = nullptr;
+
+double Smooth(double r, double q) { return std::sqrt(r * r + q * q) - q; }
+
+TEST_F(CarryOnCabinet, ThePalmTakesTheFrameOfAGraspPart) {
+  Cost handle = Compile(R"(minimize_l2_distance_reward("palm", "wooden_cabinet_right_handle", primary_reward=True))");
+  EXPECT_EQ(Unshaped(handle).grasp().frame_site,
+            scene_->FindPoint("wooden_cabinet_right_handle")->id);
+  Cost cube = Compile(R"(minimize_l2_distance_reward("palm", "yellow_cube", primary_reward=True))");
+  EXPECT_EQ(Unshaped(cube).grasp().frame_site, -1);  // top-down
+  EXPECT_EQ(Unshaped(cube).grasp().align_body, -1);  // with the action's yaw: nothing is carried
+}
+
+// The reference solution's place: grasp the cube, bring it inside the cabinet.
+constexpr char kPlaceTheCubeInside[] = R"(minimize_l2_distance_reward("palm", "yellow_cube")
+minimize_l2_distance_reward("yellow_cube", "wooden_cabinet_inside", primary_reward=True))";
+
+TEST_F(CarryOnCabinet, ACarriedBoxIsGraspedAcrossTheFacesThatFitTheOpenFingers) {
+  Cost cube = Compile(kPlaceTheCubeInside);
+  EXPECT_EQ(Unshaped(cube).grasp().align_body, -1);  // no carry shaping: free yaw
+  const CarryPlan cube_plan(cube, *scene_);
+  ASSERT_TRUE(cube_plan.active());
+  HandMode g = cube_plan.grasp();
+  EXPECT_EQ(g.frame_site, -1);
+  EXPECT_EQ(g.align_body, scene_->FindObject("yellow_cube")->body_id);
+  EXPECT_DOUBLE_EQ(g.yaw_period_rad, M_PI / 2);  // a 6 cm cube fits either way
+  // The 40 cm block only fits across its 4.4 cm width (its y axis is the long one): the fingers
+  // close along the body's x axis, so the palm yaw is the body's plus a quarter turn.
+  Cost block = Compile(R"(minimize_l2_distance_reward("palm", "red_block")
+minimize_l2_distance_reward("red_block", "wooden_cabinet_inside", primary_reward=True))");
+  const CarryPlan block_plan(block, *scene_);
+  ASSERT_TRUE(block_plan.active());
+  EXPECT_EQ(block_plan.grasp().align_body, scene_->FindObject("red_block")->body_id);
+  EXPECT_DOUBLE_EQ(block_plan.grasp().yaw_offset_rad, M_PI / 2);
+  EXPECT_DOUBLE_EQ(block_plan.grasp().yaw_period_rad, M_PI);
+}
+
+TEST_F(CarryOnCabinet, ACarriedCubeIsGraspedWithTheFingersClosingAlongTheWayItGoes) {
+  // To a point with no declared way in: along the straight line from the cube to it.
+  Cost cube = Compile(R"(minimize_l2_distance_reward("palm", "yellow_cube")
+minimize_l2_distance_reward("yellow_cube", "red_block", primary_reward=True))");
+  const CarryPlan cube_plan(cube, *scene_);
+  ASSERT_TRUE(cube_plan.active());
+  EXPECT_FALSE(cube_plan.grasp().has_preferred_yaw);  // without a state, no direction
+  const HandMode g = cube_plan.grasp(world_->data());
+  ASSERT_TRUE(g.has_preferred_yaw);
+  const mjtNum* from = Pos("yellow_cube");
+  const mjtNum* to = Pos("red_block");
+  const double way = std::atan2(to[1] - from[1], to[0] - from[0]);
+  // The fingers close along the palm's y axis, a quarter turn from its yaw (modulo a half turn).
+  EXPECT_NEAR(std::remainder(g.preferred_yaw_rad - M_PI / 2 - way, M_PI), 0.0, 1e-9);
+}
+
+TEST_F(CarryOnCabinet, ACarriedCubeLinesUpWithTheCabinetsOpeningBeforeGoingIn) {
+  Cost place = Compile(kPlaceTheCubeInside);
+  const CarryPlan place_plan(place, *scene_);
+  ASSERT_TRUE(place_plan.active());
+  const int entry = place_plan.carry().entry_term;
+  ASSERT_GE(entry, 0);
+  mjData* d = world_->data();
+  mjtNum* cube = d->xpos + 3 * scene_->FindObject("yellow_cube")->body_id;
+  const mjtNum* inside = SitePos("wooden_cabinet_inside");
+  auto cost_with_cube_at = [&](double x, double y) {
+    cube[0] = x, cube[1] = y;
+    return place.UnweightedTermCost(d, entry);
+  };
+  // In front of the cabinet (the way in is +x), beside the opening: the sideways offset.
+  EXPECT_NEAR(cost_with_cube_at(inside[0] - 0.25, inside[1] + 0.3), Smooth(0.3, 0.01), 1e-9);
+  // Lined up with it, nearer or farther: nothing.
+  EXPECT_NEAR(cost_with_cube_at(inside[0] - 0.25, inside[1]), 0, 1e-12);
+  EXPECT_NEAR(cost_with_cube_at(inside[0] - 0.10, inside[1]), 0, 1e-12);
+  // Through the opening: free to settle anywhere inside.
+  EXPECT_EQ(cost_with_cube_at(inside[0] - 0.02, inside[1] + 0.05), 0);
+  // A target that declares no way in (the red block) gets no such term.
+  Cost onto = Compile(R"(minimize_l2_distance_reward("palm", "yellow_cube")
+minimize_l2_distance_reward("yellow_cube", "red_block", primary_reward=True))");
+  const CarryPlan onto_plan(onto, *scene_);
+  ASSERT_TRUE(onto_plan.active());
+  EXPECT_EQ(onto_plan.carry().entry_term, -1);
+}
+
+TEST_F(CarryOnCabinet, ThePalmComesToACubeFromAbove) {
+  Cost place = Compile(kPlaceTheCubeInside);
+  const CarryPlan place_plan(place, *scene_);
+  ASSERT_TRUE(place_plan.active());
+  const int reach = place_plan.carry().reach_term;
+  ASSERT_GE(reach, 0);
+  mjData* d = world_->data();
+  mjtNum* palm = d->site_xpos + 3 * scene_->robot().palm_site;
+  const mjtNum* cube = Pos("yellow_cube");
+  auto cost_with_palm_at = [&](double dx, double dz) {
+    palm[0] = cube[0] + dx, palm[1] = cube[1], palm[2] = cube[2] + dz;
+    return place.UnweightedTermCost(d, reach);
+  };
+  // Level with the 6 cm cube and 8 cm beside it: its height under 3 + 1.5 + 1.5 cm above it.
+  EXPECT_NEAR(cost_with_palm_at(0.08, 0), Smooth(0.06, 0.01), 1e-9);
+  // High enough beside it, or right over it at any height: nothing.
+  EXPECT_EQ(cost_with_palm_at(0.08, 0.07), 0);
+  EXPECT_EQ(cost_with_palm_at(0.01, 0), 0);
+  // On open ground the servo keeps the open hand up off the cube's middle (or turned from its
+  // faces) only until the fingertips are down past its top.
+  EXPECT_FALSE(place_plan.carry().walled);
+  const HandMode hand = place_plan.grasp(d);
+  EXPECT_EQ(hand.descend_body, scene_->FindObject("yellow_cube")->body_id);
+  EXPECT_NEAR(hand.descend_height_m, 0.06, 1e-9);
+  EXPECT_NEAR(hand.descend_above_m, 0.045, 1e-9);     // half its 6 cm, fingertips 1.5 cm down
+  EXPECT_NEAR(hand.descend_within_y_m, 0.004, 1e-9);  // 0.4 of the fingers' 1 cm clearance
+  EXPECT_NEAR(hand.descend_half_m[0], 0.03, 1e-9);
+  // A part reached along its frame (a block's end from the side) gets no such term.
+  Cost remove = Compile(R"(minimize_l2_distance_reward("palm", "red_block_right_side")
+maximize_l2_distance_reward("red_block_right_side", "wooden_cabinet_right_handle", distance=0.45, primary_reward=True))");
+  const CarryPlan remove_plan(remove, *scene_, world_->data());
+  ASSERT_TRUE(remove_plan.active());
+  EXPECT_EQ(remove_plan.carry().reach_term, -1);
+  EXPECT_EQ(remove_plan.carry().lift_term, -1);  // nor is it lifted: it may sit in a slot
+  EXPECT_EQ(remove_plan.carry().support_term, -1);
+}
+
+TEST_F(CarryOnCabinet, TheShapingSettingsSetTheTermsAndTheHand) {
+  CarryShapingSettings settings;
+  settings.clearance_m = 0.12;
+  settings.reach_clearance_m = 0.03;
+  settings.descend_within_fraction = 0.5;
+  settings.descend_slope = 2.0;
+  Cost place = Compile(kPlaceTheCubeInside);
+  const CarryPlan place_plan(place, *scene_, nullptr, settings);
+  ASSERT_TRUE(place_plan.active());
+  ASSERT_GE(place_plan.carry().clearance_term, 0);
+  EXPECT_DOUBLE_EQ(place.terms()[place_plan.carry().clearance_term].target, 0.12);
+  ASSERT_GE(place_plan.carry().reach_term, 0);
+  // Half the 6 cm cube, the fingertips 1.5 cm below the palm, and the clearance.
+  EXPECT_NEAR(place.terms()[place_plan.carry().reach_term].target, 0.03 + 0.015 + 0.03, 1e-12);
+  const HandMode hand = place_plan.grasp(world_->data());
+  EXPECT_NEAR(hand.descend_height_m, 0.075, 1e-9);
+  EXPECT_NEAR(hand.descend_within_y_m, 0.005, 1e-9);  // 0.5 of the fingers' 1 cm clearance
+  EXPECT_DOUBLE_EQ(hand.descend_slope, 2.0);
+}
+
+TEST_F(CarryOnCabinet, ACubeGoesIntoTheCabinetAlongTheWayItsInsideIsEntered) {
+  // The inside declares `enter: x`: through the front, along world +x, whatever the diagonal
+  // from the cube to the inside's point.
+  Cost place = Compile(kPlaceTheCubeInside);
+  const CarryPlan place_plan(place, *scene_);
+  ASSERT_TRUE(place_plan.active());
+  const mjtNum* from = Pos("yellow_cube");
+  const mjtNum* to = SitePos("wooden_cabinet_inside");
+  ASSERT_GT(std::abs(std::atan2(to[1] - from[1], to[0] - from[0])), 0.2);  // a real diagonal
+  const HandMode g = place_plan.grasp(world_->data());
+  ASSERT_TRUE(g.has_preferred_yaw);
+  EXPECT_NEAR(std::remainder(g.preferred_yaw_rad - M_PI / 2, M_PI), 0.0, 1e-9);
+  // Taken out again: the same line, the other way.
+  Cost out = Compile(R"(minimize_l2_distance_reward("palm", "yellow_cube")
+maximize_l2_distance_reward("yellow_cube", "wooden_cabinet_inside", primary_reward=True))");
+  const CarryPlan out_plan(out, *scene_);
+  ASSERT_TRUE(out_plan.active());
+  EXPECT_NEAR(std::remainder(out_plan.grasp(world_->data()).preferred_yaw_rad - M_PI / 2, M_PI), 0.0,
+              1e-9);
+}
+
+// The palm yaw `g` prefers, as the body axis its fingers close along: 0 (x) or 1 (y).
+int ClosingAxis(const HandMode& g, const mjData* d, int body) {
+  const double body_yaw = FloorYaw(d->xmat + 9 * body);
+  // The fingers close along the palm's y axis, a quarter turn from its yaw.
+  const double across_x = std::abs(std::remainder(g.preferred_yaw_rad - M_PI / 2 - body_yaw, M_PI));
+  return across_x < M_PI / 4 ? 0 : 1;
+}
+
+// The red cube and the crate, and the take-out program that lifts the cube out of it.
+class CarryOnCubesCrate : public ::testing::Test {
+ protected:
+  CarryOnCubesCrate()
+      : scene_(Scene::Load("cubes_crate")),
+        world_(*scene_),
+        cube_(*scene_->FindObject("red_cube")),
+        crate_(*scene_->FindObject("crate")) {}
+
+  // Puts the cube in the crate, `offset` (m) off its middle along the crate's axis `axis`, at
+  // the crate's yaw.
+  void PutTheCubeInTheCrate(double offset, int axis) {
+    mjData* d = world_.data();
+    mj_kinematics(scene_->model(), d);
+    const int inside = mj_name2id(scene_->model(), mjOBJ_SITE, "crate_inside");
+    const mjtNum* at = d->site_xpos + 3 * inside;
+    const mjtNum* rot = d->xmat + 9 * crate_.body_id;
+    mjtNum* q = d->qpos + cube_.free_qpos_adr;
+    for (int i = 0; i < 3; ++i) q[i] = at[i] + offset * rot[3 * i + axis];
+    for (int i = 0; i < 4; ++i) q[3 + i] = d->qpos[crate_.free_qpos_adr + 3 + i];
+    mj_forward(scene_->model(), d);
+  }
+
+  // The cost and the carry plan made from it (which refers to it).
+  struct Planned {
+    std::unique_ptr<Cost> cost;
+    std::unique_ptr<CarryPlan> plan;
+  };
+  Planned CompileTakeOut() {
+    ParseResult parsed = ParseRewardProgram(R"(minimize_l2_distance_reward("palm", "red_cube")
+maximize_l2_distance_reward("red_cube", "crate", distance=0.25, primary_reward=True))",
+                                            NamesOf(*scene_));
+    EXPECT_TRUE(parsed.ok()) << FormatProgramErrors(parsed.errors());
+    Planned out;
+    out.cost = std::make_unique<Cost>(Cost::Compile(parsed.program(), *scene_, world_.data()));
+    out.plan = std::make_unique<CarryPlan>(*out.cost, *scene_, world_.data());
+    EXPECT_TRUE(out.plan->active());
+    return out;
+  }
+
+  std::unique_ptr<Scene> scene_;
+  World world_;
+  const SceneObject& cube_;
+  const SceneObject& crate_;
+};
+
+TEST_F(CarryOnCubesCrate, ACubeAgainstACratesWallIsGraspedAcrossTheFacesWithRoom) {
+  const mjData* d = world_.data();
+  // The cube in the crate, 2.4 cm off its middle along `axis` of the crate (and the cube).
+  auto take_out_from = [&](int axis) {
+    PutTheCubeInTheCrate(0.024, axis);
+    return CompileTakeOut().plan->grasp(d);
+  };
+  // Between the cube and the near wall is 1 mm; an open finger's outside stands 2.4 cm beyond
+  // the cube's face. The fingers close along the other axis, whatever the way out.
+  const HandMode off_y = take_out_from(1);
+  ASSERT_TRUE(off_y.has_preferred_yaw);
+  EXPECT_EQ(ClosingAxis(off_y, d, cube_.body_id), 0);
+  const HandMode off_x = take_out_from(0);
+  ASSERT_TRUE(off_x.has_preferred_yaw);
+  EXPECT_EQ(ClosingAxis(off_x, d, cube_.body_id), 1);
+}
+
+TEST_F(CarryOnCubesCrate, TheOpenHandComesDownOnACubeInTheCrateOnlyOverIt) {
+  mjData* d = world_.data();
+  // Where the cube starts, out of the crate: no walls, no floor under the hand.
+  mj_forward(scene_->model(), d);
+  EXPECT_FALSE(CompileTakeOut().plan->carry().walled);
+  // In the middle of the crate.
+  PutTheCubeInTheCrate(0, 0);
+  const Planned take_out = CompileTakeOut();
+  const Cost& cost = *take_out.cost;
+  ASSERT_TRUE(take_out.plan->carry().walled);
+  const HandMode hand = take_out.plan->grasp(d);
+  EXPECT_EQ(hand.descend_body, cube_.body_id);
+  EXPECT_NEAR(hand.descend_height_m, 0.06, 1e-9);  // half its 6 cm, fingertips 1.5, 1.5 clear
+  EXPECT_GT(hand.descend_within_y_m, 0.002);       // the fingers clear its faces by 1 cm
+  EXPECT_LT(hand.descend_within_y_m, 0.01);
+  // Between walls it holds at any height: the hand comes down there only over the cube.
+  EXPECT_EQ(hand.descend_above_m, std::numeric_limits<double>::lowest());
+  // The reach term is measured along the palm's axes there: 2.5 cm off across the closing axis
+  // (the palm's y) a finger would land on the cube, and that costs the full deficit; 2.5 cm off
+  // along the fingers' width (the palm's x) they still come down beside it, for less.
+  const int reach = take_out.plan->carry().reach_term;
+  ASSERT_GE(reach, 0);
+  mjtNum* palm = d->site_xpos + 3 * scene_->robot().palm_site;
+  const mjtNum* rot = d->site_xmat + 9 * scene_->robot().palm_site;
+  const mjtNum* c = d->xpos + 3 * cube_.body_id;
+  auto cost_with_palm_off = [&](double along_x, double along_y) {
+    for (int i = 0; i < 2; ++i) palm[i] = c[i] + along_x * rot[3 * i] + along_y * rot[3 * i + 1];
+    palm[2] = c[2];
+    return cost.UnweightedTermCost(d, reach);
+  };
+  const double full = cost_with_palm_off(0.08, 0);
+  EXPECT_GT(full, 0);
+  EXPECT_NEAR(cost_with_palm_off(0, 0.025), full, 1e-9);
+  EXPECT_LT(cost_with_palm_off(0.025, 0), full);
+  EXPECT_EQ(cost_with_palm_off(0.01, 0.003), 0);
+}
+
+TEST(CarryOnKitchen, ACarriedObjectsTopDownHandleKeepsTheHandPointingDown) {
+  auto scene = Scene::Load("kitchen");
+  World world(*scene);
+  auto compile = [&](const std::string& text) {
+    ParseResult parsed = ParseRewardProgram(text, NamesOf(*scene));
+    EXPECT_TRUE(parsed.ok()) << FormatProgramErrors(parsed.errors());
+    return Cost::Compile(parsed.program(), *scene, world.data());
+  };
+  const int handle = mj_name2id(scene->model(), mjOBJ_SITE, "blue_kettle_handle");
+  // Only reaching the handle: the hand takes the handle's frame.
+  Cost reach = compile(R"(minimize_l2_distance_reward("palm", "blue_kettle_handle", primary_reward=True))");
+  const CarryPlan reach_plan(reach, *scene);
+  EXPECT_EQ(reach_plan.grasp().frame_site, handle);
+  // Carrying the kettle by it: top-down, the fingers closing along the handle frame's y axis,
+  // which is the kettle body's y axis (yaw offset 0, symmetric under a half turn).
+  Cost carry = compile(R"(minimize_l2_distance_reward("palm", "blue_kettle_handle")
+maximize_l2_distance_reward("blue_kettle", "microwave_handle", primary_reward=True))");
+  const CarryPlan carry_plan(carry, *scene);
+  ASSERT_TRUE(carry_plan.active());
+  Cost lifted = compile(R"(minimize_l2_distance_reward("palm", "blue_kettle_handle")
+maximize_l2_distance_reward("blue_kettle", "microwave_handle", primary_reward=True))");
+  const HandMode g = carry_plan.grasp();
+  EXPECT_EQ(g.frame_site, -1);
+  EXPECT_EQ(g.align_body, scene->FindObject("blue_kettle")->body_id);
+  EXPECT_NEAR(std::remainder(g.yaw_offset_rad, M_PI), 0.0, 1e-9);
+  EXPECT_DOUBLE_EQ(g.yaw_period_rad, M_PI);
+  EXPECT_EQ(carry_plan.carry().lift_term, -1);  // no start state, no lift
+  // Given the state it starts from, it travels 3 cm above its start height.
+  const CarryPlan lifted_plan(lifted, *scene, world.data());
+  ASSERT_TRUE(lifted_plan.active());
+  const int lift = lifted_plan.carry().lift_term;
+  ASSERT_GE(lift, 0);
+  mjData* d = world.data();
+  mjtNum* q = d->qpos + scene->FindObject("blue_kettle")->free_qpos_adr;
+  const mjtNum start[3] = {q[0], q[1], q[2]};
+  auto lift_cost = [&](double dx, double dz) {
+    q[0] = start[0] + dx, q[2] = start[2] + dz;
+    mj_kinematics(scene->model(), d);
+    return lifted.UnweightedTermCost(d, lift);
+  };
+  EXPECT_NEAR(lift_cost(0, 0), Smooth(0.03, 0.01), 1e-9);        // where it stands
+  EXPECT_NEAR(lift_cost(0.30, 0.01), Smooth(0.02, 0.01), 1e-9);  // dragged 30 cm, 1 cm up
+  EXPECT_EQ(lift_cost(0.30, 0.03), 0);                           // carried
+  // And kept over the counter it stands on, its centre at least its own half-size (or as far
+  // as it started, if less) inside the top's edges: nothing where it starts, 5 cm closer to
+  // the front edge its distance past that margin.
+  const int over = lifted_plan.carry().support_term;
+  ASSERT_GE(over, 0);
+  const int counter = mj_name2id(scene->model(), mjOBJ_GEOM, "counter_block");
+  EXPECT_EQ(lifted.terms()[over].support_geom, counter);
+  const double front = d->geom_xpos[3 * counter] - scene->model()->geom_size[3 * counter];
+  const double margin = lifted.terms()[over].target;
+  EXPECT_GE(margin, 0.075);  // the kettle's body is 7.5 cm in radius
+  EXPECT_LE(margin, start[0] - front + 1e-9);
+  auto support_cost = [&](double x) {
+    q[0] = x, q[2] = start[2];
+    mj_kinematics(scene->model(), d);
+    return lifted.UnweightedTermCost(d, over);
+  };
+  EXPECT_EQ(support_cost(start[0] + 0.05), 0);
+  EXPECT_NEAR(support_cost(front + margin - 0.05), Smooth(0.05, 0.01), 1e-9);
+  // A door's handle (a fixed object) keeps its frame.
+  Cost door = compile(R"(minimize_l2_distance_reward("palm", "microwave_handle")
+set_joint_fraction_reward("microwave", 1, primary_reward=True))");
+  const CarryPlan door_plan(door, *scene);
+  EXPECT_EQ(door_plan.grasp().frame_site, mj_name2id(scene->model(), mjOBJ_SITE, "microwave_handle"));
+}
+
+}  // namespace
+}  // namespace replan
