@@ -64,7 +64,7 @@ TEST_F(CabinetMotion, OpensTheRightDoorAndLetsGoOfItForAtLeastNineOfTenSeeds) {
     if (open) {
       const Robot& robot = scene_->robot();
       const mjtNum* mat = world->data()->site_xmat + 9 * robot.palm_site;
-      const double turn = std::remainder(FloorYaw(mat) - robot.home_palm_yaw, M_PI);
+      const double turn = std::remainder(FloorYaw(mat) - robot.home_palm_yaw_rad, M_PI);
       EXPECT_LT(std::abs(turn), 0.15) << "seed " << seed;
       for (int j = 0; j < kArmDof; ++j) {
         const double q = world->data()->qpos[robot.qpos_adr[j]];

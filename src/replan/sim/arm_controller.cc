@@ -255,7 +255,7 @@ void ArmController::PalmVelocity(const mjModel* m, mjData* d, const Action& acti
   for (int i = 0; i < 3; ++i) twist[i] = target[i] - p[i];
   ClipNorm(twist, 3, s.position_error_clip_m);
   mju_scl3(twist, twist, s.position_gain);
-  ClipNorm(twist, 3, s.max_linear_speed);
+  ClipNorm(twist, 3, s.max_linear_speed_m_s);
 
   // Orientation error from axis cross products.
   mjtNum err[3] = {0, 0, 0}, cross[3];
@@ -263,7 +263,7 @@ void ArmController::PalmVelocity(const mjModel* m, mjData* d, const Action& acti
   mju_cross(cross, y, yd), mju_addTo3(err, cross);
   mju_cross(cross, z, zd), mju_addTo3(err, cross);
   mju_scl3(twist + 3, err, 0.5 * s.orientation_gain);
-  ClipNorm(twist + 3, 3, s.max_angular_speed);
+  ClipNorm(twist + 3, 3, s.max_angular_speed_rad_s);
 
   // Palm Jacobian restricted to the arm joints: J is 6 x 7.
   mj_jacSite(m, d, ws.jacp.data(), ws.jacr.data(), palm);

@@ -21,9 +21,9 @@ namespace replan {
 struct ArmControllerSettings {
   double position_gain = 6.0;           // 1/s: palm speed per metre of position error
   double position_error_clip_m = 0.10;  // m: position error is clipped to this length
-  double max_linear_speed = 0.6;        // m/s: palm speed limit
+  double max_linear_speed_m_s = 0.6;    // m/s: palm speed limit
   double orientation_gain = 5.0;        // 1/s: angular speed per radian of orientation error
-  double max_angular_speed = 2.0;       // rad/s
+  double max_angular_speed_rad_s = 2.0;  // rad/s: palm turn rate limit
   double damping = 0.05;                // damped-least-squares lambda
   double posture_gain = 1.5;            // 1/s: null-space pull towards the home posture
   double joint_target_gain = 6.0;       // 1/s: joint speed per radian short of a joint target

@@ -118,7 +118,7 @@ Robot Robot::FromModel(const mjModel* m, const std::string& file) {
   mjData* d = mj_makeData(m);
   for (int j = 0; j < kArmDof; ++j) d->qpos[r.qpos_adr[j]] = r.home[j];
   mj_kinematics(m, d);
-  r.home_palm_yaw = FloorYaw(d->site_xmat + 9 * r.palm_site);
+  r.home_palm_yaw_rad = FloorYaw(d->site_xmat + 9 * r.palm_site);
   mj_deleteData(d);
   return r;
 }

@@ -23,7 +23,7 @@ struct Robot {
   std::array<double, kArmDof> torque_max{};           // actuator force range (N m)
   std::array<double, kArmDof> speed_max{};            // rad/s, from <custom> panda_speed_limit
   std::array<double, kArmDof> home{};                 // rad, from <custom> panda_home
-  double home_palm_yaw = 0;                  // rad: the palm's yaw (FloorYaw) in the home posture
+  double home_palm_yaw_rad = 0;              // the palm's yaw (FloorYaw) in the home posture
   int finger_joint[2] = {-1, -1};            // finger_joint1, finger_joint2
   int finger_qpos_adr[2] = {-1, -1};
   int gripper_actuator = -1;                 // position servo on the fingers

@@ -31,7 +31,7 @@ struct HandMode {
   bool has_preferred_yaw = false;
   double preferred_yaw_rad = 0;
   // Top-down at fixed_yaw_rad instead of the action's or align_body's yaw: a hand holding the
-  // body it aligns to keeps a fixed yaw (see MotionController).
+  // body it aligns to keeps a fixed yaw (see CarryStages).
   bool has_fixed_yaw = false;
   double fixed_yaw_rad = 0;
   // While the palm is off this body's origin by more than descend_within_y_m along its y axis

@@ -162,7 +162,7 @@ void RunRetract(World& world, PlanDriver& driver, const RetractSettings& s, int 
   // home: the palm-space legs can end with the arm rolled onto its joint limits short of the
   // pose, a posture from which the next program's palm may not reach its target.
   const std::vector<double> posture =
-      world.controller().PostureAt(m, s.position, robot.home_palm_yaw);
+      world.controller().PostureAt(m, s.position, robot.home_palm_yaw_rad);
   if (posture.empty() || palm[2] < s.position[2] - s.joint_below_m) return;
   HandMode joints = open_hand;
   joints.joint_target = posture;
