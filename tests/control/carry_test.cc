@@ -11,35 +11,16 @@
 #include "replan/sim/frames.h"
 #include "replan/sim/world.h"
 
+#include "cabinet_fixture.h"
+
 namespace replan {
 namespace {
 
-class CarryOnCabinet : public ::testing::Test {
+class CarryOnCabinet : public CabinetFixture {
  protected:
-  static void SetUpTestSuite() { scene_ = Scene::Load("cabinet").release(); }
-  static void TearDownTestSuite() { delete scene_; }
-  void SetUp() override { world_ = std::make_unique<World>(*scene_); }
-
-  Cost Compile(const std::string& text) {
-    ParseResult parsed = ParseRewardProgram(text, NamesOf(*scene_));
-    EXPECT_TRUE(parsed.ok()) << FormatProgramErrors(parsed.errors());
-    return Cost::Compile(parsed.program(), *scene_, world_->data());
-  }
   // The plan of `cost` without the carry's shaping (how the program alone holds the hand).
   CarryPlan Unshaped(Cost& cost) { return CarryPlan(cost, *scene_, nullptr, {}, /*shape=*/false); }
-  const mjtNum* Pos(const std::string& name) {
-    return world_->data()->xpos + 3 * scene_->FindObject(name)->body_id;
-  }
-  const mjtNum* SitePos(const std::string& site) {
-    return world_->data()->site_xpos + 3 * mj_name2id(scene_->model(), mjOBJ_SITE, site.c_str());
-  }
-
-  static Scene* scene_;
-  std::unique_ptr<World> world_;
 };
-Scene* CarryOnCabinet::scene_ = nullptr;
-
-double Smooth(double r, double q) { return std::sqrt(r * r + q * q) - q; }
 
 TEST_F(CarryOnCabinet, ThePalmTakesTheFrameOfAGraspPart) {
   Cost handle = Compile(R"(minimize_l2_distance_reward("palm", "wooden_cabinet_right_handle", primary_reward=True))");

@@ -6,36 +6,14 @@
 #include <cmath>
 #include <limits>
 
-#include "replan/sim/frames.h"
 #include "replan/sim/world.h"
+
+#include "cabinet_fixture.h"
 
 namespace replan {
 namespace {
 
-class CostOnCabinet : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() { scene_ = Scene::Load("cabinet").release(); }
-  static void TearDownTestSuite() { delete scene_; }
-  void SetUp() override { world_ = std::make_unique<World>(*scene_); }
-
-  Cost Compile(const std::string& text) {
-    ParseResult parsed = ParseRewardProgram(text, NamesOf(*scene_));
-    EXPECT_TRUE(parsed.ok()) << FormatProgramErrors(parsed.errors());
-    return Cost::Compile(parsed.program(), *scene_, world_->data());
-  }
-  const mjtNum* Pos(const std::string& name) {
-    return world_->data()->xpos + 3 * scene_->FindObject(name)->body_id;
-  }
-  const mjtNum* SitePos(const std::string& site) {
-    return world_->data()->site_xpos + 3 * mj_name2id(scene_->model(), mjOBJ_SITE, site.c_str());
-  }
-
-  static Scene* scene_;
-  std::unique_ptr<World> world_;
-};
-Scene* CostOnCabinet::scene_ = nullptr;
-
-double Smooth(double r, double q) { return std::sqrt(r * r + q * q) - q; }
+using CostOnCabinet = CabinetFixture;
 
 TEST_F(CostOnCabinet, SmoothL2MatchesItsFormula) {
   double r[3] = {0.3, -0.4, 0};
