@@ -44,7 +44,7 @@ TEST_F(MotionControllerReuse, AProgramAfterOthersRunsAsWithANewController) {
   const MotionResult fresh = MotionController(fresh_world, s).Run(kToTheHandle);
   EXPECT_EQ(again.control_steps, fresh.control_steps);
   EXPECT_EQ(again.reason, fresh.reason);
-  EXPECT_EQ(again.rollouts, fresh.rollouts);
+  EXPECT_EQ(again.planner.rollouts, fresh.planner.rollouts);
   ASSERT_EQ(again.terms.size(), fresh.terms.size());
   EXPECT_EQ(again.terms[0].end_cost, fresh.terms[0].end_cost);
   const mjModel* m = reused_world.model();

@@ -131,10 +131,10 @@ TEST_F(RealtimeMotion, AbandoningDearRolloutsLeavesTheLockStepMotionUnchanged) {
   const mjData* a = pruned_world.data();
   const mjData* b = full_world.data();
   for (int i = 0; i < scene_->model()->nq; ++i) EXPECT_EQ(a->qpos[i], b->qpos[i]) << "qpos " << i;
-  EXPECT_EQ(full.pruned_rollouts, 0);
-  EXPECT_GT(pruned.pruned_rollouts, 0);
-  EXPECT_LT(pruned.rollout_steps, full.rollout_steps);
-  EXPECT_EQ(pruned.rollouts, full.rollouts);
+  EXPECT_EQ(full.planner.pruned_rollouts, 0);
+  EXPECT_GT(pruned.planner.pruned_rollouts, 0);
+  EXPECT_LT(pruned.planner.rollout_steps, full.planner.rollout_steps);
+  EXPECT_EQ(pruned.planner.rollouts, full.planner.rollouts);
 }
 
 }  // namespace

@@ -175,9 +175,7 @@ MotionResult MotionController::Run(const RewardProgram& program, const ProgressF
     result.realtime = true;
     result.realtime_stats = driver.stats();
   }
-  result.rollout_steps = planner.stats().rollout_steps;
-  result.rollouts = planner.stats().rollouts;
-  result.pruned_rollouts = planner.stats().pruned_rollouts;
+  result.planner = planner.stats();
   result.max_speed_ratio = std::max(result.max_speed_ratio, world.max_speed_ratio());
   result.total_sim_time_s = d->time - sim_start;
   result.wall_time_s = Seconds(wall_start);

@@ -80,9 +80,7 @@ struct MotionResult {
   std::vector<TermReport> terms;
   std::vector<std::string> touched;  // catalogue objects the robot touched
   double max_speed_ratio = 0;    // peak |joint speed| / limit over the run
-  long rollout_steps = 0;        // physics steps inside the planner
-  long rollouts = 0;             // rollouts the planner started ...
-  long pruned_rollouts = 0;      // ... and abandoned as dearer than a finished one
+  SamplingStats planner;         // what the planner did (rollouts, their physics steps, ...)
   std::vector<CostSample> cost_curve;  // every attempt's control steps, thinned to a few hundred
   std::vector<CostSample> step_costs;  // every control step of every attempt, not thinned
   std::vector<int> attempt_steps;      // control steps of each attempt, in order

@@ -32,9 +32,9 @@ nlohmann::json ToJson(const MotionResult& r) {
           {"terms", terms},
           {"touched", r.touched},
           {"max_speed_ratio", r.max_speed_ratio},
-          {"rollout_steps", r.rollout_steps},
-          {"rollouts", r.rollouts},
-          {"pruned_rollouts", r.pruned_rollouts},
+          {"rollout_steps", r.planner.rollout_steps},
+          {"rollouts", r.planner.rollouts},
+          {"pruned_rollouts", r.planner.pruned_rollouts},
           {"cost_curve", curve}};
   if (r.realtime) {
     const RealtimeStats& rt = r.realtime_stats;
