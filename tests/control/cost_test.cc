@@ -40,6 +40,33 @@ TEST_F(CostOnCabinet, JointFractionTargetsTheCatalogueRange) {
   EXPECT_NEAR(left.Evaluate(world_->data()), Smooth(1.5, 0.003), 1e-12);
 }
 
+TEST_F(CostOnCabinet, AllTheWayOpenOrClosedIsMetByAJointPastItButAFractionBetweenIsNot) {
+  const Articulation* door = scene_->FindArticulation("wooden_cabinet_right_door");
+  ASSERT_NE(door, nullptr);
+  ASSERT_GT(door->open, door->closed);
+  mjtNum* q = world_->data()->qpos + door->qpos_adr;
+  Cost open = Compile(R"(set_joint_fraction_reward("wooden_cabinet_right_door", 1, primary_reward=True))");
+  Cost shut = Compile(R"(set_joint_fraction_reward("wooden_cabinet_right_door", 0, primary_reward=True))");
+  Cost half = Compile(R"(set_joint_fraction_reward("wooden_cabinet_right_door", 0.5, primary_reward=True))");
+  const double mid = 0.5 * (door->open + door->closed);
+  // Past the open position, further the same way: still fully open; short of it: not.
+  *q = door->open + 0.1;
+  EXPECT_EQ(open.Evaluate(world_->data()), 0.0);
+  EXPECT_NEAR(shut.Evaluate(world_->data()), Smooth(door->open + 0.1 - door->closed, 0.003), 1e-12);
+  EXPECT_NEAR(half.Evaluate(world_->data()), Smooth(door->open + 0.1 - mid, 0.003), 1e-12);
+  *q = door->open - 0.1;
+  EXPECT_NEAR(open.Evaluate(world_->data()), Smooth(0.1, 0.003), 1e-12);
+  // Past the closed position, the other way: still fully closed; the fraction between is
+  // two-sided.
+  *q = door->closed - 0.05;
+  EXPECT_EQ(shut.Evaluate(world_->data()), 0.0);
+  EXPECT_NEAR(open.Evaluate(world_->data()), Smooth(door->open - door->closed + 0.05, 0.003), 1e-12);
+  *q = mid - 0.1;
+  EXPECT_NEAR(half.Evaluate(world_->data()), Smooth(0.1, 0.003), 1e-12);
+  *q = mid + 0.1;
+  EXPECT_NEAR(half.Evaluate(world_->data()), Smooth(0.1, 0.003), 1e-12);
+}
+
 TEST_F(CostOnCabinet, PushDistanceIsOneSided) {
   const double d0 = mju_dist3(Pos("yellow_cube"), Pos("wooden_cabinet"));
   Cost near = Compile(R"(maximize_l2_distance_reward("yellow_cube", "wooden_cabinet", distance=0.1, primary_reward=True))");

@@ -85,6 +85,11 @@ Cost Cost::Compile(const RewardProgram& program, const Scene& scene, const mjDat
         if (!art) throw std::invalid_argument("cost: unknown articulation '" + t.a + "'");
         c.qpos_adr = art->qpos_adr;
         c.target = art->closed + t.value * (art->open - art->closed);
+        // All the way open (or closed) asks for at least the declared position: a joint that
+        // goes on past it the same way (a lever falling to the end of its range under its own
+        // weight, a door swung wider) has not undone it.
+        if (t.value >= 1) c.past_target_ok = art->open > art->closed ? 1 : -1;
+        if (t.value <= 0) c.past_target_ok = art->open > art->closed ? -1 : 1;
         c.smoothing = kJointSmoothing;
         break;
       }
@@ -224,6 +229,9 @@ double Cost::UnweightedTermCost(const mjData* d, int index) const {
       r[0] = std::max(0.0, t.target - mju_dist3(PointPosition(d, t.a), PointPosition(d, t.b)));
       break;
     case TermKind::kJointFraction:
+      r[0] = d->qpos[t.qpos_adr] - t.target;
+      if (r[0] * t.past_target_ok > 0) r[0] = 0;
+      break;
     case TermKind::kGripper:
       r[0] = d->qpos[t.qpos_adr] - t.target;
       break;

@@ -35,6 +35,9 @@ struct CostTerm {
   std::array<double, 3> fixed_b{};  // m, world frame
   int qpos_adr = -1;       // joint address (joint fraction), first finger (gripper)
   double target = 0;       // joint value (rad or m), distance (m), height (m), or fraction
+  // Joint fraction 0 or 1 (fully closed, fully open): the sign of the direction in which a
+  // joint past the target still meets it (+1: larger values); 0 for a fraction in between.
+  int past_target_ok = 0;
   double stack_offset_m = 0;  // a's centre above b's centre when stacked
   double near_m = 0, far_m = 0;  // shaping: the distances over which a shaping term fades
   // kReachFromAbove: the offset is measured along the palm's axes (a is the palm), fading over
