@@ -137,5 +137,22 @@ TEST_F(RealtimeMotion, AbandoningDearRolloutsLeavesTheLockStepMotionUnchanged) {
   EXPECT_EQ(pruned.planner.rollouts, full.planner.rollouts);
 }
 
+TEST_F(RealtimeMotion, PlanningEveryFewControlStepsRunsAThirdOfTheIterations) {
+  MotionSettings s;
+  s.retract.enabled = false;
+  s.success_cost = 0.05;
+  s.sampling.num_threads = 1;
+  s.plan_every = 3;
+  World world(*scene_);
+  const MotionResult r = MotionController(world, s).Run(kReachCube);
+  ASSERT_TRUE(r.success) << Summary(r);
+  ASSERT_EQ(r.attempts, 1);
+  // One iteration at the first control step and at every third after it.
+  EXPECT_EQ(r.planner.iterations, (r.control_steps + 2) / 3) << Summary(r);
+  // The rollouts count what their physics did: the cube rests on the counter throughout.
+  EXPECT_GT(r.planner.contacts, r.planner.rollout_steps / 2);
+  EXPECT_GT(r.planner.solver_iterations, 0);
+}
+
 }  // namespace
 }  // namespace replan

@@ -83,7 +83,7 @@ MotionResult MotionController::Run(const RewardProgram& program, const ProgressF
 
   Planner& planner = *planner_;
   planner.Reset(world.controller().CurrentAction(d), d->time);
-  PlanDriver driver(planner, world, s.realtime);
+  PlanDriver driver(planner, world, s.realtime, s.plan_every);
   CarryStages stages(cost, plan.carry(), world.scene(), s.carry,
                      plan.grasp(d, s.carry.grasp_distance_m));
   driver.SetGrasp(stages.hand());

@@ -25,6 +25,8 @@ namespace replan {
 struct MotionSettings {
   SamplingSettings sampling;           // the MPC
   int physics_steps_per_control = 5;   // World physics steps per control step (3 ms each)
+  int plan_every = 1;                  // lock-step: control steps per planning iteration (the
+                                       // World acts on the last policy in between)
   int warmup_steps = 20;               // control steps before success may be declared
   double success_cost = 0.02;          // primary term's cost at or under this is success
   StopRule stop;                       // when an attempt stops for lack of progress

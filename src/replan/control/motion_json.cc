@@ -35,6 +35,8 @@ nlohmann::json ToJson(const MotionResult& r) {
           {"rollout_steps", r.planner.rollout_steps},
           {"rollouts", r.planner.rollouts},
           {"pruned_rollouts", r.planner.pruned_rollouts},
+          {"rollout_solver_iterations", r.planner.solver_iterations},
+          {"rollout_contacts", r.planner.contacts},
           {"cost_curve", curve}};
   if (r.realtime) {
     const RealtimeStats& rt = r.realtime_stats;

@@ -58,6 +58,9 @@ const std::vector<Field>& Fields() {
             [](MotionSettings& s) -> int& { return s.sampling.num_threads; }),
       Whole("physics_steps_per_control", "World physics steps per control step (1-100)", 1, 100,
             [](MotionSettings& s) -> int& { return s.physics_steps_per_control; }),
+      Whole("plan_every", "lock-step: control steps per planning iteration, the World acting on "
+            "the last policy in between (1-20)", 1, 20,
+            [](MotionSettings& s) -> int& { return s.plan_every; }),
       Whole("warmup_steps", "control steps before success may be declared (0-10000)", 0, 10000,
             [](MotionSettings& s) -> int& { return s.warmup_steps; }),
       Real("success_cost", "primary cost at or under which a motion succeeds (0-10)", 0, 10,

@@ -4,8 +4,8 @@
 
 namespace replan {
 
-PlanDriver::PlanDriver(Planner& planner, World& world, bool realtime)
-    : planner_(planner), world_(world), realtime_(realtime) {
+PlanDriver::PlanDriver(Planner& planner, World& world, bool realtime, int plan_every)
+    : planner_(planner), world_(world), realtime_(realtime), plan_every_(std::max(1, plan_every)) {
   if (!realtime_) return;
   snapshot_ = mj_makeData(planner_.model());
   plan_state_ = mj_makeData(planner_.model());
@@ -47,6 +47,7 @@ void PlanDriver::Resume() {
 }
 
 void PlanDriver::SetCost(const Cost* cost) {
+  steps_to_plan_ = 0;
   if (!realtime_) {
     planner_.SetCost(cost);
     return;
@@ -60,6 +61,7 @@ void PlanDriver::SetCost(const Cost* cost) {
 }
 
 void PlanDriver::SetGrasp(const HandMode& hand) {
+  steps_to_plan_ = 0;
   world_.controller().SetGrasp(hand);
   Pause();
   planner_.servo().SetGrasp(hand);
@@ -67,6 +69,7 @@ void PlanDriver::SetGrasp(const HandMode& hand) {
 }
 
 void PlanDriver::ResetPolicy(const Action& action, double time) {
+  steps_to_plan_ = 0;
   Pause();
   planner_.ResetPolicy(action, time);
   if (realtime_) {
@@ -78,6 +81,7 @@ void PlanDriver::ResetPolicy(const Action& action, double time) {
 }
 
 void PlanDriver::SetRolloutCount(int count) {
+  steps_to_plan_ = 0;
   Pause();
   planner_.SetRolloutCount(count);
   Resume();
@@ -113,7 +117,14 @@ void PlanDriver::PlanLoop() {
 bool PlanDriver::Step(int physics_steps, const Action* straight) {
   mjData* d = world_.data();
   if (!realtime_) {
-    if (!straight) planner_.Optimize(d);
+    if (straight) {
+      steps_to_plan_ = 0;
+    } else if (steps_to_plan_ > 0) {
+      --steps_to_plan_;
+    } else {
+      planner_.Optimize(d);
+      steps_to_plan_ = plan_every_ - 1;
+    }
     for (int k = 0; k < physics_steps; ++k) {
       if (!world_.Step(straight ? *straight : planner_.ActionAt(d->time))) return false;
     }

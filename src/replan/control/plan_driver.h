@@ -1,8 +1,8 @@
 // How the motion controller's planner and the World take turns.
 //
-// Lock-step (the default): every control step the planner optimises once from the World's
-// state, then the World advances by the control step with the new policy. The result depends only
-// on the seed, whatever the machine's speed or thread count.
+// Lock-step (the default): every control step (or every `plan_every` control steps) the planner
+// optimises once from the World's state, then the World advances by the control step with the
+// new policy. The result depends only on the seed, whatever the machine's speed or thread count.
 //
 // Real time: the planner optimises continuously on its own thread, each iteration from the latest
 // state the World published, while the World advances at the wall clock's rate with whatever
@@ -40,8 +40,10 @@ struct RealtimeStats {
 class PlanDriver {
  public:
   // `planner` and `world` must outlive the driver. Real time starts the planner's thread at the
-  // first Step().
-  PlanDriver(Planner& planner, World& world, bool realtime);
+  // first Step(). Lock-step plans at one control step in `plan_every` (the World acts on the
+  // last policy in between) and at the first after any change of cost, hand, rollout count or
+  // policy, or after a straight step; real time ignores it.
+  PlanDriver(Planner& planner, World& world, bool realtime, int plan_every = 1);
   ~PlanDriver();
   PlanDriver(const PlanDriver&) = delete;
   PlanDriver& operator=(const PlanDriver&) = delete;
@@ -81,6 +83,8 @@ class PlanDriver {
   Planner& planner_;
   World& world_;
   const bool realtime_;
+  const int plan_every_;
+  int steps_to_plan_ = 0;               // lock-step: control steps until the next iteration
 
   // Real time only.
   const Cost* source_cost_ = nullptr;   // the caller's cost, copied at every Step()

@@ -19,6 +19,8 @@ struct SamplingStats {
   int diverged_rollouts = 0;
   long rollouts = 0;         // rollouts started
   long pruned_rollouts = 0;  // rollouts abandoned as dearer than a finished one
+  long solver_iterations = 0;  // constraint-solver iterations over the rollouts' physics steps
+  long contacts = 0;           // contacts over the rollouts' physics steps
 };
 
 class Planner {

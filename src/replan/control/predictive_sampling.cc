@@ -68,7 +68,7 @@ PredictiveSampling::PredictiveSampling(const mjModel* model, const Servo& servo,
   const Action& hi = servo_->upper();
   for (int i = 0; i < kActionDim; ++i) noise_std_[i] = settings_.noise_scale * (hi[i] - lo[i]);
   pool_ = std::make_unique<ThreadPool>(settings_.num_threads);
-  worker_steps_.assign(pool_->num_threads(), 0);
+  worker_counts_.assign(pool_->num_threads(), WorkerCounts{});
   // Rollouts start in order of their noise, least first: those near the nominal policy tend to
   // be the cheapest, and once one of them has finished it bounds the rest (see Optimize).
   SetRolloutCount(settings_.num_rollouts);
@@ -130,7 +130,8 @@ double PredictiveSampling::Roughness(const SplinePolicy& policy) const {
   return sum;
 }
 
-double PredictiveSampling::Rollout(int index, int worker, const mjData* state, long* steps) {
+double PredictiveSampling::Rollout(int index, int worker, const mjData* state,
+                                   WorkerCounts* counts) {
   mjData* d = worker_data_[worker];
   CopyDynamicState(model_, state, d);
   for (auto& w : d->warning) w.number = 0;
@@ -141,7 +142,8 @@ double PredictiveSampling::Rollout(int index, int worker, const mjData* state, l
   for (int s = 0; s < steps_per_rollout_; ++s) {
     mj_step1(model_, d);
     total += cost_->Evaluate(d) * dt;
-    ++*steps;
+    ++counts->steps;
+    counts->contacts += d->ncon;
     // Every step's cost is >= 0, so the finished total can only be larger: once it is over the
     // cheapest finished rollout's, this one cannot be chosen (see Optimize).
     if (prune_ && total + roughness > best_finished_.load(std::memory_order_relaxed)) {
@@ -149,10 +151,12 @@ double PredictiveSampling::Rollout(int index, int worker, const mjData* state, l
     }
     servo_->Apply(model_, d, policy.Evaluate(d->time), worker);
     mj_step2(model_, d);
+    counts->solver_iterations += d->solver_iter;
     if (RolloutDiverged(model_, d)) return std::numeric_limits<double>::infinity();
   }
   mj_step1(model_, d);  // terminal state's kinematics
-  ++*steps;
+  ++counts->steps;
+  counts->contacts += d->ncon;
   total += cost_->Evaluate(d) * dt;
   total += roughness;
   return std::isfinite(total) ? total : std::numeric_limits<double>::infinity();
@@ -172,11 +176,11 @@ double PredictiveSampling::Optimize(const mjData* state) {
   // which rollouts are cut short depends on the threads' timing, never the chosen policy.
   prune_ = settings_.prune_rollouts && cost_->NonNegative();
   best_finished_.store(std::numeric_limits<double>::infinity(), std::memory_order_relaxed);
-  std::fill(worker_steps_.begin(), worker_steps_.end(), 0);
+  std::fill(worker_counts_.begin(), worker_counts_.end(), WorkerCounts{});
   auto start = std::chrono::steady_clock::now();
   pool_->ParallelFor(rollouts_, [&](int job, int worker) {
     const int i = order_[job];
-    costs_[i] = Rollout(i, worker, state, &worker_steps_[worker]);
+    costs_[i] = Rollout(i, worker, state, &worker_counts_[worker]);
     if (!prune_ || !std::isfinite(costs_[i])) return;
     double seen = best_finished_.load(std::memory_order_relaxed);
     while (costs_[i] < seen &&
@@ -185,7 +189,11 @@ double PredictiveSampling::Optimize(const mjData* state) {
   });
   stats_.rollout_seconds +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  for (long n : worker_steps_) stats_.rollout_steps += n;
+  for (const WorkerCounts& n : worker_counts_) {
+    stats_.rollout_steps += n.steps;
+    stats_.solver_iterations += n.solver_iterations;
+    stats_.contacts += n.contacts;
+  }
   int best = 0;
   stats_.rollouts += rollouts_;
   for (int i = 0; i < rollouts_; ++i) {

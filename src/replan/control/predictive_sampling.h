@@ -76,8 +76,14 @@ class PredictiveSampling : public Planner {
   const mjModel* model() const override { return model_; }
 
  private:
-  // The rollout's cost, or kPruned when it was abandoned; counts its physics steps in `steps`.
-  double Rollout(int index, int worker, const mjData* state, long* steps);
+  // What one worker counted in an iteration's rollouts.
+  struct WorkerCounts {
+    long steps = 0;              // physics steps
+    long solver_iterations = 0;  // constraint-solver iterations over them
+    long contacts = 0;           // contacts over them
+  };
+  // The rollout's cost, or kPruned when it was abandoned; adds what it stepped to `counts`.
+  double Rollout(int index, int worker, const mjData* state, WorkerCounts* counts);
   static constexpr double kPruned = std::numeric_limits<double>::max();
   static double NoiseLevel(int index);
   void Perturb(int index, SplinePolicy& policy) const;
@@ -97,7 +103,7 @@ class PredictiveSampling : public Planner {
   SamplingStats stats_;
   int rollouts_ = 0;                       // rollouts per iteration now
   std::vector<int> order_;                 // rollout indices in the order they start
-  std::vector<long> worker_steps_;         // physics steps each worker took this iteration
+  std::vector<WorkerCounts> worker_counts_;  // what each worker stepped this iteration
   bool prune_ = false;                     // this iteration abandons dear rollouts
   std::atomic<double> best_finished_{0};   // the cheapest finished rollout's cost so far
 };
