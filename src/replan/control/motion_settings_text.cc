@@ -52,6 +52,12 @@ const std::vector<Field>& Fields() {
             0, 1000, [](MotionSettings& s) -> int& { return s.sampling.rollout_solver_iterations; }),
       Real("solver_tolerance", "constraint-solver tolerance inside rollouts (0: the scene's; 0-1)", 0, 1,
            [](MotionSettings& s) -> double& { return s.sampling.rollout_solver_tolerance; }),
+      Flag("freeze_resting_objects", "objects at rest out of reach of what moves are frozen in the "
+           "rollouts until something comes near (0 or 1)",
+           [](MotionSettings& s) -> bool& { return s.sampling.freeze_resting_objects; }),
+      Real("freeze_margin_m", "m: a frozen object thaws once a moving body's bounding sphere is "
+           "this near (0-1)", 0, 1,
+           [](MotionSettings& s) -> double& { return s.sampling.resting.margin_m; }),
       Flag("prune_rollouts", "abandon a rollout once it costs more than a finished one; the same "
            "policy is chosen (0 or 1)", [](MotionSettings& s) -> bool& { return s.sampling.prune_rollouts; }),
       Whole("threads", "rollout threads, the caller included (1-64)", 1, 64,

@@ -21,6 +21,8 @@ struct SamplingStats {
   long pruned_rollouts = 0;  // rollouts abandoned as dearer than a finished one
   long solver_iterations = 0;  // constraint-solver iterations over the rollouts' physics steps
   long contacts = 0;           // contacts over the rollouts' physics steps
+  long frozen_objects = 0;     // over iterations: resting objects frozen in its rollouts
+  long thawed_objects = 0;     // over rollouts: frozen objects a moving body came near
 };
 
 class Planner {

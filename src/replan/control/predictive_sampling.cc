@@ -58,6 +58,18 @@ PredictiveSampling::PredictiveSampling(const mjModel* model, const Servo& servo,
   steps_per_rollout_ = std::max(1, static_cast<int>(std::lround(settings_.horizon_s /
                                                                 settings_.rollout_timestep_s)));
   for (int w = 0; w < settings_.num_threads; ++w) worker_data_.push_back(mj_makeData(model_));
+  if (settings_.freeze_resting_objects) {
+    resting_ = std::make_unique<RestingObjects>(model_, settings_.resting);
+    if (!resting_->Available()) resting_.reset();
+  }
+  if (resting_) {
+    for (int w = 0; w < settings_.num_threads; ++w) {
+      worker_models_.push_back(mj_copyModel(nullptr, model_));
+      resting_->Prepare(worker_models_.back());
+    }
+    worker_frozen_.assign(settings_.num_threads, std::vector<char>(resting_->num_objects(), 0));
+    worker_centres_.assign(settings_.num_threads, RestingObjects::Centres(model_->nbody));
+  }
   servo_->Reserve(model_, settings_.num_threads);
   nominal_ = SplinePolicy(settings_.spline, settings_.num_knots,
                           settings_.horizon_s * std::clamp(settings_.knot_span, 0.05, 1.0));
@@ -85,6 +97,7 @@ void PredictiveSampling::SetRolloutCount(int count) {
 PredictiveSampling::~PredictiveSampling() {
   pool_.reset();
   for (mjData* d : worker_data_) mj_deleteData(d);
+  for (mjModel* m : worker_models_) mj_deleteModel(m);
   mj_deleteModel(model_);
 }
 
@@ -135,12 +148,18 @@ double PredictiveSampling::Rollout(int index, int worker, const mjData* state,
   mjData* d = worker_data_[worker];
   CopyDynamicState(model_, state, d);
   for (auto& w : d->warning) w.number = 0;
+  mjModel* m = model_;
+  if (resting_) {
+    m = worker_models_[worker];
+    worker_frozen_[worker] = frozen_;
+    resting_->Apply(m, frozen_);
+  }
   const SplinePolicy& policy = candidates_[index];
-  const double dt = model_->opt.timestep;
+  const double dt = m->opt.timestep;
   const double roughness = settings_.smoothness_weight * Roughness(policy);
   double total = 0;
   for (int s = 0; s < steps_per_rollout_; ++s) {
-    mj_step1(model_, d);
+    mj_step1(m, d);
     total += cost_->Evaluate(d) * dt;
     ++counts->steps;
     counts->contacts += d->ncon;
@@ -149,12 +168,14 @@ double PredictiveSampling::Rollout(int index, int worker, const mjData* state,
     if (prune_ && total + roughness > best_finished_.load(std::memory_order_relaxed)) {
       return kPruned;
     }
-    servo_->Apply(model_, d, policy.Evaluate(d->time), worker);
-    mj_step2(model_, d);
+    servo_->Apply(m, d, policy.Evaluate(d->time), worker);
+    mj_step2(m, d);
     counts->solver_iterations += d->solver_iter;
-    if (RolloutDiverged(model_, d)) return std::numeric_limits<double>::infinity();
+    if (resting_) counts->thawed += resting_->Hold(m, d, state, worker_frozen_[worker],
+                                                 worker_centres_[worker]);
+    if (RolloutDiverged(m, d)) return std::numeric_limits<double>::infinity();
   }
-  mj_step1(model_, d);  // terminal state's kinematics
+  mj_step1(m, d);  // terminal state's kinematics
   ++counts->steps;
   counts->contacts += d->ncon;
   total += cost_->Evaluate(d) * dt;
@@ -174,6 +195,11 @@ double PredictiveSampling::Optimize(const mjData* state) {
   // costs are sums of non-negative terms, so it could only end dearer, and the choice (the
   // cheapest, the lowest index among equals) is the same as with every rollout finished. Only
   // which rollouts are cut short depends on the threads' timing, never the chosen policy.
+  if (resting_) {  // which objects rest out of reach, from the state's own kinematics
+    CopyDynamicState(model_, state, worker_data_[0]);
+    mj_kinematics(model_, worker_data_[0]);
+    stats_.frozen_objects += resting_->Select(worker_data_[0], frozen_);
+  }
   prune_ = settings_.prune_rollouts && cost_->NonNegative();
   best_finished_.store(std::numeric_limits<double>::infinity(), std::memory_order_relaxed);
   std::fill(worker_counts_.begin(), worker_counts_.end(), WorkerCounts{});
@@ -193,6 +219,7 @@ double PredictiveSampling::Optimize(const mjData* state) {
     stats_.rollout_steps += n.steps;
     stats_.solver_iterations += n.solver_iterations;
     stats_.contacts += n.contacts;
+    stats_.thawed_objects += n.thawed;
   }
   int best = 0;
   stats_.rollouts += rollouts_;

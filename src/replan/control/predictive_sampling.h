@@ -13,6 +13,7 @@
 
 #include "replan/control/cost.h"
 #include "replan/control/planner.h"
+#include "replan/control/resting_objects.h"
 #include "replan/control/spline.h"
 #include "replan/control/thread_pool.h"
 #include "replan/sim/servo.h"
@@ -39,6 +40,9 @@ struct SamplingSettings {
   uint64_t seed = 0;                  // noise seed; same seed + thread count -> same result
   bool prune_rollouts = true;         // abandon a rollout once its running cost exceeds the
                                       // cheapest finished one's (the same policy is chosen)
+  bool freeze_resting_objects = false;  // objects at rest far from what moves are frozen in the
+                                        // rollouts, until something comes near (RestingObjects)
+  RestingObjectSettings resting;
 };
 
 class PredictiveSampling : public Planner {
@@ -81,6 +85,7 @@ class PredictiveSampling : public Planner {
     long steps = 0;              // physics steps
     long solver_iterations = 0;  // constraint-solver iterations over them
     long contacts = 0;           // contacts over them
+    long thawed = 0;             // frozen objects that thawed in them
   };
   // The rollout's cost, or kPruned when it was abandoned; adds what it stepped to `counts`.
   double Rollout(int index, int worker, const mjData* state, WorkerCounts* counts);
@@ -94,6 +99,13 @@ class PredictiveSampling : public Planner {
   std::unique_ptr<Servo> servo_;
   const Cost* cost_ = nullptr;
   std::vector<mjData*> worker_data_;
+  // With freeze_resting_objects: each worker's copy of the model (its collision masks change
+  // per rollout), which objects the iteration froze, and which are still frozen per worker.
+  std::unique_ptr<RestingObjects> resting_;
+  std::vector<mjModel*> worker_models_;
+  std::vector<char> frozen_;
+  std::vector<std::vector<char>> worker_frozen_;
+  std::vector<RestingObjects::Centres> worker_centres_;
   std::vector<SplinePolicy> candidates_;
   std::vector<double> costs_;
   SplinePolicy nominal_, previous_;
