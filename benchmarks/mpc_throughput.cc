@@ -1,5 +1,7 @@
 // Measures, in one run on one scene: raw mj_step throughput per thread, the MPC's rollout
-// throughput (physics steps per second inside the planner) with 1 and 2 threads, and the ratios.
+// throughput (physics steps per second inside the planner) with 1 and 2 threads, the same with
+// resting objects frozen in the rollouts (SamplingSettings::freeze_resting_objects), and the
+// ratios.
 //
 //   ./build/mpc_throughput [--scene cabinet] [--seconds 3]
 //
@@ -53,9 +55,10 @@ double RawStepRate(const mjModel* m, const mjData* start, int steps_per_rollout,
 // Physics steps per second inside PredictiveSampling::Optimize with `threads` threads.
 double PlannerStepRate(const replan::Scene& scene, const replan::World& world,
                        const replan::Cost& cost, const replan::HandMode& hand, int threads,
-                       double seconds) {
+                       double seconds, bool freeze = false) {
   replan::SamplingSettings settings;
   settings.num_threads = threads;
+  settings.freeze_resting_objects = freeze;
   replan::PredictiveSampling planner(scene.model(), world.controller(), settings);
   planner.servo().SetGrasp(hand);
   planner.SetCost(&cost);
@@ -113,12 +116,16 @@ int main(int argc, char** argv) {
   double plan1 = PlannerStepRate(*scene, world, cost, hand, 1, seconds);
   double raw2 = RawStepRate(planning_model, world.data(), steps, 2, seconds);
   double plan2 = PlannerStepRate(*scene, world, cost, hand, 2, seconds);
+  double frozen1 = PlannerStepRate(*scene, world, cost, hand, 1, seconds, true);
+  double frozen2 = PlannerStepRate(*scene, world, cost, hand, 2, seconds, true);
   std::printf("%-28s %14s %14s\n", "", "1 thread", "2 threads");
   std::printf("%-28s %14.0f %14.0f\n", "raw mj_step (steps/s)", raw1, raw2);
   std::printf("%-28s %14.0f %14.0f\n", "planner rollouts (steps/s)", plan1, plan2);
   std::printf("%-28s %14.3f %14.3f   (goal >= 0.85)\n", "planner / raw", plan1 / raw1, plan2 / raw2);
   std::printf("%-28s %14s %14.3f   (goal >= 1.8)\n", "planner 2-thread scaling", "", plan2 / plan1);
   std::printf("%-28s %14.1f %14.1f\n", "us per raw step per thread", 1e6 / raw1, 2e6 / raw2);
+  std::printf("%-28s %14.0f %14.0f\n", "frozen resting (steps/s)", frozen1, frozen2);
+  std::printf("%-28s %14.3f %14.3f\n", "frozen / planner", frozen1 / plan1, frozen2 / plan2);
   mj_deleteModel(planning_model);
   return 0;
 }
