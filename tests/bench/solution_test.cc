@@ -17,6 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 
 const fs::path kTaskDir = fs::path(REPLAN_SOURCE_DIR) / "tasks" / "rc";
+const fs::path kBeyondDir = fs::path(REPLAN_SOURCE_DIR) / "tasks" / "beyond";
 
 TEST(Solution, EveryTaskHasOneAndTaskListsSkipIt) {
   const auto files = ListTaskFiles({kTaskDir});
@@ -28,7 +29,9 @@ TEST(Solution, EveryTaskHasOneAndTaskListsSkipIt) {
 }
 
 TEST(Solution, EveryProgramValidatesInItsSceneForTwoSeeds) {
-  for (const auto& file : ListTaskFiles({kTaskDir})) {
+  const auto beyond = ListTaskFiles({kBeyondDir});
+  EXPECT_GE(beyond.size(), 5u);  // the motion suite's second table
+  for (const auto& file : ListTaskFiles({kTaskDir, kBeyondDir})) {
     const Task task = LoadTask(file.string());
     const Solution solution = LoadSolution(SolutionFileFor(file));
     ASSERT_FALSE(solution.steps.empty()) << solution.file;
