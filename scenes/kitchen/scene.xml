@@ -123,9 +123,11 @@
       <site name="blue_kettle_handle" pos="0 0 0.13" xyaxes="-1 0 0 0 1 0" size="0.012" rgba="1 0 0 0.4" group="3"/>
     </body>
 
-    <body name="green_apple" pos="0.43 -0.30 0.44">
+    <!-- A small apple, 6.4 cm across: the hand's fingers open to 8 cm and close across an object
+         only with a centimetre to spare. -->
+    <body name="green_apple" pos="0.43 -0.30 0.432">
       <freejoint name="green_apple_free"/>
-      <geom type="sphere" size="0.04" mass="0.15" rgba="0.35 0.75 0.15 1" friction="1.0 0.01 0.001" condim="3"/>
+      <geom type="sphere" size="0.032" mass="0.1" rgba="0.35 0.75 0.15 1" friction="1.0 0.01 0.001" condim="3"/>
     </body>
   </worldbody>
 
