@@ -86,7 +86,8 @@
       <geom type="box" pos="0.14 0 0.16" size="0.01 0.13 0.16" material="wood"/>
       <geom type="box" pos="0 0.12 0.16" size="0.15 0.01 0.16" material="wood"/>
       <geom type="box" pos="0 -0.12 0.16" size="0.15 0.01 0.16" material="wood"/>
-      <site name="hinge_cabinet_inside" pos="0 0 0.10" size="0.02" rgba="0 1 0 0.3" group="3"/>
+      <!-- The inside: where a small object's centre rests on the floor (0.42 m), 3 cm above it. -->
+      <site name="hinge_cabinet_inside" pos="0 0 0.05" size="0.02" rgba="0 1 0 0.3" group="3"/>
       <body name="hinge_cabinet_door" pos="-0.15 -0.13 0.17">
         <joint name="hinge_cabinet_hinge" type="hinge" axis="0 0 1" range="0 1.75" damping="0.3" frictionloss="0.05"/>
         <geom type="box" pos="0 0.13 0" size="0.01 0.128 0.135" mass="0.6" material="wood_door"/>
@@ -124,10 +125,14 @@
     </body>
 
     <!-- A small apple, 6.4 cm across: the hand's fingers open to 8 cm and close across an object
-         only with a centimetre to spare. -->
+         only with a centimetre to spare. Rolling friction (condim 6): a sphere with none rolls on
+         a level counter for as long as it was set moving; a real apple, neither round nor rigid,
+         stops within a centimetre or two. MuJoCo's soft rolling constraint damps a roll like a
+         viscous drag at small coefficients (0.002: a 10 cm/s roll went on for 5 cm); 0.005
+         stops it within 1.1 cm. The finger pads' contacts keep their own (priority). -->
     <body name="green_apple" pos="0.43 -0.30 0.432">
       <freejoint name="green_apple_free"/>
-      <geom type="sphere" size="0.032" mass="0.1" rgba="0.35 0.75 0.15 1" friction="1.0 0.01 0.001" condim="3"/>
+      <geom type="sphere" size="0.032" mass="0.1" rgba="0.35 0.75 0.15 1" friction="1.0 0.01 0.005" condim="6"/>
     </body>
   </worldbody>
 

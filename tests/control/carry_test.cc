@@ -177,6 +177,16 @@ maximize_l2_distance_reward("yellow_cube", "wooden_cabinet_inside", primary_rewa
               1e-9);
 }
 
+TEST_F(CarryOnCabinet, ACubeGoesIntoATallCabinetHeldFromAbove) {
+  // The wooden cabinet's inside has 45 cm above it: room for a hand pointing down and its wrist.
+  Cost place = Compile(kPlaceTheCubeInside);
+  const CarryPlan plan(place, *scene_, world_->data());
+  ASSERT_TRUE(plan.active());
+  EXPECT_FALSE(plan.carry().from_side);
+  EXPECT_GE(plan.carry().reach_term, 0);
+  EXPECT_FALSE(plan.grasp(world_->data()).has_side_approach);
+}
+
 // The palm yaw `g` prefers, as the body axis its fingers close along: 0 (x) or 1 (y).
 int ClosingAxis(const HandMode& g, const mjData* d, int body) {
   const double body_yaw = FloorYaw(d->xmat + 9 * body);
@@ -351,6 +361,45 @@ maximize_l2_distance_reward("blue_kettle", "microwave_handle", primary_reward=Tr
 set_joint_fraction_reward("microwave", 1, primary_reward=True))");
   const CarryPlan door_plan(door, *scene);
   EXPECT_EQ(door_plan.grasp().frame_site, mj_name2id(scene->model(), mjOBJ_SITE, "microwave_handle"));
+}
+
+TEST(CarryOnKitchen, AnObjectCarriedThroughALowFrontOpeningIsHeldFromBehindAlongTheWayIn) {
+  // The small cabinet's inside is entered along +x and has 25 cm above it: a hand pointing down
+  // would meet its top with the wrist at the opening.
+  auto scene = Scene::Load("kitchen");
+  World world(*scene);
+  mj_kinematics(scene->model(), world.data());
+  constexpr char kPutTheAppleInside[] = R"(minimize_l2_distance_reward("palm", "green_apple")
+minimize_l2_distance_reward("green_apple", "hinge_cabinet_inside", primary_reward=True))";
+  auto compile = [&](const std::string& text) {
+    ParseResult parsed = ParseRewardProgram(text, NamesOf(*scene));
+    EXPECT_TRUE(parsed.ok()) << FormatProgramErrors(parsed.errors());
+    return Cost::Compile(parsed.program(), *scene, world.data());
+  };
+  Cost place = compile(kPutTheAppleInside);
+  const CarryPlan plan(place, *scene, world.data());
+  ASSERT_TRUE(plan.active());
+  EXPECT_TRUE(plan.carry().from_side);
+  EXPECT_NEAR(plan.carry().side_yaw_rad, 0.0, 1e-9);  // along world +x
+  EXPECT_EQ(plan.carry().reach_term, -1);             // not reached from above
+  EXPECT_GE(plan.carry().entry_term, 0);              // still lined up with the opening
+  const SceneObject& apple = *scene->FindObject("green_apple");
+  const HandMode g = plan.grasp(world.data());
+  EXPECT_TRUE(g.has_side_approach);
+  EXPECT_DOUBLE_EQ(g.side_pitch_rad, CarryShapingSettings{}.side_pitch_rad);
+  EXPECT_EQ(g.frame_site, -1);
+  EXPECT_EQ(g.align_body, -1);
+  // The open palm waits behind the apple until it is lined up with it: the fingertips, 1.5 cm
+  // ahead of the palm, clear its back.
+  EXPECT_EQ(g.descend_body, apple.body_id);
+  EXPECT_GT(g.descend_height_m, apple.half_extents[0] + 0.015);
+  // With no headroom rule (0 m), the same carry is reached from above.
+  CarryShapingSettings never;
+  never.side_headroom_m = 0;
+  Cost above = compile(kPutTheAppleInside);
+  const CarryPlan above_plan(above, *scene, world.data(), never);
+  EXPECT_FALSE(above_plan.carry().from_side);
+  EXPECT_GE(above_plan.carry().reach_term, 0);
 }
 
 }  // namespace

@@ -526,6 +526,50 @@ TEST(KitchenWorld, AFixedYawHoldsAgainstAHeldBodysTwist) {
   EXPECT_LT(std::abs(std::remainder(yaw - start, 2 * M_PI)), 0.05);
 }
 
+TEST(KitchenWorld, AHandHeldFromTheSideComesInAlongItsApproachOnlyLinedUp) {
+  std::unique_ptr<Scene> scene = Scene::Load("kitchen");
+  World world(*scene);
+  const SceneObject& apple = *scene->FindObject("green_apple");
+  HandMode grasp;
+  grasp.has_side_approach = true;
+  grasp.side_yaw_rad = 0;  // along +x, tilted 0.35 rad down
+  grasp.side_pitch_rad = 0.35;
+  grasp.descend_body = apple.body_id;
+  grasp.descend_height_m = 0.07;  // behind the apple's centre along the approach
+  grasp.descend_within_x_m = 0.012;
+  grasp.descend_within_y_m = 0.004;
+  world.controller().SetGrasp(grasp);
+  EXPECT_FALSE(world.controller().active(3));  // the yaw is the approach's
+  mjData* d = world.data();
+  const mjtNum* c = d->xpos + 3 * apple.body_id;
+  const mjtNum* palm = d->site_xpos + 3 * scene->robot().palm_site;
+  const mjtNum* rot = d->site_xmat + 9 * scene->robot().palm_site;
+  const mjtNum approach[3] = {std::cos(0.35), 0, -std::sin(0.35)};
+  auto behind = [&] {
+    return (c[0] - palm[0]) * approach[0] + (c[1] - palm[1]) * approach[1] +
+           (c[2] - palm[2]) * approach[2];
+  };
+  // Sent to 3 cm beside the apple's centre across the approach (along world y, the fingers'
+  // closing axis), where an open finger would run into it: the palm stays 7 cm behind it.
+  Action a = world.controller().CurrentAction(d);
+  a[0] = c[0], a[1] = c[1] + 0.03, a[2] = c[2];
+  double nearest = behind();
+  for (int i = 0; i < 700; ++i) {
+    world.Step(a);
+    nearest = std::min(nearest, behind());
+  }
+  EXPECT_GT(nearest, 0.07 - 0.005);
+  // Pointing along the approach, the fingers closing horizontally.
+  mj_kinematics(world.model(), d);
+  const double along = rot[2] * approach[0] + rot[5] * approach[1] + rot[8] * approach[2];
+  EXPECT_GT(along, std::cos(0.05));
+  EXPECT_LT(std::abs(rot[7]), 0.05);  // the palm's y axis (the closing axis) has no vertical part
+  // Sent to its centre, lined up: the palm comes in to it.
+  a[1] = c[1];
+  world.Step(a, 700);
+  EXPECT_LT(mju_dist3(palm, c), 0.015);
+}
+
 TEST_F(CabinetWorld, HooksRunAfterEveryStep) {
   World world(*scene_);
   int calls = 0;

@@ -142,6 +142,14 @@ const std::vector<Field>& Fields() {
       Real("carry_frame_standoff_m", "m: the open palm waits this far behind a side grasp frame "
            "while it turns to it (0-0.3)", 0, 0.3,
            [](MotionSettings& s) -> double& { return s.shaping.frame_standoff_m; }),
+      Real("carry_side_headroom_m", "m: a carry to a target with a horizontal way in and less "
+           "room than this above it holds the object from the side (0: never; 0-2)", 0, 2,
+           [](MotionSettings& s) -> double& { return s.shaping.side_headroom_m; }),
+      Real("carry_side_pitch_rad", "rad: ... the approach axis tilted down by this (0-1.2)", 0,
+           1.2, [](MotionSettings& s) -> double& { return s.shaping.side_pitch_rad; }),
+      Real("retract_back_off_max_m", "m: a hand held from the side backs off up to this far "
+           "while something low stands above it (0-1)", 0, 1,
+           [](MotionSettings& s) -> double& { return s.retract.back_off_max_m; }),
       Real("carry_room_difference_m", "m: the fingers close on the roomier pair of a box's faces "
            "when the room differs by more than this (0-0.1)", 0, 0.1,
            [](MotionSettings& s) -> double& { return s.shaping.room_difference_m; }),

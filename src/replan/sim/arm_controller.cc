@@ -204,6 +204,13 @@ void ArmController::PalmVelocity(const mjModel* m, mjData* d, const Action& acti
   Axes(d->site_xmat + 9 * palm, x, y, z);
   if (grasp_.frame_site >= 0) {
     Axes(d->site_xmat + 9 * grasp_.frame_site, xd, yd, zd);
+  } else if (grasp_.has_side_approach) {
+    // Along the approach direction, tilted down; the fingers close horizontally across it.
+    const double c = std::cos(grasp_.side_yaw_rad), sn = std::sin(grasp_.side_yaw_rad);
+    const double cp = std::cos(grasp_.side_pitch_rad), sp = std::sin(grasp_.side_pitch_rad);
+    zd[0] = cp * c, zd[1] = cp * sn, zd[2] = -sp;
+    yd[0] = -sn, yd[1] = c, yd[2] = 0;
+    mju_cross(xd, yd, zd);
   } else {
     const double yaw = TopDownYaw(d, action[3]);
     const double c = std::cos(yaw), sn = std::sin(yaw);
@@ -225,7 +232,25 @@ void ArmController::PalmVelocity(const mjModel* m, mjData* d, const Action& acti
   const mjtNum* p = d->site_xpos + 3 * palm;
   mjtNum target[3] = {action[0], action[1], action[2]};
   const mjtNum* b = grasp_.descend_body >= 0 ? d->xpos + 3 * grasp_.descend_body : nullptr;
-  if (b != nullptr && p[2] > b[2] + grasp_.descend_above_m) {
+  if (b != nullptr && grasp_.has_side_approach) {
+    // The same floor along the approach axis: the palm's depth behind the body's origin, and
+    // its offsets off the approach line through it along the palm's x and y.
+    const mjtNum rel[3] = {p[0] - b[0], p[1] - b[1], p[2] - b[2]};
+    const double behind = -mju_dot3(rel, zd);
+    if (behind > grasp_.descend_above_m) {
+      const double excess = std::max(std::abs(mju_dot3(rel, x)) - grasp_.descend_within_x_m,
+                                     std::abs(mju_dot3(rel, y)) - grasp_.descend_within_y_m);
+      if (excess > 0) {
+        double floor = grasp_.descend_height_m;
+        if (grasp_.descend_slope > 0) {
+          floor = std::min(floor, grasp_.descend_above_m + grasp_.descend_slope * excess);
+        }
+        const double target_behind = (b[0] - target[0]) * zd[0] + (b[1] - target[1]) * zd[1] +
+                                     (b[2] - target[2]) * zd[2];
+        if (target_behind < floor) mju_addToScl3(target, zd, target_behind - floor);
+      }
+    }
+  } else if (b != nullptr && p[2] > b[2] + grasp_.descend_above_m) {
     const mjtNum* rot = d->site_xmat + 9 * palm;
     const AxesOffset off = HorizontalOffsetAlongAxes(rot, p[0] - b[0], p[1] - b[1]);
     const double turned =

@@ -52,10 +52,13 @@ class ArmController : public Servo {
   Action CurrentAction(const mjData* d) const override;
   const Action& lower() const override { return ActionLower(); }
   const Action& upper() const override { return ActionUpper(); }
-  // The yaw is fixed by the grasp while it follows a part's frame or a body's faces or keeps a
-  // fixed yaw; the gripper while the grasp fixes its opening.
+  // The yaw is fixed by the grasp while it follows a part's frame or a body's faces, keeps a
+  // fixed yaw or approaches from the side; the gripper while the grasp fixes its opening.
   bool active(int i) const override {
-    if (i == 3) return grasp_.frame_site < 0 && grasp_.align_body < 0 && !grasp_.has_fixed_yaw;
+    if (i == 3) {
+      return grasp_.frame_site < 0 && grasp_.align_body < 0 && !grasp_.has_fixed_yaw &&
+             !grasp_.has_side_approach;
+    }
     if (i == 4) return grasp_.gripper < 0;
     return true;
   }

@@ -20,6 +20,14 @@ using Action = std::array<double, kActionDim>;
 struct HandMode {
   // Orient like this site's frame (its z = approach axis) instead of top-down; -1: top-down.
   int frame_site = -1;
+  // From the side instead of top-down (has_side_approach): the approach axis points along the
+  // horizontal direction side_yaw_rad, tilted down by side_pitch_rad, and the fingers close
+  // horizontally across it. The descend_* floor below is then measured along that axis: behind
+  // descend_body's origin instead of above it, off the approach line instead of off the
+  // vertical through it.
+  bool has_side_approach = false;
+  double side_yaw_rad = 0;
+  double side_pitch_rad = 0;
   // Top-down with the yaw taken from this body's horizontal x axis plus yaw_offset_rad, to the
   // nearest multiple of yaw_period_rad (the fingers close across a box's faces); -1: the action's
   // yaw.

@@ -124,7 +124,25 @@ void CarryPlan::AddShaping(Cost& cost, const Scene& scene, const mjData* start) 
   const SceneObject& object = scene.objects()[carry_.object];
   const std::string& name = object.name;
   const CostTerm& palm = terms[carry_.palm_term];
-  if (palm.a.part == nullptr && palm.b.part == nullptr && FitsBetweenFingers(scene, object) != 0) {
+  const bool by_body = palm.a.part == nullptr && palm.b.part == nullptr;
+  if (by_body && FitsBetweenFingers(scene, object) != 0 && start != nullptr &&
+      terms[carry_.carry_term].kind == TermKind::kMinimizeDistance) {
+    // Through a low opening a hand pointing down cannot follow the object in: held from behind
+    // along the way in instead.
+    const CostTerm& t = terms[carry_.carry_term];
+    double ex = 0, ey = 0;
+    if (TargetDeclaresEntry(t) && HorizontalEntry(start, t.b, &ex, &ey)) {
+      const mjtNum up[3] = {0, 0, 1};
+      int geom = -1;
+      const mjtNum room = mj_ray(scene.model(), start, PointPosition(start, t.b), up,
+                                 kSceneGeomGroups, 1, object.body_id, &geom);
+      if (room >= 0 && room < shaping_.side_headroom_m) {
+        carry_.from_side = true;
+        carry_.side_yaw_rad = std::atan2(ey, ex);
+      }
+    }
+  }
+  if (by_body && !carry_.from_side && FitsBetweenFingers(scene, object) != 0) {
     // Level with a box and beside it, the hand can stay there with a finger's outside against
     // its face: nearer costs a push, higher costs distance. Reached from above, the fingers come
     // down around it.
@@ -248,6 +266,21 @@ HandMode CarryPlan::grasp(const mjData* d, double grasp_distance_m) const {
     // The fingers close along the site's y axis (the second column): its angle from body y.
     g.yaw_offset_rad = std::atan2(mat[4], mat[1]) - M_PI / 2;
     g.yaw_period_rad = M_PI;
+    return g;
+  }
+  if (carry_.from_side) {
+    // From behind along the way in; the open hand comes in along its approach axis only lined up
+    // with the object, as it comes down onto a box from above (see the reach term).
+    g.has_side_approach = true;
+    g.side_yaw_rad = carry_.side_yaw_rad;
+    g.side_pitch_rad = shaping_.side_pitch_rad;
+    const double half = std::max(o.half_extents[0], o.half_extents[1]);
+    g.descend_body = o.body_id;
+    g.descend_height_m = half + kFingertipBelowPalm + shaping_.reach_clearance_m;
+    g.descend_above_m = half + kFingertipBelowPalm;
+    g.descend_slope = shaping_.descend_slope;
+    g.descend_within_y_m = shaping_.descend_within_fraction * OpenFingerClearance(*scene_, o);
+    g.descend_within_x_m = grasp_distance_m;
     return g;
   }
   // The fingers close along the palm's y axis, which is the palm yaw minus a quarter turn.

@@ -68,6 +68,13 @@ struct CarryShapingSettings {
   // (HandMode::frame_standoff_m): the fingertips, 1.5 cm ahead of the palm, stay 4.5 cm off the
   // part.
   double frame_standoff_m = 0.06;
+  // A target that declares a horizontal way in with less room than this above it (m, to the
+  // nearest scene geom straight up) is reached from the side: a hand pointing down stands with
+  // its wrist and forearm about 0.3 m above the palm, which a low cabinet's top stops at the
+  // opening. The object is then held from behind along the way in, the approach axis tilted
+  // down by side_pitch_rad so the wrist clears the surface the object stands on.
+  double side_headroom_m = 0.3;
+  double side_pitch_rad = 0.35;
   // The room beside a box's two pairs of faces must differ by more than this (m) for the grasp to
   // close on the roomier pair instead of the pair the carry's direction prefers.
   double room_difference_m = 0.005;
@@ -87,6 +94,10 @@ struct Carry {
   int lift_term = -1;       // kCarryLift; -1 unless the object is taken away, grasped from above
   int support_term = -1;    // kCarryOverSupport; as lift_term, and it stood on a box that is not
                             // what it is taken away from
+  // Held from the side along the target's way in (see CarryShapingSettings::side_headroom_m),
+  // the approach's horizontal direction: no reach term then.
+  bool from_side = false;
+  double side_yaw_rad = 0;
   // With a reach term: the box stood between walls at the start (scene geoms near both pairs of
   // its faces), so the open hand comes down on it only over it (see CarryPlan::grasp).
   bool walled = false;
@@ -125,7 +136,8 @@ class CarryPlan {
   // How the hand is oriented for the program: the target part's frame when it declares one (for
   // a carried object's part whose frame points down: top-down with the frame's yaw in the
   // body); for a carry of an object whose box fits between the open fingers, top-down across
-  // its faces; otherwise top-down with a free yaw. Given the state `d`, a carry across a box's
+  // its faces, or from the side when it goes through a low opening (Carry::from_side);
+  // otherwise top-down with a free yaw. Given the state `d`, a carry across a box's
   // faces prefers the face yaw whose fingers close along the carry's horizontal direction, so
   // the hand's long side leads (see docs/motion.md). An open hand comes down on a box along
   // the fingers' width only within `grasp_distance_m` of its middle (as near as they close).

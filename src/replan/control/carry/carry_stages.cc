@@ -86,8 +86,14 @@ double CarryStages::UpdateStage(const World& world) {
   // axis (the palm's y) as they close, but not across it; closed off the middle along the
   // palm's x, the pads catch the box's edge, turn it and hold it by a corner.
   const double near = 3 * settings_.grasp_distance_m;
-  const double below = std::abs(palm_a[2] - palm_b[2]);
   const mjtNum* palm_x = d->site_xmat + 9 * world.scene().robot().palm_site;  // first column
+  // How far the palm is from the object along the approach: height for a hand pointing down,
+  // depth along the palm's z for one held from the side.
+  const double below =
+      hand_.has_side_approach
+          ? std::abs((palm_b[0] - palm_a[0]) * palm_x[2] + (palm_b[1] - palm_a[1]) * palm_x[5] +
+                     (palm_b[2] - palm_a[2]) * palm_x[8])
+          : std::abs(palm_a[2] - palm_b[2]);
   const double across = std::abs((palm_b[0] - palm_a[0]) * palm_x[0] +
                                  (palm_b[1] - palm_a[1]) * palm_x[3] +
                                  (palm_b[2] - palm_a[2]) * palm_x[6]);

@@ -67,15 +67,27 @@ void RunRetract(World& world, PlanDriver& driver, const RetractSettings& s, int 
   const int palm_site = world.scene().robot().palm_site;
   const mjtNum* palm = d->site_xpos + 3 * palm_site;
   const mjtNum* mat = d->site_xmat + 9 * palm_site;
-  std::array<double, 3> back = {palm[0] - s.back_off_m * mat[2],
-                                palm[1] - s.back_off_m * mat[5],
-                                palm[2] - s.back_off_m * mat[8]};
+  auto backed_off = [&](double by) {
+    return std::array<double, 3>{palm[0] - by * mat[2], palm[1] - by * mat[5],
+                                 palm[2] - by * mat[8]};
+  };
+  std::array<double, 3> back = backed_off(s.back_off_m);
+  const mjtNum up[3] = {0, 0, 1};
+  if (std::abs(mat[8]) < M_SQRT1_2) {
+    // Held from the side: on along the approach axis until nothing low stands above the hand.
+    constexpr double kStep = 0.02;  // m
+    for (double by = s.back_off_m; by <= s.back_off_max_m + 1e-9; by += kStep) {
+      back = backed_off(by);
+      int geom = -1;
+      const mjtNum above = mj_ray(m, d, back.data(), up, kSceneGeomGroups, 1, -1, &geom);
+      if (above < 0 || above >= s.out_headroom_m) break;
+    }
+  }
   // The first leg holds the hand where it is until the fingers are open: withdrawing with them
   // still closed lifts a placed object along and drops it off its place.
   const std::array<double, 3> here = {palm[0], palm[1], palm[2]};
   std::vector<std::array<double, 3>> waypoints = {here, back};
   const size_t legs_as_held = waypoints.size();  // then the hand points down
-  const mjtNum up[3] = {0, 0, 1};
   int hit = -1;
   const double room = s.clear_height_m - back[2];
   if (room > 0) {

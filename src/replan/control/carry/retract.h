@@ -2,7 +2,7 @@
 // achieved (its primary term, held with a weight) and without sweeping it back on the way.
 //
 // The legs: the fingers open where the hand is, it backs off along its approach axis as the
-// program held it, rises above everything nearby when the space over the hand is free, crosses
+// program held it (out from under what is low above it), rises above everything nearby when the space over the hand is free, crosses
 // at that height and comes down onto the pose, pointing down; last, the joints go straight to the
 // pose's posture nearest home.
 #pragma once
@@ -27,6 +27,11 @@ struct RetractSettings {
   double joint_below_m = 0.05;  // m: ... which runs unless the palm ended this far below the
                                 // pose (still inside what it reached into)
   double back_off_m = 0.12;     // m: first leg, back along the gripper's approach axis
+  // m: ... and, for an approach axis nearer horizontal than vertical, on along it (up to this
+  // far in all) while a scene geom stands less than out_headroom_m above the hand: a hand held
+  // from the side inside a low container comes out of it before it turns to point down.
+  double back_off_max_m = 0.4;
+  double out_headroom_m = 0.3;
   double clear_height_m = 0.9;  // m: second leg rises to this height when the space above the
                                 // hand is free of scene geoms (a ray cast)
   std::array<double, 3> position = {0.25, 0.0, 0.72};  // m: palm target when retracting
