@@ -14,10 +14,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double Seconds(Clock::time_point since) {
-  return std::chrono::duration<double>(Clock::now() - since).count();
-}
-
 // Points of a motion's cost curve in its result: enough for a plot, small in a trace.
 constexpr size_t kCostCurvePoints = 200;
 
@@ -128,7 +124,7 @@ MotionResult MotionController::Run(const RewardProgram& program, const ProgressF
       curve.push_back({d->time - sim_start, primary, total});
       if (frame) frame(world);
       if (progress) {
-        double wall = Seconds(attempt_wall);
+        double wall = WallSecondsSince(attempt_wall);
         progress({attempt, step, primary, total, wall > 0 ? (d->time - attempt_sim) / wall : 0, false});
       }
       if (step + 1 >= s.warmup_steps && primary <= s.success_cost) {
@@ -178,7 +174,7 @@ MotionResult MotionController::Run(const RewardProgram& program, const ProgressF
   result.planner = planner.stats();
   result.max_speed_ratio = std::max(result.max_speed_ratio, world.max_speed_ratio());
   result.total_sim_time_s = d->time - sim_start;
-  result.wall_time_s = Seconds(wall_start);
+  result.wall_time_s = WallSecondsSince(wall_start);
   return result;
 }
 

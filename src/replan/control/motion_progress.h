@@ -1,6 +1,7 @@
 // What a motion reports while it runs: progress per control step and the World after each.
 #pragma once
 
+#include <chrono>
 #include <functional>
 
 #include "replan/sim/world.h"
@@ -19,5 +20,10 @@ struct MotionProgress {
 using ProgressFn = std::function<void(const MotionProgress&)>;
 // Called with the World after every control step (e.g. to record video frames).
 using FrameFn = std::function<void(const World&)>;
+
+// Wall-clock seconds since `start` (the denominator of a progress report's real-time factor).
+inline double WallSecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
 
 }  // namespace replan

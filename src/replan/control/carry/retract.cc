@@ -8,15 +8,6 @@
 #include "replan/sim/robot.h"
 
 namespace replan {
-namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double Seconds(Clock::time_point since) {
-  return std::chrono::duration<double>(Clock::now() - since).count();
-}
-
-}  // namespace
 
 void RunRetract(World& world, PlanDriver& driver, const RetractSettings& s, int physics_steps,
                 const Cost& program_cost, const HandMode& program_hand,
@@ -103,7 +94,7 @@ void RunRetract(World& world, PlanDriver& driver, const RetractSettings& s, int 
   }
   waypoints.push_back(s.position);
 
-  const auto wall = Clock::now();
+  const auto wall = std::chrono::steady_clock::now();
   const double sim = d->time;
   int step = 0;
   // One leg towards `to`: `budget` control steps, each action the planner's or the straight line
@@ -139,7 +130,7 @@ void RunRetract(World& world, PlanDriver& driver, const RetractSettings& s, int 
       mj_kinematics(m, d);
       if (frame) frame(world);
       if (progress) {
-        double wall_s = Seconds(wall);
+        double wall_s = WallSecondsSince(wall);
         progress({0, step, retract.TermCost(d, pose_term), retract.Evaluate(d),
                   wall_s > 0 ? (d->time - sim) / wall_s : 0, true});
       }
