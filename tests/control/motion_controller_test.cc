@@ -53,5 +53,45 @@ TEST_F(MotionControllerReuse, AProgramAfterOthersRunsAsWithANewController) {
   }
 }
 
+TEST_F(MotionControllerReuse, AProgramWhosePrimaryIsMetOnceTheArmHasWithdrawnSucceeds) {
+  // The program cannot declare success (its steps end before the warm-up does), so only the
+  // World after the retract can say whether what it asked for holds.
+  MotionSettings s;
+  s.sampling.num_threads = 2;
+  s.sampling.seed = 1;
+  s.max_attempts = 1;
+  s.max_steps_per_attempt = 5;
+  s.warmup_steps = 20;
+  s.retract.steps = 30;
+  s.retract.waypoint_steps = 15;
+  s.retract.joint_steps = 20;
+  // The right door is shut at the start, and nothing opens it.
+  constexpr char kKeepItShut[] =
+      R"(set_joint_fraction_reward("wooden_cabinet_right_door", 0, primary_reward=True))";
+  World world(*scene_);
+  const MotionResult met = MotionController(world, s).Run(kKeepItShut);
+  EXPECT_TRUE(met.success);
+  EXPECT_TRUE(met.met_by_retract);
+  EXPECT_EQ(met.reason, MotionReason::kConverged);
+  EXPECT_NE(met.detail.find("retract"), std::string::npos) << met.detail;
+  EXPECT_NE(met.detail.find("timeout"), std::string::npos) << met.detail;
+  EXPECT_TRUE(met.held_after_retract);
+  // Asked to open it, the same short program fails: the door is still shut after the retract.
+  constexpr char kOpenIt[] =
+      R"(set_joint_fraction_reward("wooden_cabinet_right_door", 1, primary_reward=True))";
+  World shut(*scene_);
+  const MotionResult unmet = MotionController(shut, s).Run(kOpenIt);
+  EXPECT_FALSE(unmet.success);
+  EXPECT_FALSE(unmet.met_by_retract);
+  EXPECT_EQ(unmet.reason, MotionReason::kTimeout);
+  // And with the rule off, a program that ran out of steps stays a failure whatever follows.
+  s.success_after_retract = false;
+  World off(*scene_);
+  const MotionResult strict = MotionController(off, s).Run(kKeepItShut);
+  EXPECT_FALSE(strict.success);
+  EXPECT_FALSE(strict.met_by_retract);
+  EXPECT_EQ(strict.reason, MotionReason::kTimeout);
+}
+
 }  // namespace
 }  // namespace replan

@@ -163,6 +163,16 @@ MotionResult MotionController::Run(const RewardProgram& program, const ProgressF
         result.retracted ? cost.UnweightedTermCost(d, i) : result.terms[i].end_cost;
   }
   const int primary = cost.primary_index();
+  if (!result.success && s.success_after_retract && result.retracted && primary >= 0 &&
+      result.reason != MotionReason::kDiverged && AboutTheSceneAlone(cost.terms()[primary]) &&
+      result.terms[primary].after_retract_cost <= s.success_cost) {
+    // What the program was for stands achieved in the World: judged there, it is a success.
+    result.detail = std::string("primary term met during the retract (the program ended: ") +
+                    MotionReasonName(result.reason) + ")";
+    result.success = true;
+    result.met_by_retract = true;
+    result.reason = MotionReason::kConverged;
+  }
   result.held_after_retract =
       result.success && (!result.retracted || primary < 0 ||
                          !AboutTheSceneAlone(cost.terms()[primary]) ||

@@ -40,6 +40,9 @@ struct MotionSettings {
   // off: lock-step, the same result per seed on any machine (benchmarks).
   bool realtime = false;
   RetractSettings retract;             // the retract to a camera-clear pose afterwards
+  // A program that stalled or ran out of steps succeeds when its primary term, about the scene
+  // alone, is within success_cost once the retract is over (MotionResult::met_by_retract).
+  bool success_after_retract = true;
 };
 
 // kTimeout: the last attempt used all its control steps; kStalled: it stopped early because the
@@ -75,6 +78,10 @@ struct MotionResult {
   // when the retract undid it (swept an opened door back, knocked a placed object off). A
   // primary about where the robot's hand is (a reach) counts as held: the retract leaves it.
   bool held_after_retract = false;
+  // A success reached only during the retract: the program stalled or ran out of steps, and its
+  // primary term about the scene was met once the arm had withdrawn (a door let go of short of
+  // open, pushed the rest of the way by the opening hand while the retract held the term).
+  bool met_by_retract = false;
   int control_steps = 0;         // control steps of the program (without the retract)
   double sim_time_s = 0;         // simulated time of the program (without the retract)
   double total_sim_time_s = 0;   // simulated time of everything, retract included

@@ -25,6 +25,7 @@ nlohmann::json ToJson(const MotionResult& r) {
           {"attempts", r.attempts},
           {"retracted", r.retracted},
           {"held_after_retract", r.held_after_retract},
+          {"met_by_retract", r.met_by_retract},
           {"control_steps", r.control_steps},
           {"sim_time_s", r.sim_time_s},
           {"total_sim_time_s", r.total_sim_time_s},

@@ -85,6 +85,9 @@ const std::vector<Field>& Fields() {
             [](MotionSettings& s) -> int& { return s.max_attempts; }),
       Flag("retract", "retract to a camera-clear pose afterwards (0 or 1)",
            [](MotionSettings& s) -> bool& { return s.retract.enabled; }),
+      Flag("success_after_retract", "a program that stalled or ran out of steps succeeds when "
+           "its primary about the scene is met once the retract is over (0 or 1)",
+           [](MotionSettings& s) -> bool& { return s.success_after_retract; }),
       Real("retract_hold_tolerance", "how much of a held primary about the scene (rad, m) a "
            "tracked retract leg may undo before it is planned instead (0-10)", 0, 10,
            [](MotionSettings& s) -> double& { return s.retract.hold_tolerance; }),
