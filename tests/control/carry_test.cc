@@ -258,6 +258,24 @@ TEST_F(CarryOnCubesCrate, ACubeAgainstACratesWallIsGraspedAcrossTheFacesWithRoom
   EXPECT_EQ(ClosingAxis(off_x, d, cube_.body_id), 1);
 }
 
+TEST_F(CarryOnCubesCrate, AStackIsCarriedOntoTheOtherCubesTopAsAPlaceIs) {
+  // stack_reward alone, with the palm sent to the cube: the cube is grasped from above and
+  // carried, kept above the red cube until over it.
+  ParseResult parsed = ParseRewardProgram(R"(minimize_l2_distance_reward("palm", "yellow_cube")
+stack_reward("yellow_cube", "red_cube", primary_reward=True))",
+                                          NamesOf(*scene_));
+  ASSERT_TRUE(parsed.ok()) << FormatProgramErrors(parsed.errors());
+  Cost cost = Cost::Compile(parsed.program(), *scene_, world_.data());
+  const CarryPlan plan(cost, *scene_, world_.data());
+  ASSERT_TRUE(plan.active());
+  EXPECT_EQ(plan.carry().object, static_cast<int>(scene_->FindObject("yellow_cube") -
+                                                  scene_->objects().data()));
+  EXPECT_EQ(plan.carry().carry_term, 1);
+  EXPECT_GE(plan.carry().clearance_term, 0);
+  EXPECT_GE(plan.carry().reach_term, 0);
+  EXPECT_EQ(plan.grasp(world_.data()).align_body, scene_->FindObject("yellow_cube")->body_id);
+}
+
 TEST_F(CarryOnCubesCrate, TheOpenHandComesDownOnACubeInTheCrateOnlyOverIt) {
   mjData* d = world_.data();
   // Where the cube starts, out of the crate: no walls, no floor under the hand.

@@ -104,7 +104,9 @@ void CarryPlan::AddShaping(Cost& cost, const Scene& scene, const mjData* start) 
   const int program_terms = static_cast<int>(terms.size());
   for (int i = 0; i < program_terms && carry_.object < 0; ++i) {
     const CostTerm& t = terms[i];
-    const bool moves = t.kind == TermKind::kMinimizeDistance || t.kind == TermKind::kMaximizeDistance;
+    // A stack puts the object on another's top: a carry to a point as well.
+    const bool moves = t.kind == TermKind::kMinimizeDistance ||
+                       t.kind == TermKind::kMaximizeDistance || t.kind == TermKind::kStack;
     if (!moves || t.shaping != Shaping::kNone || t.b_fixed) continue;
     const bool a_movable = t.a.object >= 0 && scene.objects()[t.a.object].movable;
     if (!a_movable || IsPalm(scene, t.b) || t.a.object == t.b.object) continue;

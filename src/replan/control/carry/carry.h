@@ -114,8 +114,9 @@ int FitsBetweenFingers(const Scene& scene, const SceneObject& o);
 // starts in.
 class CarryPlan {
  public:
-  // Finds the first program term of `cost` that brings a movable object to a point, or away
-  // from one, while the palm is sent to that object or a part of it; with `shape`, adds its
+  // Finds the first program term of `cost` that brings a movable object to a point (or onto
+  // another object's top, `stack_reward`), or away from one, while the palm is sent to that
+  // object or a part of it; with `shape`, adds its
   // shaping terms to `cost`. For one brought to a point, a clearance term: the object stays
   // `settings.clearance_m` above the target until within `clearance_near_m`..`clearance_far_m`
   // of it horizontally; when the target part declares the way it is entered (`enter:` in the
