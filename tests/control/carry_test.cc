@@ -274,6 +274,24 @@ stack_reward("yellow_cube", "red_cube", primary_reward=True))",
   EXPECT_GE(plan.carry().clearance_term, 0);
   EXPECT_GE(plan.carry().reach_term, 0);
   EXPECT_EQ(plan.grasp(world_.data()).align_body, scene_->FindObject("yellow_cube")->body_id);
+  // Kept with its bottom 3 cm over the red cube's top until within a third of the red cube's
+  // half size of its middle: 2 cm off, level with the red cube's top, it pays for it.
+  const CostTerm& clearance = cost.terms()[plan.carry().clearance_term];
+  EXPECT_NEAR(clearance.target, 0.03 + 0.03 + 0.03, 1e-9);
+  EXPECT_NEAR(clearance.far_m, 0.03, 1e-9);
+  EXPECT_NEAR(clearance.near_m, 0.01, 1e-9);
+  mjData* d = world_.data();
+  const SceneObject& red = *scene_->FindObject("red_cube");
+  mjtNum* q = d->qpos + scene_->FindObject("yellow_cube")->free_qpos_adr;
+  const mjtNum* r = d->xpos + 3 * red.body_id;
+  auto clearance_cost = [&](double dx, double dz) {
+    q[0] = r[0] + dx, q[1] = r[1], q[2] = r[2] + dz;
+    mj_kinematics(scene_->model(), d);
+    return cost.UnweightedTermCost(d, plan.carry().clearance_term);
+  };
+  EXPECT_GT(clearance_cost(0.02, 0.06), 0);   // beside the red cube's top edge
+  EXPECT_EQ(clearance_cost(0.005, 0.06), 0);  // over its middle: may come down
+  EXPECT_EQ(clearance_cost(0.04, 0.09), 0);   // high enough anywhere
 }
 
 TEST_F(CarryOnCubesCrate, TheOpenHandComesDownOnACubeInTheCrateOnlyOverIt) {

@@ -112,6 +112,9 @@ const std::vector<Field>& Fields() {
            [](MotionSettings& s) -> double& { return s.shaping.clearance_near_m; }),
       Real("carry_clearance_far_m", "m: ... held up from this far off horizontally (0-1)", 0, 1,
            [](MotionSettings& s) -> double& { return s.shaping.clearance_far_m; }),
+      Real("carry_stack_clearance_m", "m: an object stacked on another clears its top by this "
+           "until over it (0-0.3)", 0, 0.3,
+           [](MotionSettings& s) -> double& { return s.shaping.stack_clearance_m; }),
       Real("carry_lift_m", "m: an object taken away, grasped from above, travels this far above "
            "its start (0-0.5)", 0, 0.5,
            [](MotionSettings& s) -> double& { return s.shaping.lift_m; }),

@@ -225,6 +225,15 @@ void CarryPlan::AddShaping(Cost& cost, const Scene& scene, const mjData* start) 
   clearance.target = shaping_.clearance_m;
   clearance.near_m = shaping_.clearance_near_m;
   clearance.far_m = shaping_.clearance_far_m;
+  if (t.kind == TermKind::kStack && t.b.object >= 0) {
+    // Onto another object: its bottom clears the other's top by stack_clearance_m, and it comes
+    // down only once over the other's top. Let down within the band of a point target, a cube
+    // meets the side of the one it goes on, 4 cm off its centre, and knocks it over.
+    const SceneObject& under = scene.objects()[t.b.object];
+    clearance.target = t.stack_offset_m + shaping_.stack_clearance_m;
+    clearance.far_m = std::min(under.half_extents[0], under.half_extents[1]);
+    clearance.near_m = clearance.far_m / 3;
+  }
   const bool entered = TargetDeclaresEntry(t);
   if (entered) {
     // Measured to the way in behind the target (see UnweightedTermCost): through the opening.

@@ -27,6 +27,9 @@ struct CarryShapingSettings {
   double clearance_m = 0.07;
   double clearance_near_m = 0.04;
   double clearance_far_m = 0.10;
+  // An object stacked on another (stack_reward) travels with its bottom this far above the
+  // other's top (m) until over the middle third of the other's top (its smaller half size).
+  double stack_clearance_m = 0.03;
   // An object taken away and grasped from above travels this far above its start height (m):
   // lifted, it hangs from the grip instead of being dragged and turned about it, and the hand
   // lets it go from there.
