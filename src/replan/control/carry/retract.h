@@ -2,9 +2,9 @@
 // achieved (its primary term, held with a weight) and without sweeping it back on the way.
 //
 // The legs: the fingers open where the hand is, it backs off along its approach axis as the
-// program held it (out from under what is low above it), rises above everything nearby when the space over the hand is free, crosses
-// at that height and comes down onto the pose, pointing down; last, the joints go straight to the
-// pose's posture nearest home.
+// program held it (out from under what is low above it), rises above everything nearby when the
+// space over the hand is free, crosses at that height and comes down onto the pose, pointing
+// down; last, the joints go straight to the pose's posture nearest home.
 #pragma once
 
 #include <array>
