@@ -232,6 +232,15 @@ void ArmController::PalmVelocity(const mjModel* m, mjData* d, const Action& acti
   const mjtNum* p = d->site_xpos + 3 * palm;
   mjtNum target[3] = {action[0], action[1], action[2]};
   const mjtNum* b = grasp_.descend_body >= 0 ? d->xpos + 3 * grasp_.descend_body : nullptr;
+  // How far the open palm's target stays from the body (above it, or behind it for a hand held
+  // from the side) when the palm is `excess` off beyond the allowance: the reach height, or the
+  // funnel below it.
+  auto DescendFloor = [&](double excess) {
+    return grasp_.descend_slope > 0
+               ? std::min(grasp_.descend_height_m,
+                          grasp_.descend_above_m + grasp_.descend_slope * excess)
+               : grasp_.descend_height_m;
+  };
   if (b != nullptr && grasp_.has_side_approach) {
     // The same floor along the approach axis: the palm's depth behind the body's origin, and
     // its offsets off the approach line through it along the palm's x and y.
@@ -241,10 +250,7 @@ void ArmController::PalmVelocity(const mjModel* m, mjData* d, const Action& acti
       const double excess = std::max(std::abs(mju_dot3(rel, x)) - grasp_.descend_within_x_m,
                                      std::abs(mju_dot3(rel, y)) - grasp_.descend_within_y_m);
       if (excess > 0) {
-        double floor = grasp_.descend_height_m;
-        if (grasp_.descend_slope > 0) {
-          floor = std::min(floor, grasp_.descend_above_m + grasp_.descend_slope * excess);
-        }
+        const double floor = DescendFloor(excess);
         const double target_behind = (b[0] - target[0]) * zd[0] + (b[1] - target[1]) * zd[1] +
                                      (b[2] - target[2]) * zd[2];
         if (target_behind < floor) mju_addToScl3(target, zd, target_behind - floor);
@@ -258,11 +264,7 @@ void ArmController::PalmVelocity(const mjModel* m, mjData* d, const Action& acti
     const double excess =
         std::max(off.x - grasp_.descend_within_x_m, off.y + turned - grasp_.descend_within_y_m);
     if (excess > 0) {
-      double floor = grasp_.descend_height_m;
-      if (grasp_.descend_slope > 0) {
-        floor = std::min(floor, grasp_.descend_above_m + grasp_.descend_slope * excess);
-      }
-      target[2] = std::max(target[2], b[2] + floor);
+      target[2] = std::max(target[2], b[2] + DescendFloor(excess));
     }
   }
   if (standoff) {

@@ -126,8 +126,10 @@ void CarryPlan::AddShaping(Cost& cost, const Scene& scene, const mjData* start) 
   const SceneObject& object = scene.objects()[carry_.object];
   const std::string& name = object.name;
   const CostTerm& palm = terms[carry_.palm_term];
-  const bool by_body = palm.a.part == nullptr && palm.b.part == nullptr;
-  if (by_body && FitsBetweenFingers(scene, object) != 0 && start != nullptr &&
+  // Grasped by its body across faces that fit between the open fingers.
+  const bool by_body = palm.a.part == nullptr && palm.b.part == nullptr &&
+                       FitsBetweenFingers(scene, object) != 0;
+  if (by_body && start != nullptr &&
       terms[carry_.carry_term].kind == TermKind::kMinimizeDistance) {
     // Through a low opening a hand pointing down cannot follow the object in: held from behind
     // along the way in instead.
@@ -144,7 +146,7 @@ void CarryPlan::AddShaping(Cost& cost, const Scene& scene, const mjData* start) 
       }
     }
   }
-  if (by_body && !carry_.from_side && FitsBetweenFingers(scene, object) != 0) {
+  if (by_body && !carry_.from_side) {
     // Level with a box and beside it, the hand can stay there with a finger's outside against
     // its face: nearer costs a push, higher costs distance. Reached from above, the fingers come
     // down around it.
