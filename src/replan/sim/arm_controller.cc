@@ -153,17 +153,9 @@ void ArmController::SetGrasp(const HandMode& grasp) {
   grasp_ = grasp;
 }
 
-std::vector<double> ArmController::PostureAt(const mjModel* m,
-                                             const std::array<double, 3>& position,
-                                             double yaw_rad) const {
-  ArmController solver(m, robot_, settings_);
-  HandMode top_down;
-  top_down.has_fixed_yaw = true;
-  top_down.fixed_yaw_rad = yaw_rad;
-  solver.grasp_ = top_down;
-  const Action target = {position[0], position[1], position[2], yaw_rad, 1};
+void ArmController::SolvePosture(const mjModel* m, mjData* d, const Action& target) const {
   ArmControllerWorkspace ws(m);
-  mjData* d = mj_makeData(m);
+  ArmController solver(*this);
   for (int j = 0; j < kArmDof; ++j) d->qpos[robot_.qpos_adr[j]] = robot_.home[j];
   constexpr double kDt = 0.02;  // s per iteration of the joint velocities
   for (int it = 0; it < 1000; ++it) {
@@ -180,6 +172,18 @@ std::vector<double> ArmController::PostureAt(const mjModel* m,
     }
   }
   mj_kinematics(m, d);
+}
+
+std::vector<double> ArmController::PostureAt(const mjModel* m,
+                                             const std::array<double, 3>& position,
+                                             double yaw_rad) const {
+  ArmController solver(m, robot_, settings_);
+  HandMode top_down;
+  top_down.has_fixed_yaw = true;
+  top_down.fixed_yaw_rad = yaw_rad;
+  solver.grasp_ = top_down;
+  mjData* d = mj_makeData(m);
+  solver.SolvePosture(m, d, {position[0], position[1], position[2], yaw_rad, 1});
   const mjtNum* p = d->site_xpos + 3 * robot_.palm_site;
   const mjtNum* mat = d->site_xmat + 9 * robot_.palm_site;
   const double down = -mat[8];  // the palm's z axis (third column) against world -z
@@ -191,6 +195,36 @@ std::vector<double> ArmController::PostureAt(const mjModel* m,
   }
   mj_deleteData(d);
   return q;
+}
+
+FrameReach ArmController::FramePostureAt(const mjModel* m, const mjData* state,
+                                         int site) const {
+  ArmController solver(m, robot_, settings_);
+  HandMode frame;
+  frame.frame_site = site;
+  solver.grasp_ = frame;
+  mjData* d = mj_copyData(nullptr, m, state);
+  mj_kinematics(m, d);
+  const mjtNum* s = d->site_xpos + 3 * site;
+  const std::array<double, 3> position = {s[0], s[1], s[2]};
+  solver.SolvePosture(m, d, {position[0], position[1], position[2], 0, 1});
+  FrameReach reach;
+  const mjtNum* p = d->site_xpos + 3 * robot_.palm_site;
+  reach.position_error_m = mju_dist3(p, position.data());
+  // The palm's frame against the site's, either way round the approach axis (the gripper is
+  // symmetric under a half turn about it).
+  mjtNum x[3], y[3], z[3], xs[3], ys[3], zs[3];
+  Axes(d->site_xmat + 9 * robot_.palm_site, x, y, z);
+  Axes(d->site_xmat + 9 * site, xs, ys, zs);
+  const double square = std::abs(mju_dot3(x, xs) + mju_dot3(y, ys));
+  reach.turn_error_rad =
+      std::acos(std::clamp((square + mju_dot3(z, zs) - 1) / 2, -1.0, 1.0));
+  reach.reached = reach.position_error_m < 0.005 && reach.turn_error_rad < 0.05;
+  if (reach.reached) {
+    for (int j = 0; j < kArmDof; ++j) reach.joints.push_back(d->qpos[robot_.qpos_adr[j]]);
+  }
+  mj_deleteData(d);
+  return reach;
 }
 
 void ArmController::PalmVelocity(const mjModel* m, mjData* d, const Action& action,

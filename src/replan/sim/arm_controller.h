@@ -42,6 +42,14 @@ struct ArmControllerWorkspace {
   std::vector<mjtNum> jacp, jacr;  // 3 x nv each
 };
 
+// How near the arm comes to holding the hand in a site's frame (FramePostureAt).
+struct FrameReach {
+  bool reached = false;         // within 5 mm and 0.05 rad of the site's frame
+  double position_error_m = 0;  // the palm's distance from the site at the end of the solve
+  double turn_error_rad = 0;    // the palm's turn from the site's frame, either way round
+  std::vector<double> joints;   // the posture, when reached
+};
+
 class ArmController : public Servo {
  public:
   ArmController(const mjModel* m, const Robot& robot, ArmControllerSettings settings = {});
@@ -76,6 +84,11 @@ class ArmController : public Servo {
   std::vector<double> PostureAt(const mjModel* m, const std::array<double, 3>& position,
                                 double yaw_rad) const;
 
+  // Whether the arm can hold the palm at `site` in the site's frame (a handle's grasp frame) with
+  // the rest of the scene as in `state`: the same damped least squares from home, on the
+  // kinematics alone (contacts are not considered). `state` is left as it is.
+  FrameReach FramePostureAt(const mjModel* m, const mjData* state, int site) const;
+
   // Writes arm torques and the gripper command into d->ctrl. Needs mj_step1-level data.
   void Compute(const mjModel* m, mjData* d, const Action& action, ArmControllerWorkspace& ws) const;
 
@@ -92,6 +105,10 @@ class ArmController : public Servo {
   // null-space posture term), before limits and scaling.
   void PalmVelocity(const mjModel* m, mjData* d, const Action& action, ArmControllerWorkspace& ws,
                     mjtNum qd[kArmDof]) const;
+  // Moves the arm's joints of `d` from home towards the palm target under this grasp: joint
+  // velocities integrated on the kinematics for a fixed number of iterations, within the joint
+  // limits; `d` ends at mj_kinematics level.
+  void SolvePosture(const mjModel* m, mjData* d, const Action& target) const;
   // Picks (xd, yd) or its half turn as the target frame for a palm with x axis x; see the .cc.
   void ChooseHalfTurn(const mjData* d, const mjtNum x[3], mjtNum xd[3], mjtNum yd[3]) const;
 

@@ -63,6 +63,21 @@ fs::path ResolveCatalogue(const std::string& name_or_path) {
 
 }  // namespace
 
+std::vector<std::string> Scene::PackageNames() {
+  std::vector<std::string> names;
+  for (const fs::path& dir : SceneDirs()) {
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(dir, ec)) {
+      if (fs::is_regular_file(entry.path() / kCatalogueFile, ec)) {
+        names.push_back(entry.path().filename().string());
+      }
+    }
+  }
+  std::sort(names.begin(), names.end());
+  names.erase(std::unique(names.begin(), names.end()), names.end());
+  return names;
+}
+
 std::unique_ptr<Scene> Scene::Load(const std::string& name_or_path) {
   return LoadSceneCatalogue(ResolveCatalogue(name_or_path));
 }

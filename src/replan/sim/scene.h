@@ -66,6 +66,10 @@ class Scene {
   // or by the path of its folder or its catalogue file. Throws InputError.
   static std::unique_ptr<Scene> Load(const std::string& name_or_path);
 
+  // The bare names Load finds: every folder holding a catalogue in the scene folders searched
+  // ($REPLAN_SCENES, then the source tree's scenes/), sorted, each once.
+  static std::vector<std::string> PackageNames();
+
   ~Scene();
   Scene(const Scene&) = delete;
   Scene& operator=(const Scene&) = delete;

@@ -1,0 +1,71 @@
+// `replan reach`: whether the arm can hold each handle of a scene at every position its door or
+// drawer declares, from the kinematics alone.
+#include <fmt/format.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "replan/cli/commands.h"
+#include "replan/sim/arm_controller.h"
+#include "replan/sim/reach_check.h"
+#include "replan/sim/scene.h"
+
+namespace {
+
+struct ReachOptions {
+  std::vector<std::string> scenes;  // empty: every scene package found
+  int samples = 11;
+};
+
+// "0.00-0.60" style list of the held fractions, e.g. "0.0-0.6" or "none".
+std::string HeldText(const replan::HandleReach& r) {
+  if (r.held_to_fraction < 0) return "none";
+  return fmt::format("0-{:.2f}", r.held_to_fraction);
+}
+
+int Run(const ReachOptions& opts) {
+  const std::vector<std::string> names =
+      opts.scenes.empty() ? replan::Scene::PackageNames() : opts.scenes;
+  int short_handles = 0;
+  fmt::print("{:<14} {:<30} {:<30} {:>7} {:>7}  {:<10} {}\n", "scene", "handle", "articulation",
+             "closed", "open", "held", "at the first position not held");
+  for (const std::string& name : names) {
+    const auto scene = replan::Scene::Load(name);
+    const replan::ArmController arm(scene->model(), scene->robot());
+    for (const replan::HandleReach& r :
+         replan::CheckHandleReach(*scene, arm, opts.samples)) {
+      std::string miss = "-";
+      for (const auto& s : r.samples) {
+        if (s.reach.reached) continue;
+        miss = fmt::format("fraction {:.2f} ({:.3f}): palm {:.3f} m, {:.2f} rad off", s.fraction,
+                           s.joint_value, s.reach.position_error_m, s.reach.turn_error_rad);
+        break;
+      }
+      if (!r.held_throughout()) ++short_handles;
+      fmt::print("{:<14} {:<30} {:<30} {:>7.3f} {:>7.3f}  {:<10} {}\n", scene->name(), r.part,
+                 r.articulation, r.closed, r.open, HeldText(r), miss);
+    }
+  }
+  if (short_handles > 0) {
+    fmt::print("{} handle(s) cannot be held all the way from closed to open: a program asking "
+               "for the positions past 'held' cannot succeed by pulling the handle\n",
+               short_handles);
+  }
+  return short_handles == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+REPLAN_COMMAND(Reach) {
+  auto opts = std::make_shared<ReachOptions>();
+  auto* sub = app.add_subcommand(
+      "reach", "Check that the arm can hold each handle at every position its articulation "
+               "declares (exit status 1 when one cannot be held)");
+  sub->add_option("--scene", opts->scenes,
+                  "scene package name or path (repeatable; default: every package found)");
+  sub->add_option("--samples", opts->samples, "positions checked from closed to open")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 1000));
+  return [opts]() -> int { return Run(*opts); };
+}
