@@ -1,7 +1,7 @@
 # B1: a round object carried into a small cabinet entered through its front, once its door is
 # open. Not an RC task: a motion-suite test of carries beyond boxes.
 id: b1
-scene: kitchen
+scene: small_cabinet
 instruction: Put the green apple inside the small cabinet.
 randomisation:
   objects:
