@@ -183,6 +183,7 @@ TEST_F(CarryOnCabinet, ACubeGoesIntoATallCabinetHeldFromAbove) {
   const CarryPlan plan(place, *scene_, world_->data());
   ASSERT_TRUE(plan.active());
   EXPECT_FALSE(plan.carry().from_side);
+  EXPECT_EQ(plan.carry().entry_gate_term, -1);  // the hand's narrow side leads, held from above
   EXPECT_GE(plan.carry().reach_term, 0);
   EXPECT_FALSE(plan.grasp(world_->data()).has_side_approach);
 }
@@ -397,6 +398,55 @@ maximize_l2_distance_reward("blue_kettle", "microwave_handle", primary_reward=Tr
 set_joint_fraction_reward("microwave", 1, primary_reward=True))");
   const CarryPlan door_plan(door, *scene);
   EXPECT_EQ(door_plan.grasp().frame_site, mj_name2id(scene->model(), mjOBJ_SITE, "microwave_handle"));
+}
+
+TEST(CarryOnSmallCabinet, AnObjectHeldFromTheSideStaysOutOfTheOpeningUntilLinedUpWithIt) {
+  // The small cabinet faces the arm, turned 0.45 rad; the apple starts beside its front. Held
+  // from the side, the hand's body is about 20 cm across the way in and the opening 24 cm.
+  auto scene = Scene::Load("small_cabinet");
+  World world(*scene);
+  mjData* d = world.data();
+  const mjModel* m = scene->model();
+  mj_kinematics(m, d);
+  ParseResult parsed = ParseRewardProgram(R"(minimize_l2_distance_reward("palm", "green_apple")
+minimize_l2_distance_reward("green_apple", "hinge_cabinet_inside", primary_reward=True))",
+                                          NamesOf(*scene));
+  ASSERT_TRUE(parsed.ok()) << FormatProgramErrors(parsed.errors());
+  Cost place = Cost::Compile(parsed.program(), *scene, d);
+  const CarryPlan plan(place, *scene, d);
+  ASSERT_TRUE(plan.active());
+  ASSERT_TRUE(plan.carry().from_side);
+  const int gate = plan.carry().entry_gate_term;
+  ASSERT_GE(gate, 0);
+  // In front of the cabinet's front (15 cm before the inside site, its handle 8 cm further
+  // out) by the apple's radius and 2 cm: never inside the cabinet, at most its bounding box out.
+  const double apple_r = 0.032;
+  const double before = place.terms()[gate].target;
+  EXPECT_GE(before, 0.15 + apple_r + 0.02 - 1e-9);
+  EXPECT_LE(before, 0.15 + 0.08 + apple_r + 0.02 + 0.01);
+  // The way in is the site's x axis; across it, its y axis (both horizontal).
+  const int site = mj_name2id(m, mjOBJ_SITE, "hinge_cabinet_inside");
+  const mjtNum* s = d->site_xpos + 3 * site;
+  const mjtNum* rot = d->site_xmat + 9 * site;
+  const double ux = rot[0], uy = rot[3], nx = rot[1], ny = rot[4];
+  mjtNum* q = d->qpos + scene->FindObject("green_apple")->free_qpos_adr;
+  auto gate_cost = [&](double along, double across) {
+    q[0] = s[0] + along * ux + across * nx;
+    q[1] = s[1] + along * uy + across * ny;
+    q[2] = s[2];
+    mj_kinematics(m, d);
+    return place.UnweightedTermCost(d, gate);
+  };
+  // Lined up: free to go in.
+  EXPECT_EQ(gate_cost(-0.10, 0.0), 0);
+  EXPECT_EQ(gate_cost(-0.10, 0.015), 0);
+  // Off the way by 6 cm at the front: how far it is past the gate.
+  EXPECT_NEAR(gate_cost(-0.16, 0.06), Smooth(before - 0.16, 0.01), 1e-9);
+  EXPECT_NEAR(gate_cost(-0.16, -0.06), Smooth(before - 0.16, 0.01), 1e-9);
+  // Half off (3 cm, the fade from 2 to 4 cm): half of it.
+  EXPECT_NEAR(gate_cost(-0.16, 0.03), Smooth(0.5 * (before - 0.16), 0.01), 1e-9);
+  // Off the way but out in front of the gate: nothing.
+  EXPECT_EQ(gate_cost(-before - 0.05, 0.10), 0);
 }
 
 TEST(CarryOnKitchen, AnObjectCarriedThroughALowFrontOpeningIsHeldFromBehindAlongTheWayIn) {

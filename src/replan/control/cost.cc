@@ -175,6 +175,18 @@ double Cost::UnweightedTermCost(const mjData* d, int index) const {
     r[0] = -dx * ay + dy * ax;
     return SmoothL2(r, 1, t.smoothing);
   }
+  if (t.shaping == Shaping::kCarryEntryGate) {
+    // How far the object is past `target` before the target along the way in while it is off
+    // that way by more than near_m (fully from far_m).
+    const mjtNum *pa = PointPosition(d, t.a), *pb = PointPosition(d, t.b);
+    double ax, ay;
+    if (!HorizontalEntry(d, t.b, &ax, &ay)) return 0;
+    const double dx = pa[0] - pb[0], dy = pa[1] - pb[1];
+    const double along = dx * ax + dy * ay;  // negative before the target
+    const double off = 1 - Fade(std::abs(-dx * ay + dy * ax), t.near_m, t.far_m);
+    r[0] = off * std::max(0.0, along + t.target);
+    return SmoothL2(r, 1, t.smoothing);
+  }
   if (t.shaping == Shaping::kReachFromAbove) {
     // The palm's height under `target` above the object, while it is horizontally away from it
     // by more than near_m..far_m. With palm_axes the offset is measured along the palm's axes:

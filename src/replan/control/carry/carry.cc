@@ -38,6 +38,31 @@ double OpenFingerClearance(const Scene& scene, const SceneObject& o) {
   return scene.robot().finger_open_m - half;
 }
 
+// How far the part `p` (a site) lies inside its object's bounding box along the part's way in:
+// the distance from the site back along the way in to where it leaves the box (m); -1 when the
+// way in is not horizontal. The box is the one the scene measured with every joint at its
+// default, so a door's handle makes it deeper, which only moves the front out.
+double FrontDistance(const Scene& scene, const mjData* d, const PointRef& p) {
+  double ax, ay;
+  if (p.object < 0 || !HorizontalEntry(d, p, &ax, &ay)) return -1;
+  const SceneObject& o = scene.objects()[p.object];
+  const mjtNum* origin = d->xpos + 3 * o.body_id;
+  const mjtNum* rot = d->xmat + 9 * o.body_id;
+  const mjtNum* site = d->site_xpos + 3 * p.id;
+  const mjtNum world_rel[3] = {site[0] - origin[0], site[1] - origin[1], site[2] - origin[2]};
+  const mjtNum world_way[3] = {ax, ay, 0};
+  mjtNum rel[3], way[3];
+  mju_mulMatTVec(rel, rot, world_rel, 3, 3);
+  mju_mulMatTVec(way, rot, world_way, 3, 3);
+  double out = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 3; ++i) {
+    if (std::abs(way[i]) < 1e-6) continue;
+    const double h = o.half_extents[i];
+    out = std::min(out, (way[i] > 0 ? rel[i] + h : h - rel[i]) / std::abs(way[i]));
+  }
+  return std::isfinite(out) ? std::max(0.0, out) : -1;
+}
+
 // True when the term's second point is a part that declares the way it is entered.
 bool TargetDeclaresEntry(const CostTerm& t) {
   return !t.b_fixed && t.b.part != nullptr && t.b.part->has_enter();
@@ -250,6 +275,17 @@ void CarryPlan::AddShaping(Cost& cost, const Scene& scene, const mjData* start) 
     CostTerm entry = shaping(Shaping::kCarryEntry, "carry entry");
     entry.near_m = shaping_.entry_through_m;
     carry_.entry_term = cost.AddTerm(entry);
+    const double front = start != nullptr && t.b.object >= 0
+                             ? FrontDistance(scene, start, t.b)
+                             : -1;
+    if (carry_.from_side && front > 0) {
+      CostTerm gate = shaping(Shaping::kCarryEntryGate, "carry entry gate");
+      gate.target = front + std::max(object.half_extents[0], object.half_extents[1]) +
+                    shaping_.entry_gate_margin_m;
+      gate.near_m = shaping_.entry_lined_up_m;
+      gate.far_m = 2 * shaping_.entry_lined_up_m;
+      carry_.entry_gate_term = cost.AddTerm(gate);
+    }
   }
 }
 

@@ -38,6 +38,13 @@ struct CarryShapingSettings {
   // through the opening: the entry term lines it up with the way in until then, and the
   // clearance term, measured to the way in, lets it down only from there (fully from half of it).
   double entry_through_m = 0.05;
+  // Held from the side, the hand's body (about 0.2 m across the way in) follows the object
+  // through the opening: the object stays entry_gate_margin_m beyond its own half size in front
+  // of the target object's front (its bounding box along the way in) until it is within
+  // entry_lined_up_m of the way in (the term fades out from twice that). Carried straight at
+  // the target from off the way, the hand meets the opening's edge and holds the object there.
+  double entry_lined_up_m = 0.02;
+  double entry_gate_margin_m = 0.02;
   // A box grasped by its body is reached from above: the palm stays at least the box's half
   // height, the fingertips' reach below the palm and reach_clearance_m (m) above the box's
   // origin until it is within reach_near_m..reach_far_m of it horizontally, so the fingers come
@@ -92,6 +99,7 @@ struct Carry {
   int carry_term = -1;      // object -> target (minimised or maximised)
   int clearance_term = -1;  // kCarryClearance; -1 when the object is taken away from a point
   int entry_term = -1;      // kCarryEntry; -1 unless the target part declares its way in
+  int entry_gate_term = -1; // kCarryEntryGate; -1 unless also held from the side
   int reach_term = -1;      // kReachFromAbove; -1 unless the palm goes to a box's body that
                             // fits between the fingers
   int lift_term = -1;       // kCarryLift; -1 unless the object is taken away, grasped from above
