@@ -447,6 +447,15 @@ minimize_l2_distance_reward("green_apple", "hinge_cabinet_inside", primary_rewar
   EXPECT_NEAR(gate_cost(-0.16, 0.03), Smooth(0.5 * (before - 0.16), 0.01), 1e-9);
   // Off the way but out in front of the gate: nothing.
   EXPECT_EQ(gate_cost(-before - 0.05, 0.10), 0);
+  // entry_lined_up_m 0 turns the gate off.
+  CarryShapingSettings no_gate;
+  no_gate.entry_lined_up_m = 0;
+  mj_resetData(m, d);
+  mj_kinematics(m, d);
+  Cost ungated = Cost::Compile(parsed.program(), *scene, d);
+  const CarryPlan ungated_plan(ungated, *scene, d, no_gate);
+  EXPECT_TRUE(ungated_plan.carry().from_side);
+  EXPECT_EQ(ungated_plan.carry().entry_gate_term, -1);
 }
 
 TEST(CarryOnKitchen, AnObjectCarriedThroughALowFrontOpeningIsHeldFromBehindAlongTheWayIn) {

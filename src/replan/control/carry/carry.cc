@@ -278,7 +278,7 @@ void CarryPlan::AddShaping(Cost& cost, const Scene& scene, const mjData* start) 
     const double front = start != nullptr && t.b.object >= 0
                              ? FrontDistance(scene, start, t.b)
                              : -1;
-    if (carry_.from_side && front > 0) {
+    if (carry_.from_side && front > 0 && shaping_.entry_lined_up_m > 0) {
       CostTerm gate = shaping(Shaping::kCarryEntryGate, "carry entry gate");
       gate.target = front + std::max(object.half_extents[0], object.half_extents[1]) +
                     shaping_.entry_gate_margin_m;

@@ -43,6 +43,7 @@ struct CarryShapingSettings {
   // of the target object's front (its bounding box along the way in) until it is within
   // entry_lined_up_m of the way in (the term fades out from twice that). Carried straight at
   // the target from off the way, the hand meets the opening's edge and holds the object there.
+  // entry_lined_up_m 0: no gate.
   double entry_lined_up_m = 0.02;
   double entry_gate_margin_m = 0.02;
   // A box grasped by its body is reached from above: the palm stays at least the box's half
