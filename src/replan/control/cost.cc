@@ -148,6 +148,19 @@ int Cost::AddTerm(CostTerm term) {
 }
 
 // 1 within `near` of zero distance, 0 beyond `far`, linear between.
+// Where the term's point a stands from its target b along b's horizontal way in (negative
+// before it) and across it; false when b declares no horizontal way in.
+static bool OffsetAlongWayIn(const mjData* d, const CostTerm& t, double* along,
+                             double* across) {
+  double ax, ay;
+  if (!HorizontalEntry(d, t.b, &ax, &ay)) return false;
+  const mjtNum *pa = PointPosition(d, t.a), *pb = PointPosition(d, t.b);
+  const double dx = pa[0] - pb[0], dy = pa[1] - pb[1];
+  *along = dx * ax + dy * ay;
+  *across = -dx * ay + dy * ax;
+  return true;
+}
+
 static double Fade(double distance, double near, double far) {
   if (distance <= near) return 1;
   if (distance >= far) return 0;
@@ -166,24 +179,17 @@ double Cost::UnweightedTermCost(const mjData* d, int index) const {
   if (t.shaping == Shaping::kCarryEntry) {
     // The object's offset from the target across the way in, in the horizontal plane, while it
     // is still in front of the target along the way in (more than near_m before it).
-    const mjtNum *pa = PointPosition(d, t.a), *pb = PointPosition(d, t.b);
-    double ax, ay;
-    if (!HorizontalEntry(d, t.b, &ax, &ay)) return 0;
-    const double dx = pa[0] - pb[0], dy = pa[1] - pb[1];
-    const double along = dx * ax + dy * ay;  // negative before the target
-    if (along > -t.near_m) return 0;
-    r[0] = -dx * ay + dy * ax;
+    double along, across;
+    if (!OffsetAlongWayIn(d, t, &along, &across) || along > -t.near_m) return 0;
+    r[0] = across;
     return SmoothL2(r, 1, t.smoothing);
   }
   if (t.shaping == Shaping::kCarryEntryGate) {
     // How far the object is past `target` before the target along the way in while it is off
     // that way by more than near_m (fully from far_m).
-    const mjtNum *pa = PointPosition(d, t.a), *pb = PointPosition(d, t.b);
-    double ax, ay;
-    if (!HorizontalEntry(d, t.b, &ax, &ay)) return 0;
-    const double dx = pa[0] - pb[0], dy = pa[1] - pb[1];
-    const double along = dx * ax + dy * ay;  // negative before the target
-    const double off = 1 - Fade(std::abs(-dx * ay + dy * ax), t.near_m, t.far_m);
+    double along, across;
+    if (!OffsetAlongWayIn(d, t, &along, &across)) return 0;
+    const double off = 1 - Fade(std::abs(across), t.near_m, t.far_m);
     r[0] = off * std::max(0.0, along + t.target);
     return SmoothL2(r, 1, t.smoothing);
   }
