@@ -18,7 +18,7 @@ struct ReachOptions {
   int samples = 11;
 };
 
-// "0.00-0.60" style list of the held fractions, e.g. "0.0-0.6" or "none".
+// The fractions held from closed on, e.g. "0-0.60", or "none".
 std::string HeldText(const replan::HandleReach& r) {
   if (r.held_to_fraction < 0) return "none";
   return fmt::format("0-{:.2f}", r.held_to_fraction);

@@ -147,7 +147,6 @@ int Cost::AddTerm(CostTerm term) {
   return static_cast<int>(terms_.size()) - 1;
 }
 
-// 1 within `near` of zero distance, 0 beyond `far`, linear between.
 // Where the term's point a stands from its target b along b's horizontal way in (negative
 // before it) and across it; false when b declares no horizontal way in.
 static bool OffsetAlongWayIn(const mjData* d, const CostTerm& t, double* along,
@@ -161,6 +160,7 @@ static bool OffsetAlongWayIn(const mjData* d, const CostTerm& t, double* along,
   return true;
 }
 
+// 1 within `near` of zero distance, 0 beyond `far`, linear between.
 static double Fade(double distance, double near, double far) {
   if (distance <= near) return 1;
   if (distance >= far) return 0;

@@ -21,7 +21,7 @@ enum class Shaping {
   kNone,              // a term the program asked for
   kCarryClearance,    // a carried object stays above its target until it is over it
   kCarryEntry,        // a carried object lines up with the way its target part is entered
-  kCarryEntryGate,    // a carried object held from the side stays out of the opening until lined up
+  kCarryEntryGate,    // one held from the side stays out of the opening until lined up
   kReachFromAbove,    // the palm stays above a box it grasps from above until nearly over it
   kCarryLift,         // an object taken away, held from above, travels lifted
   kCarryOverSupport,  // an object taken away, held from above, stays over what it stood on

@@ -43,6 +43,15 @@ double AngleAbout(const mjtNum a[3], const mjtNum u[3], const mjtNum v[3]) {
   return std::atan2(mju_dot3(c, a), mju_dot3(up, vp));
 }
 
+// The rotation angle from frame (x, y, z) to frame (xd, yd, zd), either way round z (the gripper
+// is symmetric under a half turn about its approach axis): from the trace of the relative
+// rotation, with the x and y terms taken with the sign that gives the nearer of the two.
+double TurnBetween(const mjtNum x[3], const mjtNum y[3], const mjtNum z[3], const mjtNum xd[3],
+                   const mjtNum yd[3], const mjtNum zd[3]) {
+  const double square = std::abs(mju_dot3(x, xd) + mju_dot3(y, yd));
+  return std::acos(std::clamp((square + mju_dot3(z, zd) - 1) / 2, -1.0, 1.0));
+}
+
 // How much further a box with these horizontal half sizes reaches along the palm's y axis (the
 // fingers' closing axis; `palm` and `body` are rotation matrices) than it would squared to the
 // fingers on its nearer face pair.
@@ -153,18 +162,17 @@ void ArmController::SetGrasp(const HandMode& grasp) {
   grasp_ = grasp;
 }
 
-void ArmController::SolvePosture(const mjModel* m, mjData* d, const Action& target) const {
+void ArmController::SolvePosture(const mjModel* m, mjData* d, const Action& target) {
   ArmControllerWorkspace ws(m);
-  ArmController solver(*this);
   for (int j = 0; j < kArmDof; ++j) d->qpos[robot_.qpos_adr[j]] = robot_.home[j];
   constexpr double kDt = 0.02;  // s per iteration of the joint velocities
   for (int it = 0; it < 1000; ++it) {
     // The posture term pulls against the damped solve and leaves millimetres: off at the end.
-    if (it == 700) solver.settings_.posture_gain = 0;
+    if (it == 700) settings_.posture_gain = 0;
     mj_kinematics(m, d);
     mj_comPos(m, d);
     mjtNum qd[kArmDof];
-    solver.PalmVelocity(m, d, target, ws, qd);
+    PalmVelocity(m, d, target, ws, qd);
     for (int j = 0; j < kArmDof; ++j) {
       mjtNum& q = d->qpos[robot_.qpos_adr[j]];
       q = std::clamp(q + kDt * qd[j], robot_.q_min[j] + settings_.joint_limit_margin_rad,
@@ -211,14 +219,10 @@ FrameReach ArmController::FramePostureAt(const mjModel* m, const mjData* state,
   FrameReach reach;
   const mjtNum* p = d->site_xpos + 3 * robot_.palm_site;
   reach.position_error_m = mju_dist3(p, position.data());
-  // The palm's frame against the site's, either way round the approach axis (the gripper is
-  // symmetric under a half turn about it).
   mjtNum x[3], y[3], z[3], xs[3], ys[3], zs[3];
   Axes(d->site_xmat + 9 * robot_.palm_site, x, y, z);
   Axes(d->site_xmat + 9 * site, xs, ys, zs);
-  const double square = std::abs(mju_dot3(x, xs) + mju_dot3(y, ys));
-  reach.turn_error_rad =
-      std::acos(std::clamp((square + mju_dot3(z, zs) - 1) / 2, -1.0, 1.0));
+  reach.turn_error_rad = TurnBetween(x, y, z, xs, ys, zs);
   reach.reached = reach.position_error_m < 0.005 && reach.turn_error_rad < 0.05;
   if (reach.reached) {
     for (int j = 0; j < kArmDof; ++j) reach.joints.push_back(d->qpos[robot_.qpos_adr[j]]);
@@ -257,8 +261,7 @@ void ArmController::PalmVelocity(const mjModel* m, mjData* d, const Action& acti
   const bool standoff = grasp_.frame_site >= 0 && grasp_.frame_standoff_m > 0;
   double turn = 0;
   if (standoff) {
-    const double square = std::abs(mju_dot3(x, xd) + mju_dot3(y, yd));
-    turn = std::acos(std::clamp((square + mju_dot3(z, zd) - 1) / 2, -1.0, 1.0));
+    turn = TurnBetween(x, y, z, xd, yd, zd);
   }
   ChooseHalfTurn(d, x, xd, yd);
 

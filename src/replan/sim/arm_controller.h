@@ -108,7 +108,8 @@ class ArmController : public Servo {
   // Moves the arm's joints of `d` from home towards the palm target under this grasp: joint
   // velocities integrated on the kinematics for a fixed number of iterations, within the joint
   // limits; `d` ends at mj_kinematics level.
-  void SolvePosture(const mjModel* m, mjData* d, const Action& target) const;
+  // Called on a copy made for the solve: it turns its own posture term off near the end.
+  void SolvePosture(const mjModel* m, mjData* d, const Action& target);
   // Picks (xd, yd) or its half turn as the target frame for a palm with x axis x; see the .cc.
   void ChooseHalfTurn(const mjData* d, const mjtNum x[3], mjtNum xd[3], mjtNum yd[3]) const;
 

@@ -275,10 +275,11 @@ void CarryPlan::AddShaping(Cost& cost, const Scene& scene, const mjData* start) 
     CostTerm entry = shaping(Shaping::kCarryEntry, "carry entry");
     entry.near_m = shaping_.entry_through_m;
     carry_.entry_term = cost.AddTerm(entry);
-    const double front = start != nullptr && t.b.object >= 0
+    // carry_.from_side implies a start state.
+    const double front = carry_.from_side && shaping_.entry_lined_up_m > 0
                              ? FrontDistance(scene, start, t.b)
                              : -1;
-    if (carry_.from_side && front > 0 && shaping_.entry_lined_up_m > 0) {
+    if (front > 0) {
       CostTerm gate = shaping(Shaping::kCarryEntryGate, "carry entry gate");
       gate.target = front + std::max(object.half_extents[0], object.half_extents[1]) +
                     shaping_.entry_gate_margin_m;
