@@ -88,6 +88,56 @@ TEST(HandleReach, ThePostureFoundPutsThePalmOnTheHandleInItsFrameAndLeavesTheSta
   mj_deleteData(d);
 }
 
+const EntryReach* FindEntry(const std::vector<EntryReach>& all, const std::string& part) {
+  for (const auto& e : all) {
+    if (e.part == part) return &e;
+  }
+  return nullptr;
+}
+
+// The carry's defaults: held from the side under less than 0.3 m of room, tilted down 0.35 rad.
+constexpr double kHeadroom = 0.3, kPitch = 0.35;
+
+TEST(EntryReach, ALowCabinetsInsideIsReachedFromTheSideAlongItsWayIn) {
+  const auto scene = Scene::Load("small_cabinet");
+  const ArmController arm(scene->model(), scene->robot());
+  const auto all = CheckEntryReach(*scene, arm, kHeadroom, kPitch);
+  const EntryReach* inside = FindEntry(all, "hinge_cabinet_inside");
+  ASSERT_NE(inside, nullptr);
+  EXPECT_TRUE(inside->from_side);
+  // The cabinet is turned -0.45 rad about z and entered along its x axis.
+  EXPECT_NEAR(inside->yaw_rad, -0.45, 1e-6);
+  EXPECT_TRUE(inside->reach.reached);
+  EXPECT_EQ(inside->reach.joints.size(), static_cast<size_t>(kArmDof));
+  // Without the low top the same way in is taken from above.
+  const auto no_headroom_rule = CheckEntryReach(*scene, arm, 0.0, kPitch);
+  EXPECT_FALSE(FindEntry(no_headroom_rule, "hinge_cabinet_inside")->from_side);
+}
+
+TEST(EntryReach, ATallCabinetsInsideIsReachedFromAbove) {
+  const auto scene = Scene::Load("cabinet");
+  const ArmController arm(scene->model(), scene->robot());
+  const auto all = CheckEntryReach(*scene, arm, kHeadroom, kPitch);
+  const EntryReach* inside = FindEntry(all, "wooden_cabinet_inside");
+  ASSERT_NE(inside, nullptr);
+  EXPECT_FALSE(inside->from_side);
+  EXPECT_TRUE(inside->reach.reached);
+}
+
+TEST(EntryReach, APointBeyondTheArmsReachIsNotReachedFromTheSide) {
+  const auto scene = Scene::Load("cabinet");
+  const ArmController arm(scene->model(), scene->robot());
+  const mjModel* m = scene->model();
+  mjData* d = mj_makeData(m);
+  const FrameReach far = arm.SidePostureAt(m, d, {1.4, 0, 0.5}, 0, kPitch);
+  EXPECT_FALSE(far.reached);
+  EXPECT_TRUE(far.joints.empty());
+  EXPECT_GT(far.position_error_m, 0.2);
+  const FrameReach near = arm.SidePostureAt(m, d, {0.5, 0, 0.5}, 0, kPitch);
+  EXPECT_TRUE(near.reached);
+  mj_deleteData(d);
+}
+
 TEST(ScenePackages, TheShippedScenesAreListedByName) {
   const auto names = Scene::PackageNames();
   for (const char* name : {"cabinet", "kitchen", "lever_cabinet", "long_horizon"}) {

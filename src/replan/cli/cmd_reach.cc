@@ -1,5 +1,6 @@
 // `replan reach`: whether the arm can hold each handle of a scene at every position its door or
-// drawer declares, from the kinematics alone.
+// drawer declares, and reach each part with a declared way in the way a carried object goes in,
+// from the kinematics alone.
 #include <fmt/format.h>
 
 #include <memory>
@@ -7,6 +8,7 @@
 #include <vector>
 
 #include "replan/cli/commands.h"
+#include "replan/control/carry/carry.h"
 #include "replan/sim/arm_controller.h"
 #include "replan/sim/reach_check.h"
 #include "replan/sim/scene.h"
@@ -52,7 +54,32 @@ int Run(const ReachOptions& opts) {
                "for the positions past 'held' cannot succeed by pulling the handle\n",
                short_handles);
   }
-  return short_handles == 0 ? 0 : 1;
+
+  // Parts entered through a way in: the palm at the part's site, as a carry holds an object
+  // going in (from the side, tilted down by the carry's pitch; or from above).
+  const replan::CarryShapingSettings carry;
+  int short_entries = 0;
+  fmt::print("\n{:<14} {:<30} {:<28} {:<8} {}\n", "scene", "part entered", "held", "reached",
+             "palm off by");
+  for (const std::string& name : names) {
+    const auto scene = replan::Scene::Load(name);
+    const replan::ArmController arm(scene->model(), scene->robot());
+    for (const replan::EntryReach& e : replan::CheckEntryReach(*scene, arm, carry.side_headroom_m, carry.side_pitch_rad)) {
+      const std::string held =
+          e.from_side ? fmt::format("from the side, yaw {:+.2f}", e.yaw_rad)
+                      : fmt::format("from above, yaw {:+.2f}", e.yaw_rad);
+      if (!e.reach.reached) ++short_entries;
+      fmt::print("{:<14} {:<30} {:<28} {:<8} {:.3f} m, {:.2f} rad\n", scene->name(), e.part,
+                 held, e.reach.reached ? "yes" : "no", e.reach.position_error_m,
+                 e.reach.turn_error_rad);
+    }
+  }
+  if (short_entries > 0) {
+    fmt::print("{} part(s) entered through a way in are out of the hand's reach held that way: "
+               "an object carried there stops short\n",
+               short_entries);
+  }
+  return short_handles == 0 && short_entries == 0 ? 0 : 1;
 }
 
 }  // namespace
@@ -61,7 +88,8 @@ REPLAN_COMMAND(Reach) {
   auto opts = std::make_shared<ReachOptions>();
   auto* sub = app.add_subcommand(
       "reach", "Check that the arm can hold each handle at every position its articulation "
-               "declares (exit status 1 when one cannot be held)");
+               "declares, and reach each part entered through a way in (exit status 1 when one "
+               "cannot)");
   sub->add_option("--scene", opts->scenes,
                   "scene package name or path (repeatable; default: every package found)");
   sub->add_option("--samples", opts->samples, "positions checked from closed to open")

@@ -156,6 +156,9 @@ const std::vector<Field>& Fields() {
       Real("carry_entry_lined_up_m", "m: held from the side, an object goes into its target's "
            "opening only within this of the way in (0: no such gate; 0-0.2)", 0, 0.2,
            [](MotionSettings& s) -> double& { return s.shaping.entry_lined_up_m; }),
+      Real("carry_entry_gate_weight", "weight of the entry gate of an object held from the "
+           "side (0-100)", 0, 100,
+           [](MotionSettings& s) -> double& { return s.carry.entry_gate_weight; }),
       Real("carry_entry_gate_margin_m", "m: ... until then it stays this far beyond its half "
            "size in front of the target's box (0-0.3)", 0, 0.3,
            [](MotionSettings& s) -> double& { return s.shaping.entry_gate_margin_m; }),

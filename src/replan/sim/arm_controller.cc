@@ -185,6 +185,12 @@ void ArmController::SolvePosture(const mjModel* m, mjData* d, const Action& targ
 std::vector<double> ArmController::PostureAt(const mjModel* m,
                                              const std::array<double, 3>& position,
                                              double yaw_rad) const {
+  return TopDownPostureAt(m, position, yaw_rad).joints;
+}
+
+FrameReach ArmController::TopDownPostureAt(const mjModel* m,
+                                           const std::array<double, 3>& position,
+                                           double yaw_rad) const {
   ArmController solver(m, robot_, settings_);
   HandMode top_down;
   top_down.has_fixed_yaw = true;
@@ -196,13 +202,15 @@ std::vector<double> ArmController::PostureAt(const mjModel* m,
   const mjtNum* mat = d->site_xmat + 9 * robot_.palm_site;
   const double down = -mat[8];  // the palm's z axis (third column) against world -z
   const double turn = std::remainder(FloorYaw(mat) - yaw_rad, M_PI);
-  std::vector<double> q;
-  if (mju_dist3(p, position.data()) < 0.005 && std::acos(std::min(1.0, down)) < 0.05 &&
-      std::abs(turn) < 0.05) {
-    for (int j = 0; j < kArmDof; ++j) q.push_back(d->qpos[robot_.qpos_adr[j]]);
+  FrameReach reach;
+  reach.position_error_m = mju_dist3(p, position.data());
+  reach.turn_error_rad = std::max(std::acos(std::min(1.0, down)), std::abs(turn));
+  reach.reached = reach.position_error_m < 0.005 && reach.turn_error_rad < 0.05;
+  if (reach.reached) {
+    for (int j = 0; j < kArmDof; ++j) reach.joints.push_back(d->qpos[robot_.qpos_adr[j]]);
   }
   mj_deleteData(d);
-  return q;
+  return reach;
 }
 
 FrameReach ArmController::FramePostureAt(const mjModel* m, const mjData* state,
@@ -223,6 +231,35 @@ FrameReach ArmController::FramePostureAt(const mjModel* m, const mjData* state,
   Axes(d->site_xmat + 9 * robot_.palm_site, x, y, z);
   Axes(d->site_xmat + 9 * site, xs, ys, zs);
   reach.turn_error_rad = TurnBetween(x, y, z, xs, ys, zs);
+  reach.reached = reach.position_error_m < 0.005 && reach.turn_error_rad < 0.05;
+  if (reach.reached) {
+    for (int j = 0; j < kArmDof; ++j) reach.joints.push_back(d->qpos[robot_.qpos_adr[j]]);
+  }
+  mj_deleteData(d);
+  return reach;
+}
+
+FrameReach ArmController::SidePostureAt(const mjModel* m, const mjData* state,
+                                        const std::array<double, 3>& position, double yaw_rad,
+                                        double pitch_rad) const {
+  ArmController solver(m, robot_, settings_);
+  HandMode side;
+  side.has_side_approach = true;
+  side.side_yaw_rad = yaw_rad;
+  side.side_pitch_rad = pitch_rad;
+  solver.grasp_ = side;
+  mjData* d = mj_copyData(nullptr, m, state);
+  solver.SolvePosture(m, d, {position[0], position[1], position[2], 0, 1});
+  FrameReach reach;
+  reach.position_error_m = mju_dist3(d->site_xpos + 3 * robot_.palm_site, position.data());
+  // The frame PalmVelocity turns the palm to under a side approach.
+  const double c = std::cos(yaw_rad), sn = std::sin(yaw_rad);
+  const double cp = std::cos(pitch_rad), sp = std::sin(pitch_rad);
+  const mjtNum zd[3] = {cp * c, cp * sn, -sp}, yd[3] = {-sn, c, 0};
+  mjtNum xd[3], x[3], y[3], z[3];
+  mju_cross(xd, yd, zd);
+  Axes(d->site_xmat + 9 * robot_.palm_site, x, y, z);
+  reach.turn_error_rad = TurnBetween(x, y, z, xd, yd, zd);
   reach.reached = reach.position_error_m < 0.005 && reach.turn_error_rad < 0.05;
   if (reach.reached) {
     for (int j = 0; j < kArmDof; ++j) reach.joints.push_back(d->qpos[robot_.qpos_adr[j]]);

@@ -42,11 +42,12 @@ struct ArmControllerWorkspace {
   std::vector<mjtNum> jacp, jacr;  // 3 x nv each
 };
 
-// How near the arm comes to holding the hand in a site's frame (FramePostureAt).
+// How near the arm comes to holding the hand in a frame (FramePostureAt, SidePostureAt,
+// TopDownPostureAt).
 struct FrameReach {
-  bool reached = false;         // within 5 mm and 0.05 rad of the site's frame
-  double position_error_m = 0;  // the palm's distance from the site at the end of the solve
-  double turn_error_rad = 0;    // the palm's turn from the site's frame, either way round
+  bool reached = false;         // within 5 mm and 0.05 rad of the frame
+  double position_error_m = 0;  // the palm's distance from the target at the end of the solve
+  double turn_error_rad = 0;    // the palm's turn from the frame, either way round
   std::vector<double> joints;   // the posture, when reached
 };
 
@@ -83,11 +84,22 @@ class ArmController : public Servo {
   // Empty when the pose is out of reach (the residual stays above 5 mm or 0.05 rad).
   std::vector<double> PostureAt(const mjModel* m, const std::array<double, 3>& position,
                                 double yaw_rad) const;
+  // The same solve with how near it came: the palm's distance from `position` and the larger
+  // of its tilt from pointing down and its turn from `yaw_rad` (either way round).
+  FrameReach TopDownPostureAt(const mjModel* m, const std::array<double, 3>& position,
+                              double yaw_rad) const;
 
   // Whether the arm can hold the palm at `site` in the site's frame (a handle's grasp frame) with
   // the rest of the scene as in `state`: the same damped least squares from home, on the
   // kinematics alone (contacts are not considered). `state` is left as it is.
   FrameReach FramePostureAt(const mjModel* m, const mjData* state, int site) const;
+
+  // Whether the arm can hold the palm at `position` from the side: the approach axis along the
+  // horizontal direction `yaw_rad`, tilted down by `pitch_rad`, the fingers closing horizontally
+  // across it (HandMode::has_side_approach). The same solve as FramePostureAt.
+  FrameReach SidePostureAt(const mjModel* m, const mjData* state,
+                           const std::array<double, 3>& position, double yaw_rad,
+                           double pitch_rad) const;
 
   // Writes arm torques and the gripper command into d->ctrl. Needs mj_step1-level data.
   void Compute(const mjModel* m, mjData* d, const Action& action, ArmControllerWorkspace& ws) const;

@@ -1,6 +1,7 @@
 #include "replan/sim/reach_check.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace replan {
 
@@ -46,6 +47,43 @@ std::vector<HandleReach> CheckHandleReach(const Scene& scene, const ArmControlle
         }
         out.push_back(std::move(reach));
       }
+    }
+  }
+  mj_deleteData(d);
+  return out;
+}
+
+std::vector<EntryReach> CheckEntryReach(const Scene& scene, const ArmController& arm,
+                                        double side_headroom_m, double side_pitch_rad) {
+  const mjModel* m = scene.model();
+  mjData* d = mj_makeData(m);
+  mj_kinematics(m, d);
+  std::vector<EntryReach> out;
+  for (const SceneObject& object : scene.objects()) {
+    for (const Part& part : object.parts) {
+      if (!part.has_enter()) continue;
+      EntryReach entry;
+      entry.part = part.name;
+      const mjtNum* rot = d->site_xmat + 9 * part.site_id;
+      const auto& e = part.enter_axis;
+      const double ex = rot[0] * e[0] + rot[1] * e[1] + rot[2] * e[2];
+      const double ey = rot[3] * e[0] + rot[4] * e[1] + rot[5] * e[2];
+      const mjtNum* s = d->site_xpos + 3 * part.site_id;
+      const std::array<double, 3> position = {s[0], s[1], s[2]};
+      // A way in more horizontal than vertical, under a low top, is taken from the side.
+      const mjtNum up[3] = {0, 0, 1};
+      int geom = -1;
+      const mjtNum room = mj_ray(m, d, s, up, kSceneGeomGroups, 1, -1, &geom);
+      entry.from_side = std::hypot(ex, ey) >= 0.5 && room >= 0 && room < side_headroom_m;
+      if (entry.from_side) {
+        entry.yaw_rad = std::atan2(ey, ex);
+        entry.reach = arm.SidePostureAt(m, d, position, entry.yaw_rad, side_pitch_rad);
+      } else {
+        const mjtNum* body = d->xmat + 9 * object.body_id;
+        entry.yaw_rad = std::atan2(body[3], body[0]);
+        entry.reach = arm.TopDownPostureAt(m, position, entry.yaw_rad);
+      }
+      out.push_back(std::move(entry));
     }
   }
   mj_deleteData(d);

@@ -39,4 +39,23 @@ struct HandleReach {
 std::vector<HandleReach> CheckHandleReach(const Scene& scene, const ArmController& arm,
                                           int samples = 11);
 
+// Whether the arm can put the palm at a part that declares its way in (`enter:`), the way a
+// carried object goes in: from the side along a horizontal way in, or from above when it is
+// entered from above. A cabinet's inside a real arm cannot reach that way asks for a place no
+// program can make.
+struct EntryReach {
+  std::string part;          // the part's full name, e.g. "hinge_cabinet_inside"
+  bool from_side = false;    // true: a horizontal way in, held from the side; false: from above
+  double yaw_rad = 0;        // the way in's direction (from the side) or the hand's yaw (above)
+  FrameReach reach;
+};
+
+// For every part with a declared way in, the arm's reach to its site with every joint of the
+// scene at its model default, held as a carry holds an object going there: from the side along
+// a horizontal way in with less than `side_headroom_m` of room above the site, the approach
+// tilted down by `side_pitch_rad` (CarryShapingSettings' side_headroom_m and side_pitch_rad);
+// otherwise pointing down at the object's yaw.
+std::vector<EntryReach> CheckEntryReach(const Scene& scene, const ArmController& arm,
+                                        double side_headroom_m, double side_pitch_rad);
+
 }  // namespace replan

@@ -21,6 +21,10 @@ struct CarryStageSettings {
   double grasp_distance_m = kGraspDistance;  // m: the gripper closes once the palm is this close
   double grip_squeeze_m = 0.015;  // m: a box grasped by its body is gripped to its width less this
   double lift_weight = 5;         // weight of the lift term of an object taken away
+  // Weight of the entry gate of an object held from the side (CarryShapingSettings::
+  // entry_lined_up_m): above 1, going past the gate off the way in costs more than the distance
+  // it gains towards the target.
+  double entry_gate_weight = 1;
 };
 
 class CarryStages {
