@@ -4,10 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
 
+#include "replan/sim/arm_controller.h"
 #include "replan/sim/frames.h"
 #include "replan/sim/world.h"
 
@@ -458,6 +460,60 @@ minimize_l2_distance_reward("green_apple", "hinge_cabinet_inside", primary_rewar
   EXPECT_EQ(ungated_plan.carry().entry_gate_term, -1);
 }
 
+TEST(CarryOnSmallCabinet, TheSideApproachIsTiltedAsFarAsLeavesTheWristRoomAtBothEnds) {
+  // The inside site is 0.87 m out from the arm's base and 5 cm above the cabinet's floor: held
+  // level or nearly so, the palm there puts the wrist joint (joint 6) near the end of its range.
+  auto scene = Scene::Load("small_cabinet");
+  World world(*scene);
+  mjData* d = world.data();
+  const mjModel* m = scene->model();
+  const SceneObject* cabinet = scene->FindObject("hinge_cabinet");
+  ASSERT_NE(cabinet, nullptr);
+  d->qpos[cabinet->articulations[0].qpos_adr] = cabinet->articulations[0].open;
+  mj_forward(m, d);
+  ParseResult parsed = ParseRewardProgram(R"(minimize_l2_distance_reward("palm", "green_apple")
+minimize_l2_distance_reward("green_apple", "hinge_cabinet_inside", primary_reward=True))",
+                                          NamesOf(*scene));
+  ASSERT_TRUE(parsed.ok()) << FormatProgramErrors(parsed.errors());
+  const CarryShapingSettings defaults;
+  Cost place = Cost::Compile(parsed.program(), *scene, d);
+  const CarryPlan plan(place, *scene, d);
+  ASSERT_TRUE(plan.carry().from_side);
+  const double pitch = plan.carry().side_pitch_rad;
+  EXPECT_GT(pitch, defaults.side_pitch_rad);
+  EXPECT_LE(pitch, defaults.side_pitch_max_rad + 1e-9);
+  EXPECT_DOUBLE_EQ(plan.grasp(d).side_pitch_rad, pitch);
+
+  // The least joint room of the postures holding the apple where it stands and at the inside
+  // site, each checked here directly: the chosen pitch leaves more than the shallowest.
+  const ArmController arm(m, scene->robot());
+  const Robot& robot = scene->robot();
+  const int site = mj_name2id(m, mjOBJ_SITE, "hinge_cabinet_inside");
+  const mjtNum* apple = d->xpos + 3 * scene->FindObject("green_apple")->body_id;
+  const mjtNum* inside = d->site_xpos + 3 * site;
+  const double yaw = plan.carry().side_yaw_rad;
+  auto least_room = [&](double p) {
+    double room = 1;
+    for (const mjtNum* at : {apple, inside}) {
+      const FrameReach r = arm.SidePostureAt(m, d, {at[0], at[1], at[2]}, yaw, p);
+      if (!r.reached) return -1.0;
+      for (int j = 0; j < kArmDof; ++j) {
+        const double range = robot.q_max[j] - robot.q_min[j];
+        room = std::min(room, std::min(r.joints[j] - robot.q_min[j], robot.q_max[j] - r.joints[j]) /
+                                  range);
+      }
+    }
+    return room;
+  };
+  EXPECT_GT(least_room(pitch), least_room(defaults.side_pitch_rad) + 0.03);
+  // With the range closed the pitch is the fixed one.
+  CarryShapingSettings fixed;
+  fixed.side_pitch_max_rad = fixed.side_pitch_rad;
+  Cost place_fixed = Cost::Compile(parsed.program(), *scene, d);
+  const CarryPlan fixed_plan(place_fixed, *scene, d, fixed);
+  EXPECT_DOUBLE_EQ(fixed_plan.carry().side_pitch_rad, fixed.side_pitch_rad);
+}
+
 TEST(CarryOnKitchen, AnObjectCarriedThroughALowFrontOpeningIsHeldFromBehindAlongTheWayIn) {
   // The small cabinet's inside is entered along +x and has 25 cm above it: a hand pointing down
   // would meet its top with the wrist at the opening.
@@ -481,7 +537,10 @@ minimize_l2_distance_reward("green_apple", "hinge_cabinet_inside", primary_rewar
   const SceneObject& apple = *scene->FindObject("green_apple");
   const HandMode g = plan.grasp(world.data());
   EXPECT_TRUE(g.has_side_approach);
-  EXPECT_DOUBLE_EQ(g.side_pitch_rad, CarryShapingSettings{}.side_pitch_rad);
+  // Tilted down by the pitch the carry chose, within the settings' range.
+  EXPECT_DOUBLE_EQ(g.side_pitch_rad, plan.carry().side_pitch_rad);
+  EXPECT_GE(g.side_pitch_rad, CarryShapingSettings{}.side_pitch_rad - 1e-9);
+  EXPECT_LE(g.side_pitch_rad, CarryShapingSettings{}.side_pitch_max_rad + 1e-9);
   EXPECT_EQ(g.frame_site, -1);
   EXPECT_EQ(g.align_body, -1);
   // The open palm waits behind the apple until it is lined up with it: the fingertips, 1.5 cm

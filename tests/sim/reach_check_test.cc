@@ -97,11 +97,12 @@ const EntryReach* FindEntry(const std::vector<EntryReach>& all, const std::strin
 
 // The carry's defaults: held from the side under less than 0.3 m of room, tilted down 0.35 rad.
 constexpr double kHeadroom = 0.3, kPitch = 0.35;
+const std::vector<double> kPitches = {kPitch};
 
 TEST(EntryReach, ALowCabinetsInsideIsReachedFromTheSideAlongItsWayIn) {
   const auto scene = Scene::Load("small_cabinet");
   const ArmController arm(scene->model(), scene->robot());
-  const auto all = CheckEntryReach(*scene, arm, kHeadroom, kPitch);
+  const auto all = CheckEntryReach(*scene, arm, kHeadroom, kPitches);
   const EntryReach* inside = FindEntry(all, "hinge_cabinet_inside");
   ASSERT_NE(inside, nullptr);
   EXPECT_TRUE(inside->from_side);
@@ -110,14 +111,14 @@ TEST(EntryReach, ALowCabinetsInsideIsReachedFromTheSideAlongItsWayIn) {
   EXPECT_TRUE(inside->reach.reached);
   EXPECT_EQ(inside->reach.joints.size(), static_cast<size_t>(kArmDof));
   // Without the low top the same way in is taken from above.
-  const auto no_headroom_rule = CheckEntryReach(*scene, arm, 0.0, kPitch);
+  const auto no_headroom_rule = CheckEntryReach(*scene, arm, 0.0, kPitches);
   EXPECT_FALSE(FindEntry(no_headroom_rule, "hinge_cabinet_inside")->from_side);
 }
 
 TEST(EntryReach, ATallCabinetsInsideIsReachedFromAbove) {
   const auto scene = Scene::Load("cabinet");
   const ArmController arm(scene->model(), scene->robot());
-  const auto all = CheckEntryReach(*scene, arm, kHeadroom, kPitch);
+  const auto all = CheckEntryReach(*scene, arm, kHeadroom, kPitches);
   const EntryReach* inside = FindEntry(all, "wooden_cabinet_inside");
   ASSERT_NE(inside, nullptr);
   EXPECT_FALSE(inside->from_side);

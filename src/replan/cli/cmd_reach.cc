@@ -56,18 +56,20 @@ int Run(const ReachOptions& opts) {
   }
 
   // Parts entered through a way in: the palm at the part's site, as a carry holds an object
-  // going in (from the side, tilted down by the carry's pitch; or from above).
+  // going in (from the side, tilted down by one of the carry's pitches; or from above).
   const replan::CarryShapingSettings carry;
+  const std::vector<double> pitches = replan::SidePitches(carry);
   int short_entries = 0;
   fmt::print("\n{:<14} {:<30} {:<28} {:<8} {}\n", "scene", "part entered", "held", "reached",
              "palm off by");
   for (const std::string& name : names) {
     const auto scene = replan::Scene::Load(name);
     const replan::ArmController arm(scene->model(), scene->robot());
-    for (const replan::EntryReach& e : replan::CheckEntryReach(*scene, arm, carry.side_headroom_m, carry.side_pitch_rad)) {
+    for (const replan::EntryReach& e :
+         replan::CheckEntryReach(*scene, arm, carry.side_headroom_m, pitches)) {
       const std::string held =
-          e.from_side ? fmt::format("from the side, yaw {:+.2f}", e.yaw_rad)
-                      : fmt::format("from above, yaw {:+.2f}", e.yaw_rad);
+          e.from_side ? fmt::format("side, yaw {:+.2f} pitch {:.2f}", e.yaw_rad, e.pitch_rad)
+                      : fmt::format("above, yaw {:+.2f}", e.yaw_rad);
       if (!e.reach.reached) ++short_entries;
       fmt::print("{:<14} {:<30} {:<28} {:<8} {:.3f} m, {:.2f} rad\n", scene->name(), e.part,
                  held, e.reach.reached ? "yes" : "no", e.reach.position_error_m,

@@ -151,8 +151,15 @@ const std::vector<Field>& Fields() {
       Real("carry_side_headroom_m", "m: a carry to a target with a horizontal way in and less "
            "room than this above it holds the object from the side (0: never; 0-2)", 0, 2,
            [](MotionSettings& s) -> double& { return s.shaping.side_headroom_m; }),
-      Real("carry_side_pitch_rad", "rad: ... the approach axis tilted down by this (0-1.2)", 0,
-           1.2, [](MotionSettings& s) -> double& { return s.shaping.side_pitch_rad; }),
+      Real("carry_side_pitch_rad", "rad: ... the approach axis tilted down by at least this "
+           "(0-1.2)", 0, 1.2,
+           [](MotionSettings& s) -> double& { return s.shaping.side_pitch_rad; }),
+      Real("carry_side_pitch_max_rad", "rad: ... or up to this, the pitch whose postures leave "
+           "the joints most room (at most carry_side_pitch_rad: fixed; 0-1.2)", 0, 1.2,
+           [](MotionSettings& s) -> double& { return s.shaping.side_pitch_max_rad; }),
+      Whole("carry_side_pitch_choices", "pitches tried from carry_side_pitch_rad to "
+            "carry_side_pitch_max_rad (1-20)", 1, 20,
+            [](MotionSettings& s) -> int& { return s.shaping.side_pitch_choices; }),
       Real("carry_entry_lined_up_m", "m: held from the side, an object goes into its target's "
            "opening only within this of the way in (0: no such gate; 0-0.2)", 0, 0.2,
            [](MotionSettings& s) -> double& { return s.shaping.entry_lined_up_m; }),

@@ -54,7 +54,8 @@ std::vector<HandleReach> CheckHandleReach(const Scene& scene, const ArmControlle
 }
 
 std::vector<EntryReach> CheckEntryReach(const Scene& scene, const ArmController& arm,
-                                        double side_headroom_m, double side_pitch_rad) {
+                                        double side_headroom_m,
+                                        const std::vector<double>& side_pitches_rad) {
   const mjModel* m = scene.model();
   mjData* d = mj_makeData(m);
   mj_kinematics(m, d);
@@ -77,7 +78,15 @@ std::vector<EntryReach> CheckEntryReach(const Scene& scene, const ArmController&
       entry.from_side = std::hypot(ex, ey) >= 0.5 && room >= 0 && room < side_headroom_m;
       if (entry.from_side) {
         entry.yaw_rad = std::atan2(ey, ex);
-        entry.reach = arm.SidePostureAt(m, d, position, entry.yaw_rad, side_pitch_rad);
+        for (double pitch : side_pitches_rad) {
+          const FrameReach r = arm.SidePostureAt(m, d, position, entry.yaw_rad, pitch);
+          const bool first = pitch == side_pitches_rad.front();
+          if (first || r.position_error_m < entry.reach.position_error_m) {
+            entry.reach = r;
+            entry.pitch_rad = pitch;
+          }
+          if (r.reached) break;
+        }
       } else {
         const mjtNum* body = d->xmat + 9 * object.body_id;
         entry.yaw_rad = std::atan2(body[3], body[0]);

@@ -47,15 +47,17 @@ struct EntryReach {
   std::string part;          // the part's full name, e.g. "hinge_cabinet_inside"
   bool from_side = false;    // true: a horizontal way in, held from the side; false: from above
   double yaw_rad = 0;        // the way in's direction (from the side) or the hand's yaw (above)
+  double pitch_rad = 0;      // from the side: the approach's tilt down
   FrameReach reach;
 };
 
 // For every part with a declared way in, the arm's reach to its site with every joint of the
 // scene at its model default, held as a carry holds an object going there: from the side along
 // a horizontal way in with less than `side_headroom_m` of room above the site, the approach
-// tilted down by `side_pitch_rad` (CarryShapingSettings' side_headroom_m and side_pitch_rad);
-// otherwise pointing down at the object's yaw.
+// tilted down by one of `side_pitches_rad` (the first reached, else the nearest miss; the
+// carry's range, CarryShapingSettings); otherwise pointing down at the object's yaw.
 std::vector<EntryReach> CheckEntryReach(const Scene& scene, const ArmController& arm,
-                                        double side_headroom_m, double side_pitch_rad);
+                                        double side_headroom_m,
+                                        const std::vector<double>& side_pitches_rad);
 
 }  // namespace replan

@@ -3,12 +3,24 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
+#include "replan/sim/arm_controller.h"
 #include "replan/sim/contacts.h"
 #include "replan/sim/frames.h"
 #include "replan/sim/robot.h"
 
 namespace replan {
+
+std::vector<double> SidePitches(const CarryShapingSettings& s) {
+  const int n = s.side_pitch_choices;
+  if (s.side_pitch_max_rad <= s.side_pitch_rad || n < 2) return {s.side_pitch_rad};
+  std::vector<double> out;
+  for (int i = 0; i < n; ++i) {
+    out.push_back(s.side_pitch_rad + (s.side_pitch_max_rad - s.side_pitch_rad) * i / (n - 1));
+  }
+  return out;
+}
 
 int FitsBetweenFingers(const Scene& scene, const SceneObject& o) {
   const double opening = 2 * scene.robot().finger_open_m;
@@ -107,6 +119,75 @@ double SideRoom(const Scene& scene, const mjData* d, const SceneObject& o, int a
   return room;
 }
 
+// How a posture of the arm sits in the scene: the least room any arm joint has to its nearer
+// limit, as a fraction of its range, and whether the arm, so posed in `scratch` (a copy of the
+// state), goes into a geom other than its own and `object`'s.
+struct PostureFit {
+  double room = 1;
+  bool touches = false;
+};
+
+PostureFit FitOf(const Scene& scene, mjData* scratch, const std::vector<double>& joints,
+                 const SceneObject& object) {
+  const mjModel* m = scene.model();
+  const Robot& robot = scene.robot();
+  PostureFit fit;
+  for (int j = 0; j < kArmDof; ++j) {
+    scratch->qpos[robot.qpos_adr[j]] = joints[j];
+    const double range = robot.q_max[j] - robot.q_min[j];
+    fit.room = std::min(fit.room,
+                        std::min(joints[j] - robot.q_min[j], robot.q_max[j] - joints[j]) / range);
+  }
+  mj_fwdPosition(m, scratch);
+  for (int i = 0; i < scratch->ncon && !fit.touches; ++i) {
+    const mjContact& c = scratch->contact[i];
+    const int b1 = m->geom_bodyid[c.geom1], b2 = m->geom_bodyid[c.geom2];
+    const bool arm1 = robot.OwnsBody(b1), arm2 = robot.OwnsBody(b2);
+    // The scene against itself or the arm against itself does not count.
+    fit.touches = c.dist < 0 && arm1 != arm2 && (arm1 ? b2 : b1) != object.body_id;
+  }
+  return fit;
+}
+
+// The approach's tilt for an object held from the side along the horizontal direction `yaw_rad`
+// and carried to `target` (see CarryShapingSettings::side_pitch_max_rad): of the pitches tried
+// whose postures at the object's start and at the target (the palm at the object's centre) are
+// both reached, the one whose least joint room over the two is largest, preferring those with
+// the arm touching nothing else at either; side_pitch_rad when none is reached.
+double SidePitch(const Scene& scene, const mjData* start, const SceneObject& object,
+                 const mjtNum* target, double yaw_rad, const CarryShapingSettings& s) {
+  const std::vector<double> pitches = SidePitches(s);
+  if (pitches.size() < 2) return pitches.front();
+  const mjModel* m = scene.model();
+  const ArmController arm(m, scene.robot());
+  const mjtNum* c = start->xpos + 3 * object.body_id;
+  const std::array<std::array<double, 3>, 2> points = {
+      std::array<double, 3>{c[0], c[1], c[2]},
+      std::array<double, 3>{target[0], target[1], target[2]}};
+  mjData* scratch = mj_copyData(nullptr, m, start);
+  double best_pitch = s.side_pitch_rad;
+  bool found = false;
+  PostureFit best;
+  for (double pitch : pitches) {
+    PostureFit fit;
+    bool reached = true;
+    for (const auto& point : points) {
+      const FrameReach reach = arm.SidePostureAt(m, start, point, yaw_rad, pitch);
+      reached = reach.reached;
+      if (!reached) break;
+      const PostureFit at = FitOf(scene, scratch, reach.joints, object);
+      fit.room = std::min(fit.room, at.room);
+      fit.touches = fit.touches || at.touches;
+    }
+    if (!reached) continue;
+    const bool better = !found || (best.touches && !fit.touches) ||
+                        (best.touches == fit.touches && fit.room > best.room);
+    if (better) best = fit, best_pitch = pitch, found = true;
+  }
+  mj_deleteData(scratch);
+  return best_pitch;
+}
+
 }  // namespace
 
 CarryPlan::CarryPlan(Cost& cost, const Scene& scene, const mjData* start,
@@ -168,6 +249,8 @@ void CarryPlan::AddShaping(Cost& cost, const Scene& scene, const mjData* start) 
       if (room >= 0 && room < shaping_.side_headroom_m) {
         carry_.from_side = true;
         carry_.side_yaw_rad = std::atan2(ey, ex);
+        carry_.side_pitch_rad = SidePitch(scene, start, object, PointPosition(start, t.b),
+                                          carry_.side_yaw_rad, shaping_);
       }
     }
   }
@@ -323,7 +406,7 @@ HandMode CarryPlan::grasp(const mjData* d, double grasp_distance_m) const {
     // with the object, as it comes down onto a box from above (see the reach term).
     g.has_side_approach = true;
     g.side_yaw_rad = carry_.side_yaw_rad;
-    g.side_pitch_rad = shaping_.side_pitch_rad;
+    g.side_pitch_rad = carry_.side_pitch_rad;
     const double half = std::max(o.half_extents[0], o.half_extents[1]);
     g.descend_body = o.body_id;
     g.descend_height_m = half + kFingertipBelowPalm + shaping_.reach_clearance_m;

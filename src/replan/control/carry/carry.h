@@ -86,6 +86,14 @@ struct CarryShapingSettings {
   // down by side_pitch_rad so the wrist clears the surface the object stands on.
   double side_headroom_m = 0.3;
   double side_pitch_rad = 0.35;
+  // The pitch is chosen per carry from side_pitch_rad up to side_pitch_max_rad (in
+  // side_pitch_choices even steps): the one whose postures holding the object where it starts
+  // and at the target leave the arm's joints the most room to their limits, with the arm
+  // touching nothing there. Low and far, a shallow approach leaves the wrist at the end of its
+  // range, where the hand cannot follow the planner across the way in. side_pitch_max_rad at or
+  // below side_pitch_rad: always side_pitch_rad.
+  double side_pitch_max_rad = 0.8;
+  int side_pitch_choices = 4;
   // The room beside a box's two pairs of faces must differ by more than this (m) for the grasp to
   // close on the roomier pair instead of the pair the carry's direction prefers.
   double room_difference_m = 0.005;
@@ -110,6 +118,7 @@ struct Carry {
   // the approach's horizontal direction: no reach term then.
   bool from_side = false;
   double side_yaw_rad = 0;
+  double side_pitch_rad = 0;  // the approach axis tilted down by this (chosen per carry)
   // With a reach term: the box stood between walls at the start (scene geoms near both pairs of
   // its faces), so the open hand comes down on it only over it (see CarryPlan::grasp).
   bool walled = false;
@@ -117,6 +126,10 @@ struct Carry {
   // its faces by CarryShapingSettings::grip_depth_m; 0 otherwise.
   double grip_height_m = 0;
 };
+
+// The approach pitches a carry held from the side chooses among: side_pitch_choices even steps
+// from side_pitch_rad to side_pitch_max_rad, or side_pitch_rad alone.
+std::vector<double> SidePitches(const CarryShapingSettings& s);
 
 // Which of the object's horizontal box extents fit between the open fingers with 1 cm to spare:
 // bit 0 its x extent, bit 1 its y extent; 0 when neither does.
