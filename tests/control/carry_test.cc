@@ -514,6 +514,50 @@ minimize_l2_distance_reward("green_apple", "hinge_cabinet_inside", primary_rewar
   EXPECT_DOUBLE_EQ(fixed_plan.carry().side_pitch_rad, fixed.side_pitch_rad);
 }
 
+TEST(CarryOnBin, ACubeGoingIntoABinEnteredFromAboveClearsItsRimUntilOverTheOpening) {
+  // The bin's walls stand 13 cm above the counter, 9 cm above its inside site (where a cube's
+  // centre rests on its floor): 7 cm above the site, a cube's bottom would meet the wall.
+  auto scene = Scene::Load("bin");
+  World world(*scene);
+  mjData* d = world.data();
+  const mjModel* m = scene->model();
+  mj_kinematics(m, d);
+  ParseResult parsed = ParseRewardProgram(R"(minimize_l2_distance_reward("palm", "red_cube")
+minimize_l2_distance_reward("red_cube", "blue_bin_inside", primary_reward=True))",
+                                          NamesOf(*scene));
+  ASSERT_TRUE(parsed.ok()) << FormatProgramErrors(parsed.errors());
+  Cost place = Cost::Compile(parsed.program(), *scene, d);
+  const CarryPlan plan(place, *scene, d);
+  ASSERT_TRUE(plan.active());
+  EXPECT_FALSE(plan.carry().from_side);  // open above: held from above
+  const int term = plan.carry().clearance_term;
+  ASSERT_GE(term, 0);
+  // The rim 9 cm above the site, the cube's half height 3 cm, and 2 cm over the rim.
+  EXPECT_NEAR(place.terms()[term].target, 0.09 + 0.03 + 0.02, 1e-6);
+  const int site = mj_name2id(m, mjOBJ_SITE, "blue_bin_inside");
+  const mjtNum* s = d->site_xpos + 3 * site;
+  mjtNum* q = d->qpos + scene->FindObject("red_cube")->free_qpos_adr;
+  auto clearance = [&](double dx, double dz) {
+    q[0] = s[0] + dx, q[1] = s[1], q[2] = s[2] + dz;
+    mj_kinematics(m, d);
+    return place.UnweightedTermCost(d, term);
+  };
+  // Outside the bin, its bottom level with the rim: it pays.
+  EXPECT_GT(clearance(0.20, 0.12), 0);
+  // Its bottom 2 cm over the rim: free to cross it.
+  EXPECT_EQ(clearance(0.20, 0.14), 0);
+  // Over the opening's middle: free to come down.
+  EXPECT_EQ(clearance(0.0, 0.05), 0);
+  // The rule is the larger of the two: a higher clearance_m wins.
+  CarryShapingSettings high;
+  high.clearance_m = 0.2;
+  mj_resetData(m, d);
+  mj_kinematics(m, d);
+  Cost place_high = Cost::Compile(parsed.program(), *scene, d);
+  const CarryPlan high_plan(place_high, *scene, d, high);
+  EXPECT_DOUBLE_EQ(place_high.terms()[high_plan.carry().clearance_term].target, 0.2);
+}
+
 TEST(CarryOnKitchen, AnObjectCarriedThroughALowFrontOpeningIsHeldFromBehindAlongTheWayIn) {
   // The small cabinet's inside is entered along +x and has 25 cm above it: a hand pointing down
   // would meet its top with the wrist at the opening.

@@ -163,6 +163,9 @@ const std::vector<Field>& Fields() {
       Real("carry_entry_lined_up_m", "m: held from the side, an object goes into its target's "
            "opening only within this of the way in (0: no such gate; 0-0.2)", 0, 0.2,
            [](MotionSettings& s) -> double& { return s.shaping.entry_lined_up_m; }),
+      Real("carry_rim_clearance_m", "m: into a part entered from above, the object's bottom "
+           "stays this far above the target object's top until over the opening (0-0.3)", 0, 0.3,
+           [](MotionSettings& s) -> double& { return s.shaping.rim_clearance_m; }),
       Real("carry_entry_gate_weight", "weight of the entry gate of an object held from the "
            "side (0-100)", 0, 100,
            [](MotionSettings& s) -> double& { return s.carry.entry_gate_weight; }),

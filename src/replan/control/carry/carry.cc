@@ -8,6 +8,7 @@
 #include "replan/sim/arm_controller.h"
 #include "replan/sim/contacts.h"
 #include "replan/sim/frames.h"
+#include "replan/sim/object_box.h"
 #include "replan/sim/robot.h"
 
 namespace replan {
@@ -48,6 +49,17 @@ double OpenFingerClearance(const Scene& scene, const SceneObject& o) {
   const double half =
       std::max(fits & 1 ? o.half_extents[0] : 0.0, fits & 2 ? o.half_extents[1] : 0.0);
   return scene.robot().finger_open_m - half;
+}
+
+// The world height of the top of object `o`'s bounding box at the state `d`.
+double TopHeight(const Scene& scene, const mjData* d, const SceneObject& o) {
+  const LocalBox box = BoundingBox(scene.model(), d, o.body_id, o.body_ids);
+  const mjtNum* rot = d->xmat + 9 * o.body_id;
+  double top = d->xpos[3 * o.body_id + 2];
+  for (int i = 0; i < 3; ++i) {
+    top += rot[6 + i] * box.centre[i] + std::abs(rot[6 + i]) * box.half[i];
+  }
+  return top;
 }
 
 // How far the part `p` (a site) lies inside its object's bounding box along the part's way in:
@@ -349,6 +361,14 @@ void CarryPlan::AddShaping(Cost& cost, const Scene& scene, const mjData* start) 
     // Measured to the way in behind the target (see UnweightedTermCost): through the opening.
     clearance.near_m = shaping_.entry_through_m / 2;
     clearance.far_m = shaping_.entry_through_m;
+    double ax, ay;
+    if (start != nullptr && t.b.object >= 0 && !HorizontalEntry(start, t.b, &ax, &ay)) {
+      // Entered from above: over the rim around the opening.
+      const double rim = TopHeight(scene, start, scene.objects()[t.b.object]) -
+                         PointPosition(start, t.b)[2];
+      clearance.target = std::max(
+          clearance.target, rim + object.half_extents[2] + shaping_.rim_clearance_m);
+    }
   }
   carry_.clearance_term = cost.AddTerm(clearance);
   if (entered) {

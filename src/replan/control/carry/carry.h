@@ -38,6 +38,11 @@ struct CarryShapingSettings {
   // through the opening: the entry term lines it up with the way in until then, and the
   // clearance term, measured to the way in, lets it down only from there (fully from half of it).
   double entry_through_m = 0.05;
+  // Into a part entered from above (a bin, a drawer, a pot), the object's bottom stays this far
+  // (m) above the target object's top (its bounding box, so the rim around the opening) until it
+  // is over the opening, instead of clearance_m above the target: a rim higher than clearance_m
+  // less the object's half height would stop it at the wall.
+  double rim_clearance_m = 0.02;
   // Held from the side, the hand's body (about 0.2 m across the way in) follows the object
   // through the opening: the object stays entry_gate_margin_m beyond its own half size in front
   // of the target object's front (its bounding box along the way in) until it is within
