@@ -556,6 +556,13 @@ minimize_l2_distance_reward("red_cube", "blue_bin_inside", primary_reward=True))
   Cost place_high = Cost::Compile(parsed.program(), *scene, d);
   const CarryPlan high_plan(place_high, *scene, d, high);
   EXPECT_DOUBLE_EQ(place_high.terms()[high_plan.carry().clearance_term].target, 0.2);
+  // A negative rim clearance turns the rule off: clearance_m alone.
+  CarryShapingSettings no_rim;
+  no_rim.rim_clearance_m = -1;
+  Cost place_no_rim = Cost::Compile(parsed.program(), *scene, d);
+  const CarryPlan no_rim_plan(place_no_rim, *scene, d, no_rim);
+  EXPECT_DOUBLE_EQ(place_no_rim.terms()[no_rim_plan.carry().clearance_term].target,
+                   no_rim.clearance_m);
 }
 
 TEST(CarryOnKitchen, AnObjectCarriedThroughALowFrontOpeningIsHeldFromBehindAlongTheWayIn) {

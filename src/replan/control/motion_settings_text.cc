@@ -164,7 +164,8 @@ const std::vector<Field>& Fields() {
            "opening only within this of the way in (0: no such gate; 0-0.2)", 0, 0.2,
            [](MotionSettings& s) -> double& { return s.shaping.entry_lined_up_m; }),
       Real("carry_rim_clearance_m", "m: into a part entered from above, the object's bottom "
-           "stays this far above the target object's top until over the opening (0-0.3)", 0, 0.3,
+           "stays this far above the target object's top until over the opening (negative: "
+           "no rim rule; -1-0.3)", -1, 0.3,
            [](MotionSettings& s) -> double& { return s.shaping.rim_clearance_m; }),
       Real("carry_entry_gate_weight", "weight of the entry gate of an object held from the "
            "side (0-100)", 0, 100,

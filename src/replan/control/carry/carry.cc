@@ -362,7 +362,8 @@ void CarryPlan::AddShaping(Cost& cost, const Scene& scene, const mjData* start) 
     clearance.near_m = shaping_.entry_through_m / 2;
     clearance.far_m = shaping_.entry_through_m;
     double ax, ay;
-    if (start != nullptr && t.b.object >= 0 && !HorizontalEntry(start, t.b, &ax, &ay)) {
+    if (start != nullptr && t.b.object >= 0 && shaping_.rim_clearance_m >= 0 &&
+        !HorizontalEntry(start, t.b, &ax, &ay)) {
       // Entered from above: over the rim around the opening.
       const double rim = TopHeight(scene, start, scene.objects()[t.b.object]) -
                          PointPosition(start, t.b)[2];

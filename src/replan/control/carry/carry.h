@@ -41,7 +41,7 @@ struct CarryShapingSettings {
   // Into a part entered from above (a bin, a drawer, a pot), the object's bottom stays this far
   // (m) above the target object's top (its bounding box, so the rim around the opening) until it
   // is over the opening, instead of clearance_m above the target: a rim higher than clearance_m
-  // less the object's half height would stop it at the wall.
+  // less the object's half height would stop it at the wall. Negative: no rim rule.
   double rim_clearance_m = 0.02;
   // Held from the side, the hand's body (about 0.2 m across the way in) follows the object
   // through the opening: the object stays entry_gate_margin_m beyond its own half size in front
