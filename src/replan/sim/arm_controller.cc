@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 
 #include "replan/common/error.h"
@@ -50,6 +51,16 @@ double TurnBetween(const mjtNum x[3], const mjtNum y[3], const mjtNum z[3], cons
                    const mjtNum yd[3], const mjtNum zd[3]) {
   const double square = std::abs(mju_dot3(x, xd) + mju_dot3(y, yd));
   return std::acos(std::clamp((square + mju_dot3(z, zd) - 1) / 2, -1.0, 1.0));
+}
+
+// The palm's frame held from the side: the approach axis (z) along the horizontal direction
+// yaw, tilted down by pitch; the fingers (y) closing horizontally across it.
+void SideFrame(double yaw, double pitch, mjtNum x[3], mjtNum y[3], mjtNum z[3]) {
+  const double c = std::cos(yaw), sn = std::sin(yaw);
+  const double cp = std::cos(pitch), sp = std::sin(pitch);
+  z[0] = cp * c, z[1] = cp * sn, z[2] = -sp;
+  y[0] = -sn, y[1] = c, y[2] = 0;
+  mju_cross(x, y, z);
 }
 
 // How much further a box with these horizontal half sizes reaches along the palm's y axis (the
@@ -188,23 +199,17 @@ std::vector<double> ArmController::PostureAt(const mjModel* m,
   return TopDownPostureAt(m, position, yaw_rad).joints;
 }
 
-FrameReach ArmController::TopDownPostureAt(const mjModel* m,
-                                           const std::array<double, 3>& position,
-                                           double yaw_rad) const {
+FrameReach ArmController::ReachUnder(const mjModel* m, const mjData* state,
+                                     const HandMode& grasp, const std::array<double, 3>& position,
+                                     double yaw_rad,
+                                     const std::function<double(const mjData*)>& turn_of) const {
   ArmController solver(m, robot_, settings_);
-  HandMode top_down;
-  top_down.has_fixed_yaw = true;
-  top_down.fixed_yaw_rad = yaw_rad;
-  solver.grasp_ = top_down;
-  mjData* d = mj_makeData(m);
+  solver.grasp_ = grasp;
+  mjData* d = state != nullptr ? mj_copyData(nullptr, m, state) : mj_makeData(m);
   solver.SolvePosture(m, d, {position[0], position[1], position[2], yaw_rad, 1});
-  const mjtNum* p = d->site_xpos + 3 * robot_.palm_site;
-  const mjtNum* mat = d->site_xmat + 9 * robot_.palm_site;
-  const double down = -mat[8];  // the palm's z axis (third column) against world -z
-  const double turn = std::remainder(FloorYaw(mat) - yaw_rad, M_PI);
   FrameReach reach;
-  reach.position_error_m = mju_dist3(p, position.data());
-  reach.turn_error_rad = std::max(std::acos(std::min(1.0, down)), std::abs(turn));
+  reach.position_error_m = mju_dist3(d->site_xpos + 3 * robot_.palm_site, position.data());
+  reach.turn_error_rad = turn_of(d);
   reach.reached = reach.position_error_m < 0.005 && reach.turn_error_rad < 0.05;
   if (reach.reached) {
     for (int j = 0; j < kArmDof; ++j) reach.joints.push_back(d->qpos[robot_.qpos_adr[j]]);
@@ -213,28 +218,34 @@ FrameReach ArmController::TopDownPostureAt(const mjModel* m,
   return reach;
 }
 
+FrameReach ArmController::TopDownPostureAt(const mjModel* m,
+                                           const std::array<double, 3>& position,
+                                           double yaw_rad) const {
+  HandMode top_down;
+  top_down.has_fixed_yaw = true;
+  top_down.fixed_yaw_rad = yaw_rad;
+  return ReachUnder(m, nullptr, top_down, position, yaw_rad, [&](const mjData* d) {
+    const mjtNum* mat = d->site_xmat + 9 * robot_.palm_site;
+    const double down = -mat[8];  // the palm's z axis (third column) against world -z
+    const double turn = std::remainder(FloorYaw(mat) - yaw_rad, M_PI);
+    return std::max(std::acos(std::min(1.0, down)), std::abs(turn));
+  });
+}
+
 FrameReach ArmController::FramePostureAt(const mjModel* m, const mjData* state,
                                          int site) const {
-  ArmController solver(m, robot_, settings_);
   HandMode frame;
   frame.frame_site = site;
-  solver.grasp_ = frame;
   mjData* d = mj_copyData(nullptr, m, state);
   mj_kinematics(m, d);
   const mjtNum* s = d->site_xpos + 3 * site;
   const std::array<double, 3> position = {s[0], s[1], s[2]};
-  solver.SolvePosture(m, d, {position[0], position[1], position[2], 0, 1});
-  FrameReach reach;
-  const mjtNum* p = d->site_xpos + 3 * robot_.palm_site;
-  reach.position_error_m = mju_dist3(p, position.data());
-  mjtNum x[3], y[3], z[3], xs[3], ys[3], zs[3];
-  Axes(d->site_xmat + 9 * robot_.palm_site, x, y, z);
-  Axes(d->site_xmat + 9 * site, xs, ys, zs);
-  reach.turn_error_rad = TurnBetween(x, y, z, xs, ys, zs);
-  reach.reached = reach.position_error_m < 0.005 && reach.turn_error_rad < 0.05;
-  if (reach.reached) {
-    for (int j = 0; j < kArmDof; ++j) reach.joints.push_back(d->qpos[robot_.qpos_adr[j]]);
-  }
+  const FrameReach reach = ReachUnder(m, d, frame, position, 0, [&](const mjData* e) {
+    mjtNum x[3], y[3], z[3], xs[3], ys[3], zs[3];
+    Axes(e->site_xmat + 9 * robot_.palm_site, x, y, z);
+    Axes(e->site_xmat + 9 * site, xs, ys, zs);
+    return TurnBetween(x, y, z, xs, ys, zs);
+  });
   mj_deleteData(d);
   return reach;
 }
@@ -242,30 +253,17 @@ FrameReach ArmController::FramePostureAt(const mjModel* m, const mjData* state,
 FrameReach ArmController::SidePostureAt(const mjModel* m, const mjData* state,
                                         const std::array<double, 3>& position, double yaw_rad,
                                         double pitch_rad) const {
-  ArmController solver(m, robot_, settings_);
   HandMode side;
   side.has_side_approach = true;
   side.side_yaw_rad = yaw_rad;
   side.side_pitch_rad = pitch_rad;
-  solver.grasp_ = side;
-  mjData* d = mj_copyData(nullptr, m, state);
-  solver.SolvePosture(m, d, {position[0], position[1], position[2], 0, 1});
-  FrameReach reach;
-  reach.position_error_m = mju_dist3(d->site_xpos + 3 * robot_.palm_site, position.data());
-  // The frame PalmVelocity turns the palm to under a side approach.
-  const double c = std::cos(yaw_rad), sn = std::sin(yaw_rad);
-  const double cp = std::cos(pitch_rad), sp = std::sin(pitch_rad);
-  const mjtNum zd[3] = {cp * c, cp * sn, -sp}, yd[3] = {-sn, c, 0};
-  mjtNum xd[3], x[3], y[3], z[3];
-  mju_cross(xd, yd, zd);
-  Axes(d->site_xmat + 9 * robot_.palm_site, x, y, z);
-  reach.turn_error_rad = TurnBetween(x, y, z, xd, yd, zd);
-  reach.reached = reach.position_error_m < 0.005 && reach.turn_error_rad < 0.05;
-  if (reach.reached) {
-    for (int j = 0; j < kArmDof; ++j) reach.joints.push_back(d->qpos[robot_.qpos_adr[j]]);
-  }
-  mj_deleteData(d);
-  return reach;
+  mjtNum xd[3], yd[3], zd[3];
+  SideFrame(yaw_rad, pitch_rad, xd, yd, zd);
+  return ReachUnder(m, state, side, position, 0, [&](const mjData* d) {
+    mjtNum x[3], y[3], z[3];
+    Axes(d->site_xmat + 9 * robot_.palm_site, x, y, z);
+    return TurnBetween(x, y, z, xd, yd, zd);
+  });
 }
 
 void ArmController::PalmVelocity(const mjModel* m, mjData* d, const Action& action,
@@ -280,12 +278,7 @@ void ArmController::PalmVelocity(const mjModel* m, mjData* d, const Action& acti
   if (grasp_.frame_site >= 0) {
     Axes(d->site_xmat + 9 * grasp_.frame_site, xd, yd, zd);
   } else if (grasp_.has_side_approach) {
-    // Along the approach direction, tilted down; the fingers close horizontally across it.
-    const double c = std::cos(grasp_.side_yaw_rad), sn = std::sin(grasp_.side_yaw_rad);
-    const double cp = std::cos(grasp_.side_pitch_rad), sp = std::sin(grasp_.side_pitch_rad);
-    zd[0] = cp * c, zd[1] = cp * sn, zd[2] = -sp;
-    yd[0] = -sn, yd[1] = c, yd[2] = 0;
-    mju_cross(xd, yd, zd);
+    SideFrame(grasp_.side_yaw_rad, grasp_.side_pitch_rad, xd, yd, zd);
   } else {
     const double yaw = TopDownYaw(d, action[3]);
     const double c = std::cos(yaw), sn = std::sin(yaw);

@@ -11,6 +11,7 @@
 #include <mujoco/mujoco.h>
 
 #include <array>
+#include <functional>
 #include <vector>
 
 #include "replan/sim/robot.h"
@@ -122,6 +123,12 @@ class ArmController : public Servo {
   // limits; `d` ends at mj_kinematics level.
   // Called on a copy made for the solve: it turns its own posture term off near the end.
   void SolvePosture(const mjModel* m, mjData* d, const Action& target);
+  // SolvePosture for the palm at `position` under `grasp` on a copy of `state` (a fresh state
+  // when null): how near it came, the turn from the wanted frame measured by `turn_of` on the
+  // solved state.
+  FrameReach ReachUnder(const mjModel* m, const mjData* state, const HandMode& grasp,
+                        const std::array<double, 3>& position, double yaw_rad,
+                        const std::function<double(const mjData*)>& turn_of) const;
   // Picks (xd, yd) or its half turn as the target frame for a palm with x axis x; see the .cc.
   void ChooseHalfTurn(const mjData* d, const mjtNum x[3], mjtNum xd[3], mjtNum yd[3]) const;
 
