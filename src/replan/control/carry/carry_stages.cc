@@ -74,7 +74,9 @@ double CarryStages::UpdateStage(const World& world) {
   if (c.lift_term >= 0) terms[c.lift_term].weight = holding ? settings_.lift_weight : 0;
   if (c.support_term >= 0) terms[c.support_term].weight = holding ? 1.0 : 0;
   if (c.entry_term >= 0) terms[c.entry_term].weight = holding ? 1.0 : 0;
-  if (c.entry_gate_term >= 0) terms[c.entry_gate_term].weight = holding ? settings_.entry_gate_weight : 0;
+  if (c.entry_gate_term >= 0) {
+    terms[c.entry_gate_term].weight = holding ? settings_.entry_gate_weight : 0;
+  }
   if (c.reach_term >= 0) terms[c.reach_term].weight = holding ? 0 : 1.0;
   // Closing starts at the object, or as soon as a finger touches it with the palm near: an
   // open finger against a box shoves it along, and the palm's distance to its target then
