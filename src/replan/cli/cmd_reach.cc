@@ -29,11 +29,13 @@ std::string HeldText(const replan::HandleReach& r) {
 int Run(const ReachOptions& opts) {
   const std::vector<std::string> names =
       opts.scenes.empty() ? replan::Scene::PackageNames() : opts.scenes;
+  // Each scene loaded once, for both tables.
+  std::vector<std::unique_ptr<replan::Scene>> scenes;
+  for (const std::string& name : names) scenes.push_back(replan::Scene::Load(name));
   int short_handles = 0;
   fmt::print("{:<14} {:<30} {:<30} {:>7} {:>7}  {:<10} {}\n", "scene", "handle", "articulation",
              "closed", "open", "held", "at the first position not held");
-  for (const std::string& name : names) {
-    const auto scene = replan::Scene::Load(name);
+  for (const auto& scene : scenes) {
     const replan::ArmController arm(scene->model(), scene->robot());
     for (const replan::HandleReach& r :
          replan::CheckHandleReach(*scene, arm, opts.samples)) {
@@ -62,8 +64,7 @@ int Run(const ReachOptions& opts) {
   int short_entries = 0;
   fmt::print("\n{:<14} {:<30} {:<28} {:<8} {}\n", "scene", "part entered", "held", "reached",
              "palm off by");
-  for (const std::string& name : names) {
-    const auto scene = replan::Scene::Load(name);
+  for (const auto& scene : scenes) {
     const replan::ArmController arm(scene->model(), scene->robot());
     for (const replan::EntryReach& e :
          replan::CheckEntryReach(*scene, arm, carry.side_headroom_m, pitches)) {
